@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(tweezers VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TWEEZERS_WERROR "Treat warnings as errors" OFF)
+option(TWEEZERS_BUILD_TESTS "Build the tests" ON)
+option(TWEEZERS_BUILD_BENCH "Build the benchmarks" ON)
+option(TWEEZERS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings apply to our own sources only (generated DDS code is compiled without them).
+add_library(tweezers_warnings INTERFACE)
+target_compile_options(tweezers_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
+                       -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+                       $<$<BOOL:${TWEEZERS_WERROR}>:-Werror>)
+if(TWEEZERS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TweezersComponent)
+include(TweezersSubdirs)
+
+find_package(Threads REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(urdfdom REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+if(TWEEZERS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+if(TWEEZERS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(model)
+add_subdirectory(services)
+add_subdirectory(hw)
+add_subdirectory(sim)
+if(TWEEZERS_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(TWEEZERS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(EXPORT tweezersTargets NAMESPACE tweezers:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tweezers)
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tweezers/config)

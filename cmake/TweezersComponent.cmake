@@ -1,0 +1,69 @@
+# One shape for every component, so each folder's CMakeLists.txt stays a few lines
+# (the idea of iceoryx's iox_add_library): a library with a namespaced alias, its
+# include root, the project's warnings, and install/export rules.
+include_guard(GLOBAL)
+include(GNUInstallDirs)
+
+# tweezers_add_library(NAME <name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...]
+#                      [INCLUDE_ROOT <dir>])
+# Creates tweezers_<name> with alias tweezers::<name>. Headers are included as
+# "<folder>/<file>.hpp" relative to INCLUDE_ROOT (default: the project root).
+function(tweezers_add_library)
+  cmake_parse_arguments(A "" "NAME;INCLUDE_ROOT" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  if(NOT A_NAME)
+    message(FATAL_ERROR "tweezers_add_library: NAME is required")
+  endif()
+  set(target tweezers_${A_NAME})
+  if(A_SOURCES)
+    add_library(${target} STATIC ${A_SOURCES})
+    set(scope PUBLIC)
+  else()
+    add_library(${target} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  add_library(tweezers::${A_NAME} ALIAS ${target})
+  if(NOT A_INCLUDE_ROOT)
+    set(A_INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+  endif()
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${A_INCLUDE_ROOT}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tweezers>)
+  target_compile_features(${target} ${scope} cxx_std_20)
+  if(A_SOURCES)
+    target_link_libraries(${target} PUBLIC ${A_PUBLIC_DEPS} PRIVATE ${A_PRIVATE_DEPS} $<BUILD_INTERFACE:tweezers_warnings>)
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  else()
+    target_link_libraries(${target} INTERFACE ${A_PUBLIC_DEPS})
+  endif()
+  install(TARGETS ${target} EXPORT tweezersTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+# tweezers_add_executable(NAME <exe> SOURCES ... DEPS ...): an installed tool in bin/.
+function(tweezers_add_executable)
+  cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} tweezers_warnings)
+  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  install(TARGETS ${A_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# tweezers_add_test(NAME <test> SOURCES ... DEPS ... [LABELS ...] [TIMEOUT s]): a GoogleTest
+# binary registered with ctest. Tests that open DDS participants take their domain id
+# from TWEEZERS_TEST_DOMAIN, which ctest sets uniquely per test so they can run in parallel.
+set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN 40)
+function(tweezers_add_test)
+  cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest_main GTest::gmock tweezers_warnings)
+  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME ${A_NAME} COMMAND ${A_NAME})
+  get_property(domain GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN)
+  math(EXPR next "${domain} + 3")
+  set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN ${next})
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 120)
+  endif()
+  set_tests_properties(${A_NAME} PROPERTIES
+    TIMEOUT ${A_TIMEOUT}
+    LABELS "${A_LABELS}"
+    ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TWEEZERS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/tweezers.xml")
+endfunction()

@@ -1,0 +1,79 @@
+#pragma once
+// The one command-line parser of every tweezers executable. It knows --help (prints a
+// usage page and exits 0) and refuses unknown options, missing values and bad numbers
+// with a message naming the option (exit 2), so no tool silently ignores what it was told.
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tweezers::common {
+
+class CliError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Cli {
+ public:
+  Cli(std::string program, std::string summary);
+
+  // A boolean switch: --name.
+  Cli& flag(const std::string& name, const std::string& help);
+  // An option with a value: --name VALUE or --name=VALUE. With a default it is always set.
+  Cli& option(const std::string& name, const std::string& metavar, const std::string& help,
+              std::optional<std::string> default_value = std::nullopt);
+  // An option that may repeat (--image a.png --image b.png) or take several values
+  // (--image a.png b.png): all values are kept in order.
+  Cli& multi(const std::string& name, const std::string& metavar, const std::string& help);
+  // Positional arguments ("subcommand", "files..."), shown in the usage line.
+  Cli& positional(const std::string& name, const std::string& help);
+  // Extra text shown after the options (examples, exit codes).
+  Cli& epilog(const std::string& text);
+
+  // Parses argv. Returns an exit code when the program should stop now (0 after --help,
+  // 2 after a usage error, already printed to stderr), nullopt to carry on.
+  std::optional<int> parse(int argc, const char* const* argv);
+  // As parse(), but throws CliError instead of printing (for tests).
+  void parse_or_throw(int argc, const char* const* argv);
+
+  bool has(const std::string& name) const;
+  std::string get(const std::string& name) const;  // throws CliError if not given
+  std::string get_or(const std::string& name, const std::string& fallback) const;
+  double get_double(const std::string& name) const;
+  long long get_int(const std::string& name) const;
+  std::vector<double> get_doubles(const std::string& name) const;  // "1,2,3"
+  const std::vector<std::string>& get_all(const std::string& name) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+
+  std::string usage() const;
+  const std::string& program() const { return program_; }
+
+ private:
+  struct Spec {
+    std::string metavar;
+    std::string help;
+    std::optional<std::string> default_value;
+    bool is_flag = false;
+    bool is_multi = false;
+  };
+  const Spec& spec(const std::string& name) const;
+
+  std::string program_;
+  std::string summary_;
+  std::string epilog_;
+  std::vector<std::string> order_;
+  std::map<std::string, Spec> specs_;
+  std::vector<std::pair<std::string, std::string>> positional_specs_;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positionals_;
+};
+
+// Parses "1.5" strictly (the whole text must be a finite number); what names the value
+// in the error.
+double parse_double(const std::string& text, const std::string& what);
+long long parse_int(const std::string& text, const std::string& what);
+std::vector<double> parse_double_list(const std::string& text, const std::string& what);
+
+}  // namespace tweezers::common

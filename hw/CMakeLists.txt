@@ -1,0 +1,1 @@
+# hw: placeholder until its component lands

@@ -1,0 +1,1 @@
+tweezers_add_child_dirs()
