@@ -1,1 +1,1 @@
-# sim: placeholder until its component lands
+tweezers_add_child_dirs()
