@@ -156,7 +156,9 @@ double Cli::get_double(const std::string& name) const {
   return parse_double(get(name), "--" + name);
 }
 
-long long Cli::get_int(const std::string& name) const { return parse_int(get(name), "--" + name); }
+long long Cli::get_int(const std::string& name) const {
+  return parse_int(get(name), "--" + name);
+}
 
 std::vector<double> Cli::get_doubles(const std::string& name) const {
   return parse_double_list(get(name), "--" + name);
@@ -176,7 +178,8 @@ std::string Cli::usage() const {
   out << "\n\n" << summary_ << "\n";
   if (!positional_specs_.empty()) {
     out << "\narguments:\n";
-    for (const auto& [name, help] : positional_specs_) out << "  " << name << "\n      " << help << "\n";
+    for (const auto& [name, help] : positional_specs_)
+      out << "  " << name << "\n      " << help << "\n";
   }
   out << "\noptions:\n";
   for (const auto& name : order_) {

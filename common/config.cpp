@@ -38,8 +38,8 @@ ConfigMap ConfigMap::load_string(const std::string& text, const std::string& nam
   try {
     node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
+    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
   if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
   if (!node.IsMap()) throw ConfigError(line_of(name, node) + ": the file must be a YAML map");
@@ -60,8 +60,8 @@ ConfigMap ConfigMap::load_file(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw ConfigError(path + ": cannot read configuration file");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
   if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
   if (!node.IsMap()) throw ConfigError(line_of(path, node) + ": the file must be a YAML map");
@@ -71,7 +71,9 @@ ConfigMap ConfigMap::load_file(const std::string& path) {
   return ConfigMap(state);
 }
 
-const std::string& ConfigMap::file() const { return state_->file; }
+const std::string& ConfigMap::file() const {
+  return state_->file;
+}
 
 std::string ConfigMap::directory() const {
   return std::filesystem::path(state_->file).parent_path().string();
@@ -120,7 +122,8 @@ void ConfigMap::check_bounds(const std::string& key, double value, const Bounds&
 double ConfigMap::number(const std::string& key, Bounds bounds) const {
   const YAML::Node n = child(key);
   double value = 0.0;
-  if (!n.IsScalar()) fail(key, "expected a number, found a " + std::string(n.IsMap() ? "map" : "list"));
+  if (!n.IsScalar())
+    fail(key, "expected a number, found a " + std::string(n.IsMap() ? "map" : "list"));
   try {
     value = n.as<double>();
   } catch (const YAML::Exception&) {
@@ -160,7 +163,8 @@ bool ConfigMap::boolean(const std::string& key) const {
     if (n.IsScalar()) return n.as<bool>();
   } catch (const YAML::Exception&) {
   }
-  fail(key, "expected true or false, found '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
+  fail(key,
+       "expected true or false, found '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
 }
 
 bool ConfigMap::boolean_or(const std::string& key, bool fallback) const {
@@ -179,7 +183,8 @@ std::string ConfigMap::string_or(const std::string& key, const std::string& fall
   return has(key) ? string(key) : fallback;
 }
 
-std::string ConfigMap::choice(const std::string& key, const std::vector<std::string>& choices) const {
+std::string ConfigMap::choice(const std::string& key,
+                              const std::vector<std::string>& choices) const {
   const std::string value = string(key);
   for (const auto& c : choices) {
     if (c == value) return value;

@@ -54,22 +54,20 @@ class JsonWriter {
     return *this;
   }
   JsonWriter& value(float f) { return value(static_cast<double>(f)); }
-  JsonWriter& value(std::int64_t i) {
+  JsonWriter& value(long long i) {
     separate();
     out_ += std::to_string(i);
     return *this;
   }
-  JsonWriter& value(std::uint64_t i) {
+  JsonWriter& value(unsigned long long i) {
     separate();
     out_ += std::to_string(i);
     return *this;
   }
-  JsonWriter& value(int i) { return value(static_cast<std::int64_t>(i)); }
-  JsonWriter& value(unsigned i) { return value(static_cast<std::uint64_t>(i)); }
-  JsonWriter& value(long i) { return value(static_cast<std::int64_t>(i)); }
-  JsonWriter& value(unsigned long i) { return value(static_cast<std::uint64_t>(i)); }
-  JsonWriter& value(long long i) { return value(static_cast<std::int64_t>(i)); }
-  JsonWriter& value(unsigned long long i) { return value(static_cast<std::uint64_t>(i)); }
+  JsonWriter& value(int i) { return value(static_cast<long long>(i)); }
+  JsonWriter& value(unsigned i) { return value(static_cast<unsigned long long>(i)); }
+  JsonWriter& value(long i) { return value(static_cast<long long>(i)); }
+  JsonWriter& value(unsigned long i) { return value(static_cast<unsigned long long>(i)); }
   JsonWriter& null() {
     separate();
     out_ += "null";
@@ -117,11 +115,21 @@ class JsonWriter {
     for (char ch : s) {
       const auto c = static_cast<unsigned char>(ch);
       switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\r': out_ += "\\r"; break;
-        case '\t': out_ += "\\t"; break;
+        case '"':
+          out_ += "\\\"";
+          break;
+        case '\\':
+          out_ += "\\\\";
+          break;
+        case '\n':
+          out_ += "\\n";
+          break;
+        case '\r':
+          out_ += "\\r";
+          break;
+        case '\t':
+          out_ += "\\t";
+          break;
         default:
           if (c < 0x20) {
             char buf[8];

@@ -21,8 +21,8 @@ void Logger::vlog(LogLevel level, const char* fmt, va_list args) const {
   if (!enabled(level)) return;
   static constexpr const char* kTags[] = {"debug", "info", "warn", "error"};
   char line[2048];
-  int n = std::snprintf(line, sizeof line, "[%s] %s: ", kTags[static_cast<int>(level)],
-                        name_.c_str());
+  int n =
+      std::snprintf(line, sizeof line, "[%s] %s: ", kTags[static_cast<int>(level)], name_.c_str());
   if (n < 0) return;
   if (static_cast<size_t>(n) < sizeof line) {
     const int m = std::vsnprintf(line + n, sizeof line - static_cast<size_t>(n), fmt, args);
@@ -34,12 +34,12 @@ void Logger::vlog(LogLevel level, const char* fmt, va_list args) const {
   [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line, static_cast<size_t>(n));
 }
 
-#define TWEEZERS_LOG_METHOD(method, level)  \
+#define TWEEZERS_LOG_METHOD(method, level)          \
   void Logger::method(const char* fmt, ...) const { \
-    va_list args;                           \
-    va_start(args, fmt);                    \
-    vlog(level, fmt, args);                 \
-    va_end(args);                           \
+    va_list args;                                   \
+    va_start(args, fmt);                            \
+    vlog(level, fmt, args);                         \
+    va_end(args);                                   \
   }
 TWEEZERS_LOG_METHOD(debug, LogLevel::kDebug)
 TWEEZERS_LOG_METHOD(info, LogLevel::kInfo)

@@ -1,0 +1,6 @@
+tweezers_add_library(NAME runtime
+  SOURCES role.cpp health.cpp listeners.cpp node.cpp loop.cpp shutdown.cpp options.cpp
+  PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads)
+
+tweezers_add_executable(NAME tweezers-roundtrip SOURCES tools/roundtrip_main.cpp
+  DEPS tweezers::runtime)

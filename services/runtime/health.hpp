@@ -1,0 +1,58 @@
+#pragma once
+// Per-topic health counters, filled by the DDS listeners of each writer and reader and
+// by the take path, read by the diagnostics publisher. Counters are atomics so the
+// listener threads and the node's loop never take a lock on the data path.
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace tweezers::runtime {
+
+struct TopicHealth {
+  std::string topic;
+  bool is_writer = false;
+  std::atomic<std::uint64_t> samples{0};          // written or taken
+  std::atomic<std::uint64_t> deadline_missed{0};  // offered (writer) or requested (reader)
+  std::atomic<std::uint64_t> liveliness_lost{0};  // writer: we lost it; reader: a writer died
+  std::atomic<std::uint64_t> liveliness_changes{0};
+  std::atomic<std::uint64_t> samples_lost{0};  // reader: gaps seen by DDS
+  std::atomic<std::uint64_t> malformed{0};     // reader: failed to deserialize or broke a bound
+  std::atomic<std::int32_t> alive_writers{0};  // reader: writers currently alive
+  std::atomic<std::int32_t> matched{0};        // matched remote endpoints
+};
+
+struct TopicHealthSnapshot {
+  std::string topic;
+  bool is_writer;
+  std::uint64_t samples, deadline_missed, liveliness_lost, liveliness_changes, samples_lost,
+      malformed;
+  std::int32_t alive_writers, matched;
+};
+
+// A named event counter of a node (commands rejected, frames dropped, ...).
+struct NamedCounter {
+  std::string name;
+  std::atomic<std::uint64_t> value{0};
+  void add(std::uint64_t n = 1) noexcept { value.fetch_add(n, std::memory_order_relaxed); }
+  std::uint64_t get() const noexcept { return value.load(std::memory_order_relaxed); }
+};
+
+class HealthRegistry {
+ public:
+  // References stay valid for the registry's life (deque never moves its elements).
+  TopicHealth& add_topic(const std::string& topic, bool is_writer);
+  NamedCounter& counter(const std::string& name);  // created on first use (start-up only)
+
+  std::vector<TopicHealthSnapshot> topics() const;
+  std::vector<std::pair<std::string, std::uint64_t>> counters() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::deque<TopicHealth> topics_;
+  std::deque<NamedCounter> counters_;
+};
+
+}  // namespace tweezers::runtime

@@ -1,0 +1,42 @@
+#include "services/runtime/listeners.hpp"
+
+namespace tweezers::runtime {
+
+using namespace eprosima::fastdds::dds;
+
+void WriterHealthListener::on_publication_matched(DataWriter*, const PublicationMatchedStatus& s) {
+  health_.matched.store(s.current_count);
+}
+
+void WriterHealthListener::on_offered_deadline_missed(DataWriter*,
+                                                      const OfferedDeadlineMissedStatus& s) {
+  health_.deadline_missed.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+}
+
+void WriterHealthListener::on_liveliness_lost(DataWriter*, const LivelinessLostStatus& s) {
+  health_.liveliness_lost.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+}
+
+void ReaderHealthListener::on_subscription_matched(DataReader*,
+                                                   const SubscriptionMatchedStatus& s) {
+  health_.matched.store(s.current_count);
+}
+
+void ReaderHealthListener::on_requested_deadline_missed(DataReader*,
+                                                        const RequestedDeadlineMissedStatus& s) {
+  health_.deadline_missed.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+}
+
+void ReaderHealthListener::on_liveliness_changed(DataReader*, const LivelinessChangedStatus& s) {
+  health_.liveliness_changes.fetch_add(1);
+  if (s.not_alive_count_change > 0) {
+    health_.liveliness_lost.fetch_add(static_cast<std::uint64_t>(s.not_alive_count_change));
+  }
+  health_.alive_writers.store(s.alive_count);
+}
+
+void ReaderHealthListener::on_sample_lost(DataReader*, const SampleLostStatus& s) {
+  health_.samples_lost.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+}
+
+}  // namespace tweezers::runtime

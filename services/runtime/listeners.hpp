@@ -1,0 +1,44 @@
+#pragma once
+// DDS listeners that count deadline misses, liveliness changes and lost samples per
+// topic. They sit on each DataWriter and DataReader (a participant-level deadline
+// listener can crash in Fast DDS 2.9).
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include "services/runtime/health.hpp"
+
+namespace tweezers::runtime {
+
+class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  explicit WriterHealthListener(TopicHealth& health) : health_(health) {}
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override;
+  void on_offered_deadline_missed(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) override;
+  void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
+                          const eprosima::fastdds::dds::LivelinessLostStatus& s) override;
+
+ private:
+  TopicHealth& health_;
+};
+
+class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit ReaderHealthListener(TopicHealth& health) : health_(health) {}
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override;
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override;
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& s) override;
+
+ private:
+  TopicHealth& health_;
+};
+
+}  // namespace tweezers::runtime

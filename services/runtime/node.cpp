@@ -1,0 +1,209 @@
+#include "services/runtime/node.hpp"
+
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/clock.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/loop.hpp"
+
+namespace tweezers::runtime {
+
+using namespace eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds ns) {
+  const auto secs = std::chrono::duration_cast<std::chrono::seconds>(ns);
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(secs.count()),
+                                        static_cast<uint32_t>((ns - secs).count()));
+}
+
+template <std::size_t N>
+void copy_string(eprosima::fastrtps::fixed_string<N>& out, const std::string& in) {
+  out = in.substr(0, N).c_str();
+}
+
+}  // namespace
+
+std::string resolve_qos_file(const std::string& explicit_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!explicit_path.empty()) {
+    if (!fs::is_regular_file(explicit_path, ec)) {
+      throw RuntimeError("QoS profiles file '" + explicit_path + "' does not exist");
+    }
+    return explicit_path;
+  }
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env) {
+    if (!fs::is_regular_file(env, ec)) {
+      throw RuntimeError(std::string("FASTRTPS_DEFAULT_PROFILES_FILE='") + env +
+                         "' does not exist");
+    }
+    return env;
+  }
+  for (const char* candidate : {"config/qos/tweezers.xml", "../config/qos/tweezers.xml",
+                                "/usr/local/share/tweezers/config/qos/tweezers.xml"}) {
+    if (fs::is_regular_file(candidate, ec)) return candidate;
+  }
+  throw RuntimeError(
+      "no QoS profiles file: pass --qos FILE or set FASTRTPS_DEFAULT_PROFILES_FILE "
+      "(the project's is config/qos/tweezers.xml)");
+}
+
+struct Node::Diag {
+  std::optional<Writer<msgs::DiagnosticsPubSubType>> writer;
+  const LoopStats* loop = nullptr;
+  std::thread thread;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool stop = false;
+};
+
+Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(options)), log_(log) {
+  const std::string qos_file = resolve_qos_file(options_.qos_file);
+  auto* factory = DomainParticipantFactory::get_instance();
+  // Loading the same file twice (several nodes in one process) is harmless; a broken
+  // file is not.
+  if (factory->load_XML_profiles_file(qos_file) != ReturnCode_t::RETCODE_OK) {
+    throw RuntimeError("QoS profiles file '" + qos_file +
+                       "' could not be parsed (see the Fast DDS error above)");
+  }
+  if (options_.domain_id < 0 || options_.domain_id > 232) {
+    throw RuntimeError("domain id " + std::to_string(options_.domain_id) +
+                       " is out of range [0, 232]");
+  }
+  DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile(options_.participant_profile, pqos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw RuntimeError("QoS profiles file '" + qos_file + "' has no participant profile '" +
+                       options_.participant_profile + "'");
+  }
+  pqos.name(options_.name);
+  participant_ = factory->create_participant(options_.domain_id, pqos);
+  if (participant_ == nullptr) {
+    throw RuntimeError("cannot create a DDS participant on domain " +
+                       std::to_string(options_.domain_id));
+  }
+  publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw RuntimeError("cannot create the DDS publisher/subscriber");
+  }
+  log_.debug("participant '%s' on domain %d with profiles %s", options_.name.c_str(),
+             options_.domain_id, qos_file.c_str());
+}
+
+Node::~Node() {
+  if (diag_) {
+    {
+      std::lock_guard lock(diag_->mutex);
+      diag_->stop = true;
+    }
+    diag_->cv.notify_all();
+    if (diag_->thread.joinable()) diag_->thread.join();
+    publish_diagnostics();
+    diag_->writer.reset();
+  }
+  if (participant_ != nullptr) {
+    participant_->delete_contained_entities();
+    DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+DataWriterQos Node::writer_qos(Role role, const EntityOverrides& o) {
+  DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(writer_profile(role), qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw RuntimeError("QoS profiles have no data_writer profile '" + writer_profile(role) + "'");
+  }
+  if (o.deadline) qos.deadline().period = to_duration(*o.deadline);
+  if (o.data_sharing) {
+    if (*o.data_sharing) {
+      qos.data_sharing().automatic();
+    } else {
+      qos.data_sharing().off();
+    }
+  }
+  if (o.depth) qos.history().depth = *o.depth;
+  return qos;
+}
+
+DataReaderQos Node::reader_qos(Role role, const EntityOverrides& o) {
+  DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(reader_profile(role), qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw RuntimeError("QoS profiles have no data_reader profile '" + reader_profile(role) + "'");
+  }
+  if (o.deadline) qos.deadline().period = to_duration(*o.deadline);
+  if (o.data_sharing) {
+    if (*o.data_sharing) {
+      qos.data_sharing().automatic();
+    } else {
+      qos.data_sharing().off();
+    }
+  }
+  if (o.depth) qos.history().depth = *o.depth;
+  return qos;
+}
+
+void Node::start_diagnostics(const LoopStats* loop, std::chrono::milliseconds period) {
+  if (diag_) return;
+  diag_ = std::make_unique<Diag>();
+  diag_->loop = loop;
+  diag_->writer.emplace(
+      make_writer<msgs::DiagnosticsPubSubType>(topics::kDiagnostics, Role::kDiagnostics));
+  diag_->thread = std::thread([this, period] { diagnostics_thread(period); });
+}
+
+void Node::diagnostics_thread(std::chrono::milliseconds period) {
+  std::unique_lock lock(diag_->mutex);
+  while (!diag_->stop) {
+    diag_->cv.wait_for(lock, period, [this] { return diag_->stop; });
+    if (diag_->stop) break;
+    lock.unlock();
+    publish_diagnostics();
+    lock.lock();
+  }
+}
+
+void Node::publish_diagnostics() {
+  if (!diag_ || !diag_->writer) return;
+  msgs::Diagnostics d;
+  copy_string(d.node(), options_.name);
+  d.stamp_ns(common::monotonic_ns());
+  if (const LoopStats* s = diag_->loop) {
+    d.loop_iterations(s->iterations());
+    d.loop_overruns(s->overruns());
+    d.loop_period_us(s->period_us());
+    d.loop_lateness_p99_us(s->lateness_percentile_us(0.99));
+    d.loop_lateness_max_us(s->max_lateness_us());
+  }
+  for (const auto& t : health_.topics()) {
+    if (d.topics().size() >= 16) break;
+    if (t.topic == topics::kDiagnostics) continue;
+    msgs::TopicHealth h;
+    copy_string(h.topic(), std::string(t.is_writer ? "w:" : "r:") + t.topic);
+    h.samples(static_cast<uint32_t>(t.samples));
+    h.deadline_missed(static_cast<uint32_t>(t.deadline_missed));
+    h.liveliness_lost(static_cast<uint32_t>(t.liveliness_lost));
+    h.liveliness_changes(static_cast<uint32_t>(t.liveliness_changes));
+    h.samples_lost(static_cast<uint32_t>(t.samples_lost));
+    h.malformed(static_cast<uint32_t>(t.malformed));
+    d.topics().push_back(h);
+  }
+  for (const auto& [name, value] : health_.counters()) {
+    if (d.counters().size() >= 32) break;
+    msgs::Counter c;
+    copy_string(c.name(), name);
+    c.value(value);
+    d.counters().push_back(c);
+  }
+  diag_->writer->write(d);
+}
+
+}  // namespace tweezers::runtime

@@ -1,0 +1,154 @@
+#pragma once
+// The one way a tweezers service talks DDS: a participant made from the XML profiles,
+// typed writers and readers whose QoS comes from their topic role's profile (with the
+// deadline derived from the configured rate), health counters on every entity, and a
+// system/diagnostics publisher.
+//
+//   runtime::Node node({.name = "tracker", .domain_id = 7, .qos_file = "config/qos/tweezers.xml"},
+//   log); auto frames = node.make_reader<msgs::FramePubSubType>(topics::kFrame, Role::kFrames,
+//                                                         {.deadline = 2ms});
+//   auto features = node.make_writer<msgs::FeaturesPubSubType>(topics::kFeatures, Role::kFeatures);
+//   node.start_diagnostics(&loop.stats());
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "common/log.hpp"
+#include "services/runtime/health.hpp"
+#include "services/runtime/reader.hpp"
+#include "services/runtime/role.hpp"
+#include "services/runtime/writer.hpp"
+
+namespace tweezers::runtime {
+
+class RuntimeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeOptions {
+  std::string name;  // node name: diagnostics, logs, participant name
+  int domain_id = 0;
+  std::string qos_file;  // "" = $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/tweezers.xml
+  std::string participant_profile = "tweezers_participant";
+};
+
+// Per-entity changes on top of the role's XML profile.
+struct EntityOverrides {
+  std::optional<std::chrono::nanoseconds> deadline;  // from the configured rate
+  std::optional<bool> data_sharing;                  // false: force the transports (fault tests)
+  std::optional<int> depth;                          // history depth
+};
+
+class LoopStats;  // loop.hpp
+
+class Node {
+ public:
+  Node(NodeOptions options, common::Logger& log);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  template <class PubSubType>
+  Writer<PubSubType> make_writer(const std::string& topic, Role role, EntityOverrides o = {}) {
+    auto* t = topic_for<PubSubType>(topic);
+    auto qos = writer_qos(role, o);
+    TopicHealth& health = health_.add_topic(topic, true);
+    auto listener = std::make_unique<WriterHealthListener>(health);
+    auto* w = publisher_->create_datawriter(t, qos, listener.get(),
+                                            eprosima::fastdds::dds::StatusMask::all());
+    if (w == nullptr) {
+      throw RuntimeError("node '" + options_.name + "': cannot create writer on '" + topic +
+                         "' with profile " + writer_profile(role) +
+                         " (incompatible QoS or data-sharing unavailable)");
+    }
+    return Writer<PubSubType>(publisher_, w, std::move(listener), health);
+  }
+
+  template <class PubSubType>
+  Reader<PubSubType> make_reader(const std::string& topic, Role role, EntityOverrides o = {}) {
+    auto* t = topic_for<PubSubType>(topic);
+    auto qos = reader_qos(role, o);
+    TopicHealth& health = health_.add_topic(topic, false);
+    auto listener = std::make_unique<ReaderHealthListener>(health);
+    // data_available is left to the reader's WaitSet, not the listener.
+    auto mask = eprosima::fastdds::dds::StatusMask::all() >>
+                eprosima::fastdds::dds::StatusMask::data_available();
+    auto* r = subscriber_->create_datareader(t, qos, listener.get(), mask);
+    if (r == nullptr) {
+      throw RuntimeError("node '" + options_.name + "': cannot create reader on '" + topic +
+                         "' with profile " + reader_profile(role));
+    }
+    return Reader<PubSubType>(subscriber_, r, std::move(listener), health);
+  }
+
+  // Publishes system/diagnostics every period from a background thread: per-topic
+  // health, named counters and (if given) the main loop's timing.
+  void start_diagnostics(const LoopStats* loop = nullptr,
+                         std::chrono::milliseconds period = std::chrono::milliseconds(1000));
+  // Publishes one diagnostics sample now (also done once more at shutdown).
+  void publish_diagnostics();
+
+  HealthRegistry& health() { return health_; }
+  NamedCounter& counter(const std::string& name) { return health_.counter(name); }
+  common::Logger& log() { return log_; }
+  const NodeOptions& options() const { return options_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+
+ private:
+  template <class PubSubType>
+  eprosima::fastdds::dds::Topic* topic_for(const std::string& topic) {
+    std::lock_guard lock(mutex_);
+    if (auto it = topics_.find(topic); it != topics_.end()) return it->second;
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    if (participant_->find_type(type.get_type_name()) == nullptr) {
+      type.register_type(participant_);
+    }
+    auto* t = participant_->create_topic(topic, type.get_type_name(),
+                                         eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) {
+      throw RuntimeError("node '" + options_.name + "': cannot create topic '" + topic +
+                         "' of type " + type.get_type_name() +
+                         " (is the topic already used with another type?)");
+    }
+    topics_[topic] = t;
+    return t;
+  }
+  eprosima::fastdds::dds::DataWriterQos writer_qos(Role role, const EntityOverrides& o);
+  eprosima::fastdds::dds::DataReaderQos reader_qos(Role role, const EntityOverrides& o);
+  void diagnostics_thread(std::chrono::milliseconds period);
+
+  NodeOptions options_;
+  common::Logger& log_;
+  HealthRegistry health_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+
+  struct Diag;
+  std::unique_ptr<Diag> diag_;
+};
+
+// Resolves which XML profiles file a process uses: the explicit path, else
+// $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/tweezers.xml found from the working
+// directory or beside the executable's install. Throws RuntimeError if none exists.
+std::string resolve_qos_file(const std::string& explicit_path);
+
+}  // namespace tweezers::runtime

@@ -1,0 +1,50 @@
+#include "services/runtime/options.hpp"
+
+#include <cstdlib>
+
+namespace tweezers::runtime {
+
+void add_node_options(common::Cli& cli, const std::string& default_name,
+                      const std::string& default_config) {
+  if (!default_config.empty()) {
+    cli.option("config", "FILE", "service configuration (YAML)", default_config);
+  }
+  cli.option("name", "NAME", "node name in diagnostics and logs", default_name);
+  cli.option("domain", "ID", "DDS domain id (default: $TWEEZERS_DOMAIN or 0)");
+  cli.option("qos", "FILE",
+             "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE or "
+             "config/qos/tweezers.xml)");
+  cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
+}
+
+NodeOptions node_options(const common::Cli& cli) {
+  NodeOptions o;
+  o.name = cli.get("name");
+  if (cli.has("domain")) {
+    o.domain_id = static_cast<int>(cli.get_int("domain"));
+  } else if (const char* env = std::getenv("TWEEZERS_DOMAIN"); env && *env) {
+    o.domain_id = static_cast<int>(common::parse_int(env, "$TWEEZERS_DOMAIN"));
+  }
+  if (o.domain_id < 0 || o.domain_id > 232) {
+    throw common::CliError("--domain " + std::to_string(o.domain_id) + " is out of range [0, 232]");
+  }
+  o.qos_file = cli.get_or("qos", "");
+  return o;
+}
+
+void configure_logger(const common::Cli& cli, common::Logger& log) {
+  std::string level;
+  if (cli.has("log-level")) {
+    level = cli.get("log-level");
+  } else if (const char* env = std::getenv("TWEEZERS_LOG_LEVEL"); env && *env) {
+    level = env;
+  }
+  if (level.empty()) return;
+  const auto parsed = common::parse_log_level(level);
+  if (!parsed)
+    throw common::CliError("--log-level '" + level +
+                           "' is not one of debug, info, warn, error, off");
+  log.set_level(*parsed);
+}
+
+}  // namespace tweezers::runtime

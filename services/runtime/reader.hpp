@@ -1,0 +1,161 @@
+#pragma once
+// A typed DataReader. take() copies; take_loaned() hands the callback samples that
+// live in the middleware (zero copy for plain types by data-sharing). Both catch a
+// payload that fails to deserialize (fastddsgen 2.3 code lets fastcdr throw out of
+// take) and samples that break their IDL bounds, count them as malformed, and go on.
+#include <fastcdr/exceptions/Exception.h>
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <thread>
+
+#include "services/runtime/health.hpp"
+#include "services/runtime/listeners.hpp"
+#include "services/runtime/validate.hpp"
+
+namespace tweezers::runtime {
+
+template <class PubSubType>
+class Reader {
+ public:
+  using Sample = typename PubSubType::type;
+  static constexpr int kMaxSkipped = 64;
+
+  Reader(eprosima::fastdds::dds::Subscriber* subscriber, eprosima::fastdds::dds::DataReader* reader,
+         std::unique_ptr<ReaderHealthListener> listener, TopicHealth& health)
+      : subscriber_(subscriber),
+        reader_(reader),
+        listener_(std::move(listener)),
+        health_(&health),
+        waitset_(std::make_unique<eprosima::fastdds::dds::WaitSet>()) {
+    auto& condition = reader_->get_statuscondition();
+    condition.set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
+    waitset_->attach_condition(condition);
+  }
+  Reader(Reader&& other) noexcept { *this = std::move(other); }
+  Reader& operator=(Reader&& other) noexcept {
+    reset();
+    subscriber_ = other.subscriber_;
+    reader_ = other.reader_;
+    listener_ = std::move(other.listener_);
+    health_ = other.health_;
+    waitset_ = std::move(other.waitset_);
+    other.reader_ = nullptr;
+    return *this;
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+  ~Reader() { reset(); }
+
+  // Copies the oldest unread valid sample into out. False when there is none.
+  bool take(Sample& out, eprosima::fastdds::dds::SampleInfo* info_out = nullptr) noexcept {
+    eprosima::fastdds::dds::SampleInfo info;
+    // Bounded: a payload that keeps failing must not spin the caller forever.
+    for (int attempt = 0; attempt < kMaxSkipped; ++attempt) {
+      eprosima::fastrtps::types::ReturnCode_t rc;
+      try {
+        rc = reader_->take_next_sample(&out, &info);
+      } catch (const eprosima::fastcdr::exception::Exception&) {
+        health_->malformed.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      } catch (const std::exception&) {
+        health_->malformed.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+      if (rc != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return false;
+      if (!info.valid_data) continue;
+      if (!within_bounds(out)) {
+        health_->malformed.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+      health_->samples.fetch_add(1, std::memory_order_relaxed);
+      if (info_out != nullptr) *info_out = info;
+      return true;
+    }
+    return false;
+  }
+
+  // Takes up to max_samples loaned samples and calls fn(const Sample&, const SampleInfo&)
+  // on each valid one; the loan is returned afterwards. Returns how many fn saw.
+  template <class Fn>
+  int take_loaned(Fn&& fn, int max_samples = 1) noexcept {
+    eprosima::fastdds::dds::LoanableSequence<Sample> data;
+    eprosima::fastdds::dds::SampleInfoSeq infos;
+    eprosima::fastrtps::types::ReturnCode_t rc;
+    try {
+      rc = reader_->take(data, infos, max_samples);
+    } catch (const std::exception&) {
+      health_->malformed.fetch_add(1, std::memory_order_relaxed);
+      return 0;
+    }
+    if (rc != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return 0;
+    int seen = 0;
+    for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      if (!infos[i].valid_data) continue;
+      if (!within_bounds(data[i])) {
+        health_->malformed.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+      health_->samples.fetch_add(1, std::memory_order_relaxed);
+      ++seen;
+      fn(static_cast<const Sample&>(data[i]),
+         static_cast<const eprosima::fastdds::dds::SampleInfo&>(infos[i]));
+    }
+    reader_->return_loan(data, infos);
+    return seen;
+  }
+
+  // Takes everything queued and keeps the newest valid sample in out. False if none.
+  bool take_latest(Sample& out) noexcept {
+    bool any = false;
+    while (take(out)) any = true;
+    return any;
+  }
+
+  // Blocks until a sample is available or the timeout passes. True if data is there.
+  bool wait(std::chrono::nanoseconds timeout) noexcept {
+    if (reader_->get_unread_count() > 0) return true;
+    eprosima::fastdds::dds::ConditionSeq active;
+    const auto secs = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(secs.count()),
+                                           static_cast<uint32_t>((timeout - secs).count()));
+    waitset_->wait(active, d);
+    return reader_->get_unread_count() > 0;
+  }
+
+  int matched() const noexcept { return health_->matched.load(); }
+  bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (matched() < n) {
+      if (std::chrono::steady_clock::now() > end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+  const TopicHealth& health() const noexcept { return *health_; }
+  eprosima::fastdds::dds::DataReader* native() noexcept { return reader_; }
+
+ private:
+  void reset() noexcept {
+    if (reader_ != nullptr) {
+      if (waitset_) waitset_->detach_condition(reader_->get_statuscondition());
+      reader_->set_listener(nullptr);
+      subscriber_->delete_datareader(reader_);
+      reader_ = nullptr;
+    }
+  }
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::unique_ptr<ReaderHealthListener> listener_;
+  TopicHealth* health_ = nullptr;
+  std::unique_ptr<eprosima::fastdds::dds::WaitSet> waitset_;
+};
+
+}  // namespace tweezers::runtime

@@ -1,0 +1,96 @@
+#pragma once
+// A typed DataWriter. write() copies the sample; for plain types loan() hands out a
+// sample inside the writer's (data-sharing) pool, so a 1.31 MB frame is filled in place
+// and published without a copy.
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+
+#include <chrono>
+#include <memory>
+#include <thread>
+
+#include "common/clock.hpp"
+#include "services/runtime/health.hpp"
+#include "services/runtime/listeners.hpp"
+
+namespace tweezers::runtime {
+
+template <class PubSubType>
+class Writer {
+ public:
+  using Sample = typename PubSubType::type;
+
+  Writer(eprosima::fastdds::dds::Publisher* publisher, eprosima::fastdds::dds::DataWriter* writer,
+         std::unique_ptr<WriterHealthListener> listener, TopicHealth& health)
+      : publisher_(publisher), writer_(writer), listener_(std::move(listener)), health_(&health) {}
+  Writer(Writer&& other) noexcept { *this = std::move(other); }
+  Writer& operator=(Writer&& other) noexcept {
+    reset();
+    publisher_ = other.publisher_;
+    writer_ = other.writer_;
+    listener_ = std::move(other.listener_);
+    health_ = other.health_;
+    other.writer_ = nullptr;
+    return *this;
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+  ~Writer() { reset(); }
+
+  bool write(const Sample& sample) noexcept {
+    // write() takes a non-const void*; it does not modify the sample.
+    const bool ok = writer_->write(const_cast<Sample*>(&sample));
+    if (ok) health_->samples.fetch_add(1, std::memory_order_relaxed);
+    return ok;
+  }
+
+  // Borrows a sample from the writer's pool (plain types only); nullptr when the type
+  // is not plain or the pool is exhausted. Pass it to publish_loan() or discard_loan().
+  Sample* loan() noexcept {
+    void* sample = nullptr;
+    if (writer_->loan_sample(sample) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      return nullptr;
+    }
+    return static_cast<Sample*>(sample);
+  }
+  bool publish_loan(Sample* sample) noexcept {
+    if (writer_->write(sample)) {
+      health_->samples.fetch_add(1, std::memory_order_relaxed);
+      return true;
+    }
+    writer_->discard_loan(reinterpret_cast<void*&>(sample));
+    return false;
+  }
+  void discard_loan(Sample* sample) noexcept {
+    void* p = sample;
+    writer_->discard_loan(p);
+  }
+
+  int matched() const noexcept { return health_->matched.load(); }
+  // Waits until at least n readers matched; false on timeout.
+  bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (matched() < n) {
+      if (std::chrono::steady_clock::now() > end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+  const TopicHealth& health() const noexcept { return *health_; }
+  eprosima::fastdds::dds::DataWriter* native() noexcept { return writer_; }
+
+ private:
+  void reset() noexcept {
+    if (writer_ != nullptr) {
+      writer_->set_listener(nullptr);
+      publisher_->delete_datawriter(writer_);
+      writer_ = nullptr;
+    }
+  }
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::unique_ptr<WriterHealthListener> listener_;
+  TopicHealth* health_ = nullptr;
+};
+
+}  // namespace tweezers::runtime
