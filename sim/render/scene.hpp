@@ -28,7 +28,13 @@ struct SensorConfig {
   double noise_sigma = 0.0;           // grey levels, 0..50; Gaussian, added after shading
   std::uint64_t noise_seed = 1;       // seeds the noise table (per-frame seeds pick rows of it)
   std::uint8_t background_grey = 90;  // the mid-grey backdrop
+  std::uint8_t table_grey = 70;       // the table surface, when a TableEdge is enabled
+  // Motion blur averages the scene at sample times spread over the exposure, as many as it
+  // takes for no part to move more than this between samples (at most kMaxBlurSamples).
+  double blur_step_px = 0.5;
 };
+
+inline constexpr int kMaxBlurSamples = 64;
 
 // The table seen edge-on (plane case): everything below the line through (u0, v0) and
 // (u1, v1), i.e. at larger v, is the table surface. u0 != u1.
@@ -38,7 +44,6 @@ struct TableEdge {
   double v0 = 0.0;
   double u1 = 1.0;
   double v1 = 0.0;
-  double grey = 70.0;
 };
 
 // The grain: a sphere seen as a disc, shaded like a Lambertian ball,

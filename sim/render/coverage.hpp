@@ -1,0 +1,56 @@
+#pragma once
+// Exact area coverage of one pixel by the renderer's primitives. Pixels are unit squares;
+// callers pass coordinates relative to whatever origin suits them. These are the only
+// anti-aliasing the renderer does: no supersampling, so an edge's sub-pixel position is
+// carried by the grey level of the pixels it crosses.
+#include <array>
+
+namespace tweezers::sim_render {
+
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// Fraction of the unit square centred at the origin where n . q < t, for a unit normal
+// (nx, ny). Exact: n . q of a uniform point in the square has a trapezoidal density.
+double halfplane_fraction(double t, double nx, double ny) noexcept;
+
+// Area of the disc of radius r centred at the origin inside [x0, x1] x [y0, y1]
+// (x0 <= x1, y0 <= y1). Exact, by integrating the circle's chord in closed form.
+double disc_box_area(double x0, double x1, double y0, double y1, double r) noexcept;
+
+// A convex polygon with its edges as outward half-planes: a point p is inside when
+// n . p - c < 0 for every edge. footprint is the half-extent of a unit pixel along n.
+struct ConvexPolygon {
+  static constexpr int kMaxVertices = 8;
+  struct Edge {
+    double nx = 0.0;
+    double ny = 0.0;
+    double c = 0.0;
+    double footprint = 0.0;
+  };
+  std::array<Point, kMaxVertices> vertex{};
+  std::array<Edge, kMaxVertices> edge{};
+  int count = 0;
+};
+
+// Builds the polygon from vertices in either winding order. Returns false (and leaves
+// out unspecified) when there are fewer than 3 or more than kMaxVertices vertices, an edge
+// is degenerate, or the outline is not strictly convex.
+bool make_convex_polygon(const Point* vertices, int count, ConvexPolygon& out) noexcept;
+
+// Area of the polygon inside the box (Sutherland-Hodgman clip, then the shoelace sum).
+double polygon_box_area(const ConvexPolygon& poly, double x0, double x1, double y0,
+                        double y1) noexcept;
+
+// Coverage of the pixel centred at (px, py): 0 or 1 away from the outline, the exact
+// half-plane fraction where one edge crosses the pixel, the exact clipped area where two
+// or more do (near a vertex, e.g. the tweezers' point).
+double polygon_pixel_coverage(const ConvexPolygon& poly, double px, double py) noexcept;
+
+// The x-extent of the polygon within the band y0 <= y <= y1; false when they do not meet.
+bool polygon_band_extent(const ConvexPolygon& poly, double y0, double y1, double& x_min,
+                         double& x_max) noexcept;
+
+}  // namespace tweezers::sim_render

@@ -1,0 +1,89 @@
+#pragma once
+// Renders a Scene into a caller's mono8 buffer (e.g. Frame.data, stride == ROI width).
+//
+//   sim_render::Renderer renderer(sensor);        // validates, precomputes noise rows
+//   renderer.render(scene, std::span(frame.data()));  // per frame, no allocation
+//
+// Cost is a copy per background row plus shading work only inside each primitive's
+// per-row extent, so a full 1280x1024 frame stays far below a 1 ms frame period.
+// A Renderer owns scratch rows: use one per thread.
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/render/coverage.hpp"
+#include "sim/render/noise_table.hpp"
+#include "sim/render/scene.hpp"
+
+namespace tweezers::sim_render {
+
+class RenderError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// "" when the sensor is usable, else what is wrong ("sensor.width = 2000: ...").
+std::string check_sensor(const SensorConfig& sensor);
+// "" when the scene can be rendered on this sensor, else the first field that cannot.
+std::string check_scene(const Scene& scene, const SensorConfig& sensor);
+
+class Renderer {
+ public:
+  explicit Renderer(const SensorConfig& sensor);  // throws RenderError
+
+  // Throws RenderError (naming the field) when check_scene() refuses the scene or out is
+  // smaller than roi.width * roi.height; writes exactly that many bytes otherwise.
+  void render(const Scene& scene, std::span<std::uint8_t> out);
+
+  // Blur samples the last render() used (1 without motion).
+  int last_sample_count() const noexcept { return samples_; }
+  const SensorConfig& sensor() const noexcept { return sensor_; }
+
+ private:
+  struct DiscSample {
+    double u = 0.0;
+    double v = 0.0;
+  };
+  struct Span {
+    int lo = 0;  // first pixel column, inclusive
+    int hi = 0;  // last pixel column, exclusive; lo >= hi means empty
+  };
+
+  void prepare(const Scene& scene);
+  void render_row(const Scene& scene, int y, std::uint8_t* out_row);
+  Span disc_span(int k, int y) const noexcept;
+  Span tweezers_span(int k, int y) const noexcept;
+  void shade_disc(int k, int y, Span span) noexcept;
+  void shade_tweezers(int k, int y, Span span) noexcept;
+
+  SensorConfig sensor_;
+  NoiseTable noise_;
+  std::vector<std::uint8_t> background_row_;  // clamp(background + noise), per table entry
+  std::vector<std::uint8_t> table_row_;       // clamp(table grey + noise)
+
+  // Per-frame state, sized at construction.
+  int samples_ = 1;
+  int roi_lo_ = 0;
+  int roi_hi_ = 0;
+  DiscSample disc_[kMaxBlurSamples];
+  ConvexPolygon tweezers_[kMaxBlurSamples];
+  double disc_radius_ = 0.0;
+  double lit_grey_ = 0.0;
+  double shadow_grey_ = 0.0;
+  float tweezers_grey_ = 0.0f;
+  double light_[3] = {0.0, 0.0, 1.0};
+  ConvexPolygon::Edge table_edge_{};
+  Span disc_spans_[kMaxBlurSamples];
+  Span tweezers_spans_[kMaxBlurSamples];
+  std::vector<float> base_;   // the backdrop (background / table) of the current row
+  std::vector<float> layer_;  // one blur sample of the current row
+  std::vector<float> sum_;    // the sum over blur samples
+};
+
+// The tweezers' pentagon at one instant (see Tweezers in scene.hpp); false when the
+// parameters give no convex outline.
+bool tweezers_outline(const Tweezers& tweezers, Point tip, Point grip, ConvexPolygon& out);
+
+}  // namespace tweezers::sim_render
