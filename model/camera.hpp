@@ -72,7 +72,6 @@ class Camera {
   Eigen::Isometry3d world_from_camera_;
   Eigen::Isometry3d camera_from_world_;
   double min_depth_ = 0.01;
-  friend class CameraLoader;
 };
 
 }  // namespace tweezers::model

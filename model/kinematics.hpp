@@ -23,12 +23,17 @@ class KinematicsWorkspace {
   const Eigen::Isometry3d& pose(LinkIndex link) const {
     return poses_[static_cast<std::size_t>(link)];
   }
+  // The model it was made for has this many links (a workspace fits one model).
+  int num_links() const { return static_cast<int>(poses_.size()); }
+  // A preallocated 3 x num_actuated buffer for algorithms built on position_jacobian
+  // (image_jacobian); its contents are unspecified between calls.
+  Eigen::Matrix3Xd& scratch_jacobian() { return scratch_jacobian_; }
 
  private:
   friend struct KinematicsAccess;
   std::vector<Eigen::Isometry3d> poses_;
-  std::vector<Eigen::Vector3d> axes_world_;  // each link's joint axis, world frame
-  std::vector<LinkIndex> chain_;             // scratch: root..link path
+  std::vector<LinkIndex> chain_;  // scratch: root..link path
+  Eigen::Matrix3Xd scratch_jacobian_;
 };
 
 // World pose of every link (for rendering and dynamics).
