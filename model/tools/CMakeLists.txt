@@ -1,1 +1,1 @@
-# tools: added below
+tweezers_add_executable(NAME tweezers-model SOURCES model_main.cpp DEPS tweezers::model)
