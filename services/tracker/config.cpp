@@ -1,0 +1,90 @@
+#include "services/tracker/config.hpp"
+
+#include <cmath>
+
+namespace tweezers::tracker {
+namespace {
+
+using common::Bounds;
+using common::ConfigMap;
+
+int read_int(const ConfigMap& m, const std::string& key, int fallback, double min, double max) {
+  return static_cast<int>(m.integer_or(key, fallback, Bounds{.min = min, .max = max}));
+}
+
+double read_positive(const ConfigMap& m, const std::string& key, double fallback) {
+  return m.number_or(key, fallback, Bounds{.min = 0.0, .min_exclusive = true});
+}
+
+void read_acquisition(const ConfigMap& m, AcquisitionConfig& c) {
+  c.subsample = read_int(m, "subsample", c.subsample, 1, 16);
+  c.bright_delta = m.number_or("bright_delta", c.bright_delta, Bounds{.min = 1.0, .max = 254.0});
+  c.dark_delta = m.number_or("dark_delta", c.dark_delta, Bounds{.min = 1.0, .max = 254.0});
+  c.min_target_samples = read_int(m, "min_target_samples", c.min_target_samples, 1, 1e6);
+  c.min_tip_samples = read_int(m, "min_tip_samples", c.min_tip_samples, 1, 1e6);
+}
+
+void read_target(const ConfigMap& m, TargetConfig& c) {
+  c.min_radius_px = read_positive(m, "min_radius_px", c.min_radius_px);
+  c.max_radius_px = read_positive(m, "max_radius_px", c.max_radius_px);
+  if (c.max_radius_px <= c.min_radius_px)
+    m.fail("max_radius_px", "must be larger than min_radius_px");
+  c.rays = read_int(m, "rays", c.rays, 8, 360);
+  c.search_px = m.number_or("search_px", c.search_px, Bounds{.min = 2.0, .max = 100.0});
+  c.min_inlier_fraction =
+      m.number_or("min_inlier_fraction", c.min_inlier_fraction, Bounds{.min = 0.1, .max = 1.0});
+  c.min_quality = m.number_or("min_quality", c.min_quality, Bounds{.min = 0.0, .max = 1.0});
+}
+
+void read_tip(const ConfigMap& m, TipConfig& c) {
+  const std::string from = m.choice_or("from", "left", {"left", "right", "top", "bottom"});
+  c.from = from == "left"    ? Side::kLeft
+           : from == "right" ? Side::kRight
+           : from == "top"   ? Side::kTop
+                             : Side::kBottom;
+  c.sections = read_int(m, "sections", c.sections, 3, 64);
+  c.section_start_px =
+      m.number_or("section_start_px", c.section_start_px, Bounds{.min = 0.5, .max = 100.0});
+  c.section_spacing_px =
+      m.number_or("section_spacing_px", c.section_spacing_px, Bounds{.min = 0.5, .max = 50.0});
+  c.half_width_px = m.number_or("half_width_px", c.half_width_px, Bounds{.min = 3.0, .max = 200.0});
+  c.search_px = m.number_or("search_px", c.search_px, Bounds{.min = 2.0, .max = 100.0});
+  c.min_quality = m.number_or("min_quality", c.min_quality, Bounds{.min = 0.0, .max = 1.0});
+}
+
+void read_filter(const ConfigMap& m, FilterConfig& c) {
+  c.alpha = m.number_or("alpha", c.alpha, Bounds{.min = 0.0, .max = 1.0, .min_exclusive = true});
+  c.beta = m.number_or("beta", c.beta, Bounds{.min = 0.0, .max = 2.0, .min_exclusive = true});
+  // Jury's criterion for the alpha-beta filter's stability.
+  if (c.beta >= 4.0 - 2.0 * c.alpha)
+    m.fail("beta", "must be below 4 - 2 * alpha (unstable filter)");
+  c.predict_s = m.number_or("predict_s", c.predict_s, Bounds{.min = 0.0, .max = 0.1});
+  c.nominal_dt_s = m.number_or("nominal_dt_s", c.nominal_dt_s,
+                               Bounds{.min = 0.0, .max = 1.0, .min_exclusive = true});
+  c.gate_px = read_positive(m, "gate_px", c.gate_px);
+}
+
+}  // namespace
+
+TrackerConfig parse_tracker_config(const ConfigMap& root) {
+  TrackerConfig c;
+  c.max_width = read_int(root, "max_width", c.max_width, 16, 1280);
+  c.max_height = read_int(root, "max_height", c.max_height, 16, 1024);
+  c.lost_after = read_int(root, "lost_after", c.lost_after, 1, 1000);
+  if (auto m = root.map_if("acquisition")) read_acquisition(*m, c.acquisition);
+  if (auto m = root.map_if("target")) read_target(*m, c.target);
+  if (auto m = root.map_if("tip")) read_tip(*m, c.tip);
+  if (auto m = root.map_if("filter")) read_filter(*m, c.filter);
+  if (static_cast<double>(c.acquisition.subsample) > c.target.min_radius_px * 1.5)
+    root.fail("acquisition",
+              "subsample must not exceed 1.5 * target.min_radius_px, or small "
+              "targets fall between the scanned pixels");
+  root.finish();
+  return c;
+}
+
+TrackerConfig load_tracker_config(const std::string& path) {
+  return parse_tracker_config(common::ConfigMap::load_file(path));
+}
+
+}  // namespace tweezers::tracker

@@ -1,0 +1,65 @@
+#pragma once
+// The tracker's configuration, validated once (config/services/tracker.yaml). Defaults
+// suit the simulator's frames: mid-grey background ~90, a bright disc of ~20-25 px
+// radius, a dark (~25) tweezers silhouette entering from the left.
+#include <string>
+
+#include "common/config.hpp"
+
+namespace tweezers::tracker {
+
+// Which image border the tweezers enter from: the tip is the silhouette's extreme point
+// along its long axis, on the side away from this border.
+enum class Side { kLeft, kRight, kTop, kBottom };
+
+struct AcquisitionConfig {
+  int subsample = 4;           // scan every n-th pixel of every n-th row
+  double bright_delta = 40.0;  // grey levels above the background for the target
+  double dark_delta = 30.0;    // grey levels below the background for the tweezers
+  int min_target_samples = 4;  // subsampled pixels a target candidate needs
+  int min_tip_samples = 8;     // subsampled pixels a silhouette candidate needs
+};
+
+struct TargetConfig {
+  double min_radius_px = 4.0;
+  double max_radius_px = 60.0;
+  int rays = 48;           // radial edge searches for the circle fit
+  double search_px = 8.0;  // edge search half-range around the predicted radius
+  double min_inlier_fraction = 0.5;
+  double min_quality = 0.3;  // below this the target counts as lost
+};
+
+struct TipConfig {
+  Side from = Side::kLeft;
+  int sections = 10;              // cross-sections behind the tip that give the axis
+  double section_start_px = 3.0;  // first cross-section's distance behind the tip
+  double section_spacing_px = 2.0;
+  double half_width_px = 24.0;  // cross-section search half-length
+  double search_px = 12.0;      // axial search beyond the predicted tip
+  double min_quality = 0.3;
+};
+
+struct FilterConfig {
+  double alpha = 0.6;  // alpha-beta filter gains (0 < alpha <= 1, 0 < beta < 4 - 2 alpha)
+  double beta = 0.2;
+  double predict_s = 0.0;       // reported positions are predicted this far ahead (latency)
+  double nominal_dt_s = 0.001;  // used when stamps do not advance (offline sequences)
+  double gate_px = 20.0;        // a jump larger than this restarts the filter
+};
+
+struct TrackerConfig {
+  int max_width = 1280;  // workspace is sized for frames up to this size
+  int max_height = 1024;
+  int lost_after = 1;  // frames a feature may fail in its ROI before re-acquiring
+  AcquisitionConfig acquisition;
+  TargetConfig target;
+  TipConfig tip;
+  FilterConfig filter;
+};
+
+// Reads and validates; throws common::ConfigError naming file, line and key. Keys left
+// out keep the defaults above; unknown keys are refused.
+TrackerConfig parse_tracker_config(const common::ConfigMap& root);
+TrackerConfig load_tracker_config(const std::string& path);
+
+}  // namespace tweezers::tracker

@@ -1,0 +1,207 @@
+#include "services/tracker/tip.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "services/tracker/fit.hpp"
+
+namespace tweezers::tracker {
+namespace {
+constexpr double kSectionStep = 0.5;
+constexpr double kAxialStep = 0.25;
+// Levels are read between these distances from an edge: past the anti-aliasing ramp.
+constexpr double kLevelNear = 1.5;
+constexpr double kLevelFar = 3.0;
+constexpr int kMaxSamples = 1024;
+// Cross-sections behind the end that measure the point's taper.
+constexpr int kEndSections = 8;
+constexpr double kEndFirst = 1.0;
+constexpr double kEndSpacing = 0.5;
+constexpr double kEndMinWidth = 1.8;  // narrower sections underestimate their width
+constexpr double kEndMaxRms = 0.15;
+constexpr double kEndMinTaper = 0.25;  // width lost per px of length to count as a point
+constexpr double kEndMaxShift = 2.5;
+
+// Crossing from `from` in direction dir, refined with the level measured just beyond it,
+// so the threshold is half-way between the dark inside and whatever lies outside.
+bool refined_crossing(const double* p, int n, int from, int dir, double step, double inside,
+                      double guess_outside, double& pos) {
+  if (!find_crossing(p, n, from, dir, 0.5 * (inside + guess_outside), pos)) return false;
+  const int near = static_cast<int>(std::lround(pos + dir * kLevelNear / step));
+  const int far = static_cast<int>(std::lround(pos + dir * kLevelFar / step));
+  double outside = 0;
+  if (!mean_range(p, n, std::min(near, far), std::max(near, far), outside)) return false;
+  if (outside - inside < 0.25 * (guess_outside - inside)) return false;
+  return find_crossing(p, n, from, dir, 0.5 * (inside + outside), pos);
+}
+}  // namespace
+
+TipRefiner::TipRefiner(const TipConfig& config, double dark_delta)
+    : config_(config), dark_delta_(dark_delta) {
+  profile_.resize(kMaxSamples);
+  const auto n = static_cast<std::size_t>(config_.sections);
+  mx_.resize(n);
+  my_.resize(n);
+  dist_.resize(n);
+  width_.resize(n);
+  use_ = std::make_unique<bool[]>(n);
+  end_s_.resize(kEndSections);
+  end_w_.resize(kEndSections);
+}
+
+bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, double ny,
+                         double background, double dark, double& mid_x, double& mid_y,
+                         double& width) noexcept {
+  const double h = config_.half_width_px;
+  const int n = std::min(kMaxSamples, static_cast<int>(2.0 * h / kSectionStep) + 1);
+  double* p = profile_.data();
+  for (int j = 0; j < n; ++j) {
+    const double t = -h + j * kSectionStep;
+    if (!sample_bilinear(img, cx + nx * t, cy + ny * t, p[j])) return false;
+  }
+  const int kmin = static_cast<int>(std::min_element(p, p + n) - p);
+  if (p[kmin] > 0.5 * (dark + background)) return false;
+  double l = 0, r = 0;
+  if (!refined_crossing(p, n, kmin, -1, kSectionStep, dark, background, l) ||
+      !refined_crossing(p, n, kmin, +1, kSectionStep, dark, background, r))
+    return false;
+  width = (r - l) * kSectionStep;
+  if (width < 1.0) return false;
+  const double t_mid = -h + 0.5 * (l + r) * kSectionStep;
+  mid_x = cx + nx * t_mid;
+  mid_y = cy + ny * t_mid;
+  return true;
+}
+
+double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
+                               double s_cross, double background, double dark) noexcept {
+  // The half-way crossing on the midline is the end of a blunt silhouette, but a pointed
+  // one is thinner than a pixel near its apex and fades before it ends (by ~0.5-1 px).
+  // Where the widths behind the crossing shrink linearly (a point), the apex is where
+  // they extrapolate to zero.
+  const double nx = -dy;
+  const double ny = dx;
+  int m = 0;
+  for (int i = 0; i < kEndSections; ++i) {
+    const double s = s_cross - kEndFirst - i * kEndSpacing;
+    double mx = 0, my = 0, w = 0;
+    if (!section(img, ox + dx * s, oy + dy * s, nx, ny, background, dark, mx, my, w)) continue;
+    if (w < kEndMinWidth) continue;
+    end_s_[static_cast<std::size_t>(m)] = s;
+    end_w_[static_cast<std::size_t>(m)] = w;
+    ++m;
+  }
+  while (m >= 3) {
+    // w = a + b s by least squares.
+    double ss = 0, sw = 0, sss = 0, ssw = 0;
+    for (int i = 0; i < m; ++i) {
+      const double s = end_s_[static_cast<std::size_t>(i)];
+      const double w = end_w_[static_cast<std::size_t>(i)];
+      ss += s;
+      sw += w;
+      sss += s * s;
+      ssw += s * w;
+    }
+    const double det = m * sss - ss * ss;
+    if (std::abs(det) < 1e-9) break;
+    const double b = (m * ssw - ss * sw) / det;
+    const double a = (sw - b * ss) / m;
+    double rss = 0;
+    for (int i = 0; i < m; ++i) {
+      const double r =
+          end_w_[static_cast<std::size_t>(i)] - a - b * end_s_[static_cast<std::size_t>(i)];
+      rss += r * r;
+    }
+    // Sections behind the point's shoulder break the line: drop the farthest and refit.
+    if (std::sqrt(rss / m) > kEndMaxRms) {
+      --m;
+      continue;
+    }
+    if (-b < kEndMinTaper) break;  // not pointed: the crossing is the end
+    const double s_apex = -a / b;
+    if (s_apex < s_cross - 0.5 || s_apex > s_cross + kEndMaxShift) break;
+    return s_apex;
+  }
+  return s_cross;
+}
+
+void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, double ay,
+                         double background, double dark, TipMeasurement& out) noexcept {
+  out = TipMeasurement{};
+  const double norm = std::hypot(ax, ay);
+  if (!(norm > 0.0)) return;
+  ax /= norm;
+  ay /= norm;
+  const double nx = -ay;
+  const double ny = ax;
+  const int sections = config_.sections;
+  int usable = 0;
+  double nearest = 1e300;
+  for (int j = 0; j < sections; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const double d = config_.section_start_px + j * config_.section_spacing_px;
+    dist_[k] = d;
+    use_[k] =
+        section(img, x0 - ax * d, y0 - ay * d, nx, ny, background, dark, mx_[k], my_[k], width_[k]);
+    if (use_[k]) {
+      ++usable;
+      if (d < nearest) {
+        nearest = d;
+        out.width = width_[k];
+      }
+    }
+  }
+  if (usable < 3) return;
+  const LineFit line = fit_line(mx_.data(), my_.data(), use_.get(), sections);
+  if (!line.ok) return;
+  double dx = line.dx, dy = line.dy;
+  if (dx * ax + dy * ay < 0.0) {
+    dx = -dx;
+    dy = -dy;
+  }
+  // The midline must agree roughly with the predicted axis (cos 30 deg), or the sections
+  // did not cut the tweezers.
+  if (dx * ax + dy * ay < 0.866) return;
+
+  // The profile along the midline, from the nearest usable section (inside the
+  // silhouette) out past the predicted tip.
+  const double s_along = (x0 - line.px) * dx + (y0 - line.py) * dy;
+  const double ox = line.px + dx * s_along;
+  const double oy = line.py + dy * s_along;
+  const double s0 = -nearest;
+  const double s1 = config_.search_px;
+  const int n = std::min(kMaxSamples, static_cast<int>((s1 - s0) / kAxialStep) + 1);
+  double* p = profile_.data();
+  int valid_n = 0;
+  for (int j = 0; j < n; ++j) {
+    const double s = s0 + j * kAxialStep;
+    if (!sample_bilinear(img, ox + dx * s, oy + dy * s, p[j])) break;
+    valid_n = j + 1;
+  }
+  if (valid_n < 8) return;
+  double inside = 0;
+  if (!mean_range(p, valid_n, 0, static_cast<int>(1.0 / kAxialStep), inside)) return;
+  if (inside > 0.5 * (dark + background)) return;
+  double pos = 0;
+  if (!refined_crossing(p, valid_n, 0, +1, kAxialStep, inside, background, pos)) return;
+  // Re-read the inside level just behind the end: a narrow tip is not fully dark.
+  const int near = static_cast<int>(std::lround(pos - kLevelNear / kAxialStep));
+  const int far = static_cast<int>(std::lround(pos - kLevelFar / kAxialStep));
+  double local_inside = inside;
+  if (mean_range(p, valid_n, far, near, local_inside) && local_inside < inside + dark_delta_) {
+    double refined = 0;
+    if (refined_crossing(p, valid_n, 0, +1, kAxialStep, local_inside, background, refined))
+      pos = refined;
+  }
+  const double s_cross = s0 + pos * kAxialStep;
+  const double s_tip = pointed_end(img, ox, oy, dx, dy, s_cross, background, dark);
+  out.x = ox + dx * s_tip;
+  out.y = oy + dy * s_tip;
+  out.axis_x = dx;
+  out.axis_y = dy;
+  const double contrast = std::clamp((background - inside) / (2.0 * dark_delta_), 0.0, 1.0);
+  out.quality = static_cast<double>(usable) / sections * contrast;
+  out.valid = out.quality >= config_.min_quality;
+}
+
+}  // namespace tweezers::tracker

@@ -1,0 +1,48 @@
+#pragma once
+// Sub-pixel measurement of the tweezers tip: cross-sections behind a predicted tip give
+// the silhouette's midline (its long axis, refined), and the profile along that midline
+// gives the end of the silhouette where it crosses half-way between the dark inside and
+// the local outside level (which may be the bright target when the tips close on it).
+#include <memory>
+#include <vector>
+
+#include "services/tracker/config.hpp"
+#include "services/tracker/image.hpp"
+
+namespace tweezers::tracker {
+
+struct TipMeasurement {
+  bool valid = false;
+  double x = 0.0;  // local pixel coordinates of the extreme point
+  double y = 0.0;
+  double axis_x = 1.0;  // unit long axis toward the tip
+  double axis_y = 0.0;
+  double width = 0.0;    // silhouette width at the nearest usable cross-section [px]
+  double quality = 0.0;  // usable cross-section fraction discounted by low contrast
+};
+
+class TipRefiner {
+ public:
+  TipRefiner(const TipConfig& config, double dark_delta);
+
+  // (x0, y0): predicted tip, (ax, ay): predicted unit axis toward the tip; background and
+  // dark: grey levels around and inside the silhouette.
+  void measure(const ImageView& img, double x0, double y0, double ax, double ay, double background,
+               double dark, TipMeasurement& out) noexcept;
+
+ private:
+  bool section(const ImageView& img, double cx, double cy, double nx, double ny, double background,
+               double dark, double& mid_x, double& mid_y, double& width) noexcept;
+
+  double pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
+                     double s_cross, double background, double dark) noexcept;
+
+  TipConfig config_;
+  double dark_delta_;
+  std::vector<double> profile_;
+  std::vector<double> mx_, my_, dist_, width_;
+  std::unique_ptr<bool[]> use_;
+  std::vector<double> end_s_, end_w_;
+};
+
+}  // namespace tweezers::tracker

@@ -1,0 +1,139 @@
+#include "services/tracker/tracker.hpp"
+
+#include "common/clock.hpp"
+
+namespace tweezers::tracker {
+
+const char* to_string(StepStatus s) noexcept {
+  switch (s) {
+    case StepStatus::kOk:
+      return "ok";
+    case StepStatus::kEmptyImage:
+      return "empty image";
+    case StepStatus::kTooLarge:
+      return "image larger than the configured max_width/max_height";
+  }
+  return "unknown";
+}
+
+Tracker::Tracker(const TrackerConfig& config)
+    : config_(config),
+      acquirer_(config.acquisition, config.target, config.tip, config.max_width, config.max_height),
+      target_refiner_(config.target, config.acquisition.bright_delta),
+      tip_refiner_(config.tip, config.acquisition.dark_delta),
+      target_filter_(config.filter),
+      tip_filter_(config.filter) {}
+
+void Tracker::reset() noexcept {
+  target_track_ = Track{};
+  tip_track_ = Track{};
+  target_filter_.reset();
+  tip_filter_.reset();
+}
+
+void Tracker::miss(Track& t) noexcept {
+  if (++t.misses >= config_.lost_after) t.tracking = false;
+}
+
+void Tracker::measure_target(const ImageView& img, double x, double y, double r) noexcept {
+  target_refiner_.measure(img, x, y, r, background_, target_m_);
+}
+
+void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, double ay) noexcept {
+  tip_refiner_.measure(img, x, y, ax, ay, background_, dark_, tip_m_);
+}
+
+StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
+                         TrackerOutput& out) noexcept {
+  const std::uint64_t t0 = common::monotonic_ns();
+  out = TrackerOutput{};
+  if (img.data == nullptr || img.width < 2 || img.height < 2) return StepStatus::kEmptyImage;
+  if (img.width > config_.max_width || img.height > config_.max_height)
+    return StepStatus::kTooLarge;
+  const double ox = img.origin_x;
+  const double oy = img.origin_y;
+  target_m_ = TargetMeasurement{};
+  tip_m_ = TipMeasurement{};
+
+  // Tracking: measure around the filters' predictions for this frame's stamp.
+  if (target_track_.tracking) {
+    double u = 0, v = 0;
+    target_filter_.predict(stamp_ns, u, v);
+    measure_target(img, u - ox, v - oy, radius_);
+    if (!target_m_.valid) miss(target_track_);
+  }
+  if (tip_track_.tracking) {
+    double u = 0, v = 0;
+    tip_filter_.predict(stamp_ns, u, v);
+    measure_tip(img, u - ox, v - oy, axis_x_, axis_y_);
+    if (!tip_m_.valid) miss(tip_track_);
+  }
+
+  // Acquisition, in this same frame, for whichever feature is not tracked.
+  if (!target_track_.tracking || !tip_track_.tracking) {
+    acquirer_.run(img, acq_);
+    out.acquisition_ran = true;
+    background_ = acq_.background;
+    if (!target_track_.tracking && acq_.target.found) {
+      measure_target(img, acq_.target.x, acq_.target.y, acq_.target.radius);
+      if (target_m_.valid) {
+        target_track_ = Track{.tracking = true, .misses = 0};
+        target_filter_.reset();
+        out.target.acquired = true;
+      }
+    }
+    if (!tip_track_.tracking && acq_.tweezers.found) {
+      dark_ = acq_.tweezers.level;
+      measure_tip(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, acq_.tweezers.axis_x,
+                  acq_.tweezers.axis_y);
+      if (tip_m_.valid) {
+        tip_track_ = Track{.tracking = true, .misses = 0};
+        tip_filter_.reset();
+        out.tip.acquired = true;
+      }
+    }
+  }
+
+  if (target_m_.valid) {
+    target_track_.misses = 0;
+    radius_ = target_m_.radius;
+    // Follow slow changes of the lighting around the target.
+    background_ = 0.8 * background_ + 0.2 * target_m_.background;
+    const double u = target_m_.x + ox;
+    const double v = target_m_.y + oy;
+    target_filter_.update(stamp_ns, u, v);
+    out.target.valid = true;
+    out.target.quality = target_m_.quality;
+    out.target.measured_u = u;
+    out.target.measured_v = v;
+    out.target_radius_px = target_m_.radius;
+  }
+  if (tip_m_.valid) {
+    tip_track_.misses = 0;
+    axis_x_ = tip_m_.axis_x;
+    axis_y_ = tip_m_.axis_y;
+    const double u = tip_m_.x + ox;
+    const double v = tip_m_.y + oy;
+    tip_filter_.update(stamp_ns, u, v);
+    out.tip.valid = true;
+    out.tip.quality = tip_m_.quality;
+    out.tip.measured_u = u;
+    out.tip.measured_v = v;
+    out.tip_axis_u = axis_x_;
+    out.tip_axis_v = axis_y_;
+  }
+  auto fill = [](const AlphaBeta2d& f, FeatureEstimate& e) {
+    if (!f.started()) return;
+    e.u = f.x_ahead();
+    e.v = f.y_ahead();
+    e.du = f.vx();
+    e.dv = f.vy();
+  };
+  fill(target_filter_, out.target);
+  fill(tip_filter_, out.tip);
+  out.background = background_;
+  out.processing_ns = common::monotonic_ns() - t0;
+  return StepStatus::kOk;
+}
+
+}  // namespace tweezers::tracker

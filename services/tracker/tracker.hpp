@@ -1,0 +1,83 @@
+#pragma once
+// The tracker's per-frame step: tracking of the target and the tweezers tip around
+// their predicted positions, whole-frame acquisition when either is not tracked (at
+// start, or lost), alpha-beta filtering of both. step() is noexcept, allocates nothing
+// (all workspace is sized at construction) and reports positions in full-sensor pixels.
+#include <cstdint>
+
+#include "services/tracker/acquisition.hpp"
+#include "services/tracker/config.hpp"
+#include "services/tracker/filter.hpp"
+#include "services/tracker/image.hpp"
+#include "services/tracker/target.hpp"
+#include "services/tracker/tip.hpp"
+
+namespace tweezers::tracker {
+
+enum class StepStatus {
+  kOk,          // processed (each feature says whether it was found)
+  kEmptyImage,  // no data or smaller than 2x2
+  kTooLarge,    // larger than the workspace (config max_width / max_height)
+};
+const char* to_string(StepStatus s) noexcept;
+
+struct FeatureEstimate {
+  bool valid = false;    // measured in this frame
+  double quality = 0.0;  // 0..1
+  double u = 0.0;        // filtered, predicted by filter.predict_s [px, full sensor]
+  double v = 0.0;
+  double du = 0.0;  // [px/s]
+  double dv = 0.0;
+  double measured_u = 0.0;  // this frame's raw measurement
+  double measured_v = 0.0;
+  bool acquired = false;  // found by whole-frame acquisition in this frame
+};
+
+struct TrackerOutput {
+  FeatureEstimate target;
+  FeatureEstimate tip;
+  double target_radius_px = 0.0;
+  double tip_axis_u = 0.0;  // unit long axis of the tweezers toward the tip
+  double tip_axis_v = 0.0;
+  double background = 0.0;
+  bool acquisition_ran = false;
+  std::uint64_t processing_ns = 0;
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerConfig& config);
+
+  StepStatus step(const ImageView& img, std::uint64_t stamp_ns, TrackerOutput& out) noexcept;
+  // Forget both tracks: the next step acquires over the whole frame.
+  void reset() noexcept;
+  const TrackerConfig& config() const noexcept { return config_; }
+
+ private:
+  struct Track {
+    bool tracking = false;
+    int misses = 0;
+  };
+  void measure_target(const ImageView& img, double x, double y, double r) noexcept;
+  void measure_tip(const ImageView& img, double x, double y, double ax, double ay) noexcept;
+  void miss(Track& t) noexcept;
+
+  const TrackerConfig config_;
+  Acquirer acquirer_;
+  TargetRefiner target_refiner_;
+  TipRefiner tip_refiner_;
+  AlphaBeta2d target_filter_;
+  AlphaBeta2d tip_filter_;
+  Track target_track_;
+  Track tip_track_;
+  AcquisitionResult acq_;
+  TargetMeasurement target_m_;
+  TipMeasurement tip_m_;
+  double background_ = 0.0;
+  double dark_ = 0.0;
+  double radius_ = 0.0;
+  double axis_x_ = 1.0;
+  double axis_y_ = 0.0;
+};
+
+}  // namespace tweezers::tracker
