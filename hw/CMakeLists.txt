@@ -5,3 +5,15 @@ tweezers_add_library(NAME hw_protocol
 tweezers_add_library(NAME hw_safety
   SOURCES safety/limits.cpp safety/events.cpp safety/supervisor.cpp
   PUBLIC_DEPS tweezers::hw_protocol)
+tweezers_add_library(NAME hw_link
+  SOURCES link/udp_socket.cpp link/controller_link.cpp
+  PUBLIC_DEPS tweezers::hw_safety)
+
+# The emulator and the bridge read the joint table from model/.
+if(TARGET tweezers::model)
+  tweezers_add_library(NAME hw_emulator
+    SOURCES emulator/plant.cpp emulator/server.cpp emulator/emulator_config.cpp
+    PUBLIC_DEPS tweezers::hw_link tweezers::model tweezers::common)
+  tweezers_add_executable(NAME tweezers-hw-emulator SOURCES emulator/main.cpp
+    DEPS tweezers::hw_emulator)
+endif()
