@@ -128,17 +128,18 @@ double polygon_box_area(const ConvexPolygon& poly, double x0, double x1, double 
   return 0.5 * std::abs(area2);
 }
 
-double polygon_pixel_coverage(const ConvexPolygon& poly, double px, double py) noexcept {
+double polygon_pixel_coverage(const ConvexPolygon& poly, const int* edges, int edge_count,
+                              double px, double py) noexcept {
   int crossing = 0;
   int crossing_edge = 0;
   double crossing_distance = 0.0;
-  for (int i = 0; i < poly.count; ++i) {
-    const auto& e = poly.edge[static_cast<std::size_t>(i)];
+  for (int k = 0; k < edge_count; ++k) {
+    const auto& e = poly.edge[static_cast<std::size_t>(edges[k])];
     const double s = e.nx * px + e.ny * py - e.c;
     if (s >= e.footprint) return 0.0;
     if (s > -e.footprint) {
       ++crossing;
-      crossing_edge = i;
+      crossing_edge = edges[k];
       crossing_distance = s;
     }
   }
@@ -148,6 +149,21 @@ double polygon_pixel_coverage(const ConvexPolygon& poly, double px, double py) n
     return halfplane_fraction(-crossing_distance, e.nx, e.ny);
   }
   return polygon_box_area(poly, px - 0.5, px + 0.5, py - 0.5, py + 0.5);
+}
+
+double polygon_pixel_coverage(const ConvexPolygon& poly, double px, double py) noexcept {
+  constexpr int kAll[ConvexPolygon::kMaxVertices] = {0, 1, 2, 3, 4, 5, 6, 7};
+  return polygon_pixel_coverage(poly, kAll, poly.count, px, py);
+}
+
+int polygon_band_edges(const ConvexPolygon& poly, double y0, double y1, int* edges) noexcept {
+  int n = 0;
+  for (int i = 0; i < poly.count; ++i) {
+    const double ya = poly.vertex[static_cast<std::size_t>(i)].y;
+    const double yb = poly.vertex[static_cast<std::size_t>((i + 1) % poly.count)].y;
+    if (std::max(ya, yb) >= y0 && std::min(ya, yb) <= y1) edges[n++] = i;
+  }
+  return n;
 }
 
 bool polygon_band_extent(const ConvexPolygon& poly, double y0, double y1, double& x_min,

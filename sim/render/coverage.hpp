@@ -49,6 +49,17 @@ double polygon_box_area(const ConvexPolygon& poly, double x0, double x1, double 
 // or more do (near a vertex, e.g. the tweezers' point).
 double polygon_pixel_coverage(const ConvexPolygon& poly, double px, double py) noexcept;
 
+// The edges whose segments meet the band y0 <= y <= y1, written to `edges` (room for
+// kMaxVertices); returns how many. For a pixel inside that band only these edges matter:
+// a point of the band outside the polygon is outside one of them (convexity). Only for
+// bands the polygon meets (polygon_band_extent() true): otherwise no edge is listed.
+int polygon_band_edges(const ConvexPolygon& poly, double y0, double y1, int* edges) noexcept;
+
+// polygon_pixel_coverage() testing only the given edges (from polygon_band_edges() for
+// the pixel's row): the same result, with fewer edges to test on a long thin outline.
+double polygon_pixel_coverage(const ConvexPolygon& poly, const int* edges, int edge_count,
+                              double px, double py) noexcept;
+
 // The x-extent of the polygon within the band y0 <= y <= y1; false when they do not meet.
 bool polygon_band_extent(const ConvexPolygon& poly, double y0, double y1, double& x_min,
                          double& x_max) noexcept;

@@ -217,6 +217,14 @@ void Renderer::prepare(const Scene& sc) {
             std::to_string(k) + " of " + std::to_string(samples_) +
             ": the tip and grip velocities fold it during the exposure");
       }
+      const ConvexPolygon& poly = tweezers_[i];
+      tweezers_top_[i] = std::numeric_limits<double>::infinity();
+      tweezers_bottom_[i] = -std::numeric_limits<double>::infinity();
+      for (int j = 0; j < poly.count; ++j) {
+        const Point& p = poly.vertex[static_cast<std::size_t>(j)];
+        tweezers_top_[i] = std::min(tweezers_top_[i], p.y);
+        tweezers_bottom_[i] = std::max(tweezers_bottom_[i], p.y);
+      }
     }
   }
   if (sc.disc.enabled) {
@@ -252,6 +260,8 @@ Renderer::Span Renderer::disc_span(int k, int y) const noexcept {
 }
 
 Renderer::Span Renderer::tweezers_span(int k, int y) const noexcept {
+  const auto i = static_cast<std::size_t>(k);
+  if (y + 0.5 < tweezers_top_[i] || y - 0.5 > tweezers_bottom_[i]) return {};
   double x_min = 0.0;
   double x_max = 0.0;
   if (!polygon_band_extent(tweezers_[static_cast<std::size_t>(k)], y - 0.5, y + 0.5, x_min,
@@ -298,11 +308,13 @@ void Renderer::shade_disc(int k, int y, Span span) noexcept {
 
 void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
   const ConvexPolygon& poly = tweezers_[static_cast<std::size_t>(k)];
+  int edges[ConvexPolygon::kMaxVertices];
+  const int edge_count = polygon_band_edges(poly, y - 0.5, y + 0.5, edges);
   // Columns whose whole pixel is inside every edge's half-plane need no coverage test.
   double inner_lo = -std::numeric_limits<double>::infinity();
   double inner_hi = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < poly.count; ++i) {
-    const auto& e = poly.edge[static_cast<std::size_t>(i)];
+  for (int i = 0; i < edge_count; ++i) {
+    const auto& e = poly.edge[static_cast<std::size_t>(edges[i])];
     const double rhs = e.c - e.footprint - e.ny * y;  // need nx * x <= rhs
     if (std::abs(e.nx) < 1e-12) {
       if (rhs < 0.0) inner_lo = std::numeric_limits<double>::infinity();  // none inside
@@ -323,7 +335,7 @@ void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
   const double grey = tweezers_grey_;
   const auto edge_pixels = [&](int lo, int hi) {
     for (int x = lo; x < hi; ++x) {
-      const double coverage = polygon_pixel_coverage(poly, x, y);
+      const double coverage = polygon_pixel_coverage(poly, edges, edge_count, x, y);
       if (coverage <= 0.0) continue;
       float& px = layer_[static_cast<std::size_t>(x)];
       const double under = px;

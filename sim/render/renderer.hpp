@@ -69,6 +69,9 @@ class Renderer {
   int roi_hi_ = 0;
   DiscSample disc_[kMaxBlurSamples];
   ConvexPolygon tweezers_[kMaxBlurSamples];
+  // Vertical extent of each sample's outline, so rows away from it skip the span search.
+  double tweezers_top_[kMaxBlurSamples];
+  double tweezers_bottom_[kMaxBlurSamples];
   double disc_radius_ = 0.0;
   double lit_grey_ = 0.0;
   double shadow_grey_ = 0.0;

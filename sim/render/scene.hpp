@@ -31,7 +31,9 @@ struct SensorConfig {
   std::uint8_t table_grey = 70;       // the table surface, when a TableEdge is enabled
   // Motion blur averages the scene at sample times spread over the exposure, as many as it
   // takes for no part to move more than this between samples (at most kMaxBlurSamples).
-  double blur_step_px = 0.5;
+  // One pixel is enough: a pixel's box-filtered edge shifted in 1 px steps sums to a smooth
+  // ramp, and the samples' mean position is the mid-exposure one whatever their number.
+  double blur_step_px = 1.0;
 };
 
 inline constexpr int kMaxBlurSamples = 64;

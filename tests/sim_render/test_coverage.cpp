@@ -104,6 +104,25 @@ TEST(ConvexPolygon, PixelCoveragesSumToTheAreaAndMatchTheGrid) {
   EXPECT_NEAR(sum, area, 1e-9);
 }
 
+TEST(ConvexPolygon, BandEdgesGiveTheSameCoverageAsAllEdges) {
+  const Point v[5] = {{10.2, 3.1}, {60.7, 28.4}, {64.3, 33.9}, {57.5, 32.2}, {5.4, 12.8}};
+  ConvexPolygon poly;
+  ASSERT_TRUE(make_convex_polygon(v, 5, poly));
+  for (int y = 0; y < 40; ++y) {
+    double lo = 0.0;
+    double hi = 0.0;
+    if (!polygon_band_extent(poly, y - 0.5, y + 0.5, lo, hi)) continue;  // row misses it
+    int edges[ConvexPolygon::kMaxVertices];
+    const int n = polygon_band_edges(poly, y - 0.5, y + 0.5, edges);
+    EXPECT_LE(n, 4);
+    for (int x = 0; x < 70; ++x) {
+      ASSERT_NEAR(polygon_pixel_coverage(poly, edges, n, x, y), polygon_pixel_coverage(poly, x, y),
+                  1e-9)
+          << "pixel " << x << ", " << y;
+    }
+  }
+}
+
 TEST(ConvexPolygon, BandExtent) {
   const Point tri[3] = {{0, 0}, {10, 0}, {0, 10}};
   ConvexPolygon poly;

@@ -227,7 +227,7 @@ TEST(Renderer, MotionBlurConservesIntensityAndCentresOnMidExposure) {
   sc.disc.dv = -3000.0;  // -6 px
   sc.exposure_s = 0.002;
   const auto blurred = render(renderer, sc);
-  EXPECT_GT(renderer.last_sample_count(), 40);
+  EXPECT_GE(renderer.last_sample_count(), 24);  // one per pixel of travel
   const Moments m1 = moments(blurred, sensor.width, 60, 60, 260, 200, 90.0);
   EXPECT_NEAR(m1.mass, m0.mass, 0.003 * m0.mass);
   EXPECT_NEAR(m1.u, 120.25 + 12.0, 0.05);

@@ -1,0 +1,72 @@
+// Time to render one frame of the catching scene: the sim must keep 1000 fps with room
+// for the tracker and the servo on two cores, so a full frame should stay well under
+// 300 us.
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/render/renderer.hpp"
+
+namespace tweezers::sim_render {
+namespace {
+
+enum Flags { kNoise = 1, kBlur = 2, kTable = 4, kSmallRoi = 8 };
+
+Scene catching_scene(int flags) {
+  Scene sc;
+  sc.roi = {0, 0, kMaxWidth, kMaxHeight};
+  if (flags & kSmallRoi) sc.roi = {448, 384, 384, 256};
+  sc.frame_seed = 1234;
+  // A 5 mm grain about 25 px across, near the tweezers' tip, as in the plane case.
+  sc.disc = {true, 655.3, 520.8, 12.5, 0.0, 0.0};
+  sc.tweezers.enabled = true;
+  sc.tweezers.tip_u = 630.4;
+  sc.tweezers.tip_v = 515.2;
+  sc.tweezers.grip_u = 180.0;
+  sc.tweezers.grip_v = 300.0;
+  sc.tweezers.grip_half_width = 18.0;
+  sc.tweezers.tip_half_width = 4.0;
+  sc.tweezers.point_length = 8.0;
+  if (flags & kBlur) {
+    // 1.1 m/s at ~5 px/mm toward the hand and a 2 m/s slider: 5.5 px and 4 px in 1 ms.
+    sc.exposure_s = 0.001;
+    sc.disc.du = -5500.0;
+    sc.tweezers.tip_du = 4000.0;
+    sc.tweezers.grip_du = 4000.0;
+    sc.tweezers.tip_dv = 500.0;
+  }
+  if (flags & kTable) sc.table = {true, 0.0, 540.0, 1280.0, 548.0};
+  return sc;
+}
+
+void BM_RenderFrame(benchmark::State& state) {
+  const int flags = static_cast<int>(state.range(0));
+  SensorConfig sensor;
+  sensor.noise_sigma = (flags & kNoise) ? 2.0 : 0.0;
+  Renderer renderer(sensor);
+  const Scene sc = catching_scene(flags);
+  std::vector<std::uint8_t> frame(static_cast<std::size_t>(kMaxWidth) * kMaxHeight);
+  for (auto _ : state) {
+    renderer.render(sc, frame);
+    benchmark::DoNotOptimize(frame.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["blur_samples"] = renderer.last_sample_count();
+  state.counters["pixels"] = static_cast<double>(sc.roi.width) * sc.roi.height;
+}
+
+BENCHMARK(BM_RenderFrame)
+    ->ArgName("flags")
+    ->Arg(0)
+    ->Arg(kNoise)
+    ->Arg(kBlur)
+    ->Arg(kNoise | kBlur)
+    ->Arg(kNoise | kBlur | kTable)
+    ->Arg(kNoise | kBlur | kTable | kSmallRoi)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace tweezers::sim_render
+
+BENCHMARK_MAIN();
