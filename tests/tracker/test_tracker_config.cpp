@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "services/tracker/config.hpp"
+
+namespace tweezers::tracker {
+namespace {
+
+TrackerConfig parse(const std::string& text) {
+  return parse_tracker_config(common::ConfigMap::load_string(text, "tracker.yaml"));
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const common::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrackerConfig, TheShippedFileParsesToTheDefaults) {
+  const std::string dir =
+      std::getenv("TWEEZERS_SOURCE_DIR") ? std::getenv("TWEEZERS_SOURCE_DIR") : ".";
+  const TrackerConfig c = load_tracker_config(dir + "/config/services/tracker.yaml");
+  const TrackerConfig d;
+  EXPECT_EQ(c.acquisition.subsample, d.acquisition.subsample);
+  EXPECT_EQ(c.target.rays, d.target.rays);
+  EXPECT_EQ(c.tip.from, Side::kLeft);
+  EXPECT_DOUBLE_EQ(c.filter.alpha, d.filter.alpha);
+  EXPECT_DOUBLE_EQ(c.tip.search_px, d.tip.search_px);
+}
+
+TEST(TrackerConfig, ReadsValues) {
+  const TrackerConfig c = parse("lost_after: 3\ntip: {from: right}\nfilter: {predict_s: 0.002}\n");
+  EXPECT_EQ(c.lost_after, 3);
+  EXPECT_EQ(c.tip.from, Side::kRight);
+  EXPECT_DOUBLE_EQ(c.filter.predict_s, 0.002);
+}
+
+TEST(TrackerConfig, RefusesUnknownKeysWithFileLineAndKey) {
+  const std::string e = error_of("target:\n  rays: 48\n  raus: 3\n");
+  EXPECT_NE(e.find("tracker.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("raus"), std::string::npos) << e;
+}
+
+TEST(TrackerConfig, RefusesBadValues) {
+  EXPECT_NE(error_of("target: {min_radius_px: 30, max_radius_px: 20}\n").find("max_radius_px"),
+            std::string::npos);
+  EXPECT_NE(error_of("filter: {alpha: 1.0, beta: 2.0}\n").find("unstable"), std::string::npos);
+  EXPECT_NE(error_of("tip: {from: above}\n").find("from"), std::string::npos);
+  EXPECT_NE(error_of("acquisition: {subsample: 0}\n").find("subsample"), std::string::npos);
+  EXPECT_NE(error_of("acquisition: {subsample: 12}\n").find("min_radius_px"), std::string::npos);
+  EXPECT_NE(error_of("max_width: 4000\n").find("max_width"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tweezers::tracker

@@ -1,0 +1,192 @@
+// Tracking over sequences: ROI tracking, velocities, re-acquisition, ROI frames, the
+// tips closing on the grain, and step() allocating nothing.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "services/tracker/tracker.hpp"
+#include "tests/tracker/scene_helper.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Counting every allocation in this test binary (as Drake's LimitMalloc does). GCC
+// cannot see that these replace the global operators and flags free() as mismatched.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+#pragma GCC diagnostic pop
+
+namespace tweezers::tracker {
+namespace {
+
+using testing::render;
+using testing::scene;
+using testing::sensor;
+
+constexpr std::uint64_t kPeriodNs = 1'000'000;  // 1 kHz
+
+TEST(TrackerTracking, FollowsMovingFeaturesInTheRoiAndEstimatesVelocity) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  const double du = -2000.0, dv = 500.0;  // px/s: 2 and 0.5 px per frame
+  const double tip_du = 800.0;
+  int acquisitions = 0;
+  TrackerOutput out;
+  for (int k = 0; k < 60; ++k) {
+    const double t = k * 1e-3;
+    auto s = scene(1000 + du * t, 400 + dv * t, 22, 400 + tip_du * t, 600, k);
+    const auto f = render(renderer, s);
+    ASSERT_EQ(tracker.step(f.view(), 5'000'000 + k * kPeriodNs, out), StepStatus::kOk);
+    ASSERT_TRUE(out.target.valid) << "frame " << k;
+    ASSERT_TRUE(out.tip.valid) << "frame " << k;
+    if (out.acquisition_ran) ++acquisitions;
+    EXPECT_NEAR(out.target.measured_u, s.disc.u, 0.15);
+    EXPECT_NEAR(out.tip.measured_u, s.tweezers.tip_u, 0.6);
+  }
+  EXPECT_EQ(acquisitions, 1);  // only the first frame scans the whole image
+  EXPECT_NEAR(out.target.du, du, 50.0);
+  EXPECT_NEAR(out.target.dv, dv, 50.0);
+  EXPECT_NEAR(out.tip.du, tip_du, 100.0);
+  EXPECT_NEAR(out.tip.dv, 0.0, 100.0);
+}
+
+TEST(TrackerTracking, PredictsAcrossTheConfiguredLatency) {
+  sim_render::Renderer renderer(sensor(0.0));
+  TrackerConfig config;
+  config.filter.predict_s = 0.004;
+  Tracker tracker(config);
+  TrackerOutput out;
+  for (int k = 0; k < 60; ++k) {
+    auto s = scene(900 - 1.5 * k, 500, 22, 300, 600, k);
+    const auto f = render(renderer, s);
+    tracker.step(f.view(), k * kPeriodNs, out);
+  }
+  ASSERT_TRUE(out.target.valid);
+  // 4 ms ahead at -1500 px/s: 6 px ahead of the measurement.
+  EXPECT_NEAR(out.target.u - out.target.measured_u, -6.0, 0.3);
+}
+
+TEST(TrackerTracking, ReacquiresTheTargetAfterItLeavesAndReentersTheView) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  TrackerOutput out;
+  int k = 0;
+  auto frame = [&](double u) {
+    auto s = scene(u, 500, 22, 300, 600, k);
+    s.disc.enabled = u > -100.0;
+    const auto f = render(renderer, s);
+    tracker.step(f.view(), static_cast<std::uint64_t>(k) * kPeriodNs, out);
+    ++k;
+  };
+  frame(800);
+  ASSERT_TRUE(out.target.valid);
+  EXPECT_TRUE(out.target.acquired);
+  frame(800);
+  EXPECT_TRUE(out.target.valid);
+  EXPECT_FALSE(out.acquisition_ran);
+  for (int i = 0; i < 5; ++i) {
+    frame(-1000);  // gone
+    EXPECT_FALSE(out.target.valid);
+    EXPECT_TRUE(out.acquisition_ran);
+    EXPECT_TRUE(out.tip.valid);  // the tip stays tracked meanwhile
+  }
+  frame(1100);  // back, somewhere else
+  ASSERT_TRUE(out.target.valid);
+  EXPECT_TRUE(out.target.acquired);
+  EXPECT_NEAR(out.target.measured_u, 1100, 0.15);
+  EXPECT_NEAR(out.target.measured_v, 500, 0.15);
+  // The filter restarted: no velocity dragged over from before the gap.
+  EXPECT_NEAR(out.target.du, 0.0, 1.0);
+  frame(1100);
+  EXPECT_TRUE(out.target.valid);
+  EXPECT_FALSE(out.acquisition_ran);
+}
+
+TEST(TrackerTracking, ReportsFullSensorPixelsForRoiFrames) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  auto s = scene(700.3, 520.6, 21, 520.2, 610.9, 3);
+  s.roi = sim_render::Roi{256, 300, 640, 480};
+  s.tweezers.grip_u = 300;  // keep the silhouette's axis inside the ROI
+  s.tweezers.grip_v = 500;
+  const auto f = render(renderer, s);
+  TrackerOutput out;
+  ASSERT_EQ(tracker.step(f.view(), 0, out), StepStatus::kOk);
+  ASSERT_TRUE(out.target.valid);
+  ASSERT_TRUE(out.tip.valid);
+  EXPECT_NEAR(out.target.measured_u, 700.3, 0.1);
+  EXPECT_NEAR(out.target.measured_v, 520.6, 0.1);
+  EXPECT_NEAR(out.tip.measured_u, 520.2, 0.5);
+  EXPECT_NEAR(out.tip.measured_v, 610.9, 0.5);
+}
+
+TEST(TrackerTracking, MeasuresTheTargetWhileTheTipsCloseOnIt) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  TrackerOutput out;
+  // The tip approaches the disc and ends over it (the tweezers are in front).
+  for (int k = 0; k <= 40; ++k) {
+    const double tip_u = 560.0 + 2.0 * k;  // ends 10 px past the disc's centre
+    auto s = scene(630, 520, 22, tip_u, 520, k);
+    s.tweezers.grip_u = tip_u - 500;
+    s.tweezers.grip_v = 380;
+    const auto f = render(renderer, s);
+    tracker.step(f.view(), static_cast<std::uint64_t>(k) * kPeriodNs, out);
+    ASSERT_TRUE(out.target.valid) << "frame " << k;
+    EXPECT_NEAR(out.target.measured_u, 630, 0.25) << "frame " << k;
+    EXPECT_NEAR(out.target.measured_v, 520, 0.25) << "frame " << k;
+    ASSERT_TRUE(out.tip.valid) << "frame " << k;
+    EXPECT_NEAR(out.tip.measured_u, tip_u, 0.8) << "frame " << k;
+  }
+}
+
+TEST(TrackerTracking, RefusesEmptyAndOversizedImages) {
+  Tracker tracker(TrackerConfig{});
+  TrackerOutput out;
+  EXPECT_EQ(tracker.step(ImageView{}, 0, out), StepStatus::kEmptyImage);
+  TrackerConfig small;
+  small.max_width = 320;
+  small.max_height = 240;
+  Tracker small_tracker(small);
+  std::vector<std::uint8_t> px(640 * 480, 90);
+  EXPECT_EQ(small_tracker.step(ImageView{px.data(), 640, 480, 640, 0, 0}, 0, out),
+            StepStatus::kTooLarge);
+}
+
+TEST(TrackerTracking, StepAllocatesNothing) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  std::vector<testing::TestFrame> frames;
+  for (int k = 0; k < 20; ++k) {
+    auto s = scene(900 - 3.0 * k, 500, 22, 300 + k, 600, k);
+    s.disc.enabled = k < 8 || k > 12;  // lost and re-acquired in the middle
+    frames.push_back(render(renderer, s));
+  }
+  TrackerOutput out;
+  const long before = g_allocations.load();
+  ASSERT_GT(before, 0);  // the counter does see this binary's allocations
+  for (int rep = 0; rep < 10; ++rep) {
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      tracker.step(frames[k].view(), (rep * 20 + k) * kPeriodNs, out);
+    }
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace tweezers::tracker
