@@ -1,0 +1,31 @@
+# The simulated cell: the simulator stands in for the camera, the frame grabber, the
+# hardware bridge and the hand (DESIGN.md section 2); tracker and servo are the same
+# binaries as on the real cell. Paths are relative to this file.
+#   tweezers-launch config/launch/sim.yaml --domain 12 --set sim.arg=--realtime
+domain: 0
+qos: ../qos/tweezers.xml
+grace_period_s: 3
+startup_s: 1
+processes:
+  # First, so it sees the first samples of every topic.
+  - name: monitor
+    executable: tweezers-monitor
+    config: ../services/monitor.yaml
+    restart: on-failure
+    max_restarts: 3
+  - name: sim
+    executable: tweezers-sim
+    config: ../services/sim.yaml
+    required: true  # without the world there is nothing to run
+  - name: tracker
+    executable: tweezers-tracker
+    config: ../services/tracker.yaml
+    restart: on-failure
+    max_restarts: 3
+    restart_backoff_s: 0.2
+  - name: servo
+    executable: tweezers-servo
+    config: ../services/servo.yaml
+    restart: on-failure
+    max_restarts: 3
+    restart_backoff_s: 0.2

@@ -1,0 +1,78 @@
+#pragma once
+// What a launch file says: which processes make up a deployment, how each is started
+// and restarted, and the domain id and QoS profiles every process shares. Parsed once
+// and validated (file, line and key in every error); command-line overrides apply to
+// the parsed spec with the same checks.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/config.hpp"
+
+namespace tweezers::launch {
+
+enum class RestartPolicy { kNever, kOnFailure };
+
+struct ProcessSpec {
+  std::string name;
+  std::string executable;         // a name looked up in the launcher's bin/ then $PATH, or a path
+  std::vector<std::string> args;  // passed after the options the launcher adds
+  std::string config;             // passed as --config (resolved against the launch file)
+  bool dds = true;                // a DDS node: gets --domain and --qos
+  RestartPolicy restart = RestartPolicy::kNever;
+  int max_restarts = 3;
+  double restart_backoff_s = 0.5;  // first delay; doubles on each further restart
+  double start_delay_s = 0.0;      // wait before starting it (after the previous one)
+  std::string ready_pattern;       // if set, the next process waits for a line containing it
+  double ready_timeout_s = 10.0;
+  bool required = false;  // when it ends for good, everything stops
+  bool enabled = true;
+  std::vector<std::pair<std::string, std::string>> env;
+  std::string where;         // "FILE:LINE" of its entry, for messages
+  std::string config_where;  // where its config was set
+};
+
+struct LaunchSpec {
+  std::string file;
+  int domain = 0;
+  std::string qos;              // XML profiles file, "" = leave the environment's
+  double grace_period_s = 3.0;  // SIGTERM to SIGKILL
+  double startup_s = 1.0;       // a process failing sooner than this failed to start
+  double max_backoff_s = 10.0;
+  std::vector<ProcessSpec> processes;
+};
+
+// Throws common::ConfigError ("FILE:LINE: key 'processes[1].restart': ...").
+LaunchSpec load_launch_file(const std::string& path);
+LaunchSpec parse_launch(const common::ConfigMap& root);
+
+// Applies "NAME.KEY=VALUE" (KEY: executable, config, args, arg (appends one), restart,
+// max_restarts, restart_backoff_s, start_delay_s, ready_pattern, ready_timeout_s,
+// required, enabled, dds, env.VAR). Throws std::invalid_argument naming what is wrong.
+void apply_override(LaunchSpec& spec, const std::string& assignment);
+// Checks a domain id (0..232) and sets it; throws std::invalid_argument.
+void set_domain(LaunchSpec& spec, long long domain);
+
+// Config files of enabled processes that do not exist, each "WHERE: process 'x': ...".
+// Checked after overrides, so --set NAME.config=... or NAME.enabled=false can fix them.
+std::vector<std::string> missing_files(const LaunchSpec& spec);
+
+// Delay before restart number `restarts_done + 1`: backoff doubling, capped.
+double restart_delay_s(const ProcessSpec& p, int restarts_done, double max_backoff_s);
+
+// Resolves an executable: a name containing '/' is taken as is; otherwise it is looked
+// up in bin_dir, then in each folder of path_env. Returns "" when nothing executable is found.
+std::string resolve_executable(const std::string& executable, const std::string& bin_dir,
+                               const std::string& path_env);
+
+// The argv the launcher runs: resolved executable, then --config, --domain, --qos (for
+// DDS nodes), then the process's own args.
+std::vector<std::string> command_line(const LaunchSpec& spec, const ProcessSpec& p,
+                                      const std::string& resolved_executable);
+
+// The environment additions of every child: TWEEZERS_DOMAIN, FASTRTPS_DEFAULT_PROFILES_FILE
+// (when a QoS file is set), TWEEZERS_NODE_NAME, then the process's own env.
+std::vector<std::pair<std::string, std::string>> child_environment(const LaunchSpec& spec,
+                                                                   const ProcessSpec& p);
+
+}  // namespace tweezers::launch

@@ -1,0 +1,163 @@
+// tweezers-launch: starts the processes a launch file lists (config/launch/*.yaml), with
+// one domain id and QoS profiles file for all, prefixes their output with their names,
+// restarts crashed ones per policy and stops them all on SIGINT/SIGTERM.
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/cli.hpp"
+#include "common/json.hpp"
+#include "common/log.hpp"
+#include "services/launch/launch_spec.hpp"
+#include "services/launch/supervisor.hpp"
+
+namespace launch = tweezers::launch;
+namespace common = tweezers::common;
+
+namespace {
+
+std::string own_bin_dir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
+
+void print_commands(const launch::LaunchSpec& spec, const std::vector<std::string>& exes,
+                    bool json) {
+  common::JsonWriter j;
+  j.begin_object().key("file").value(spec.file).key("domain").value(spec.domain);
+  j.key("qos").value(spec.qos).key("processes").begin_array();
+  for (std::size_t i = 0; i < spec.processes.size(); ++i) {
+    const auto& p = spec.processes[i];
+    if (!p.enabled) continue;
+    const auto argv = launch::command_line(spec, p, exes[i]);
+    j.begin_object().key("name").value(p.name).key("argv").array(argv);
+    j.key("restart").value(p.restart == launch::RestartPolicy::kOnFailure ? "on-failure" : "never");
+    j.key("required").value(p.required).end_object();
+    if (!json) {
+      std::string cmd;
+      for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
+      std::printf("%s: %s\n", p.name.c_str(), cmd.c_str());
+    }
+  }
+  j.end_array().end_object();
+  if (json) std::puts(j.str().c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  common::Cli cli("tweezers-launch",
+                  "Starts the processes of a deployment (config/launch/*.yaml) with one domain "
+                  "id and QoS profiles file, prefixes their output with their names, restarts "
+                  "crashed ones per policy, and stops them all on SIGINT/SIGTERM.");
+  cli.positional("LAUNCH_FILE", "the launch file (YAML)");
+  cli.option("domain", "ID", "DDS domain id for every process (overrides the file's)");
+  cli.option("qos", "FILE", "Fast DDS XML profiles for every process (overrides the file's)");
+  cli.multi("set", "NAME.KEY=VALUE",
+            "override a process's setting, e.g. servo.arg=--lockstep, tracker.enabled=false, "
+            "sim.config=my.yaml (give the launch file before --set)");
+  cli.flag("check", "validate the file, print the command lines and exit");
+  cli.flag("json", "with --check: the command lines as JSON; else a JSON summary at exit");
+  cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
+  cli.epilog(
+      "exit status: 0 when stopped by a signal or a required process ended successfully; 1 "
+      "when a process failed to start, a required one failed or one ended for good with a "
+      "failure; 2 on a bad launch file or bad options.");
+  if (auto rc = cli.parse(argc, argv)) return *rc;
+  common::Logger log("launch");
+
+  // Before any child exists: the signals we wait for arrive only through the signalfd.
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGCHLD}) sigaddset(&signals, s);
+  sigprocmask(SIG_BLOCK, &signals, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+  const int signal_fd = signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
+  if (signal_fd < 0) {
+    log.error("cannot create a signalfd");
+    return 1;
+  }
+
+  launch::LaunchSpec spec;
+  std::vector<std::string> executables;
+  try {
+    if (cli.has("log-level")) {
+      const auto level = common::parse_log_level(cli.get("log-level"));
+      if (!level) throw common::CliError("--log-level '" + cli.get("log-level") + "' is unknown");
+      log.set_level(*level);
+    }
+    if (cli.positionals().size() != 1) {
+      throw common::CliError("expected exactly one launch file (see --help)");
+    }
+    spec = launch::load_launch_file(cli.positionals()[0]);
+    if (cli.has("domain")) launch::set_domain(spec, cli.get_int("domain"));
+    if (cli.has("qos")) {
+      spec.qos = cli.get("qos");
+      if (!std::filesystem::is_regular_file(spec.qos)) {
+        throw common::CliError("--qos: no such file '" + spec.qos + "'");
+      }
+    }
+    for (const auto& s : cli.get_all("set")) launch::apply_override(spec, s);
+  } catch (const std::exception& e) {
+    log.error("%s", e.what());
+    return 2;
+  }
+
+  const std::string bin_dir = own_bin_dir();
+  const char* path_env = std::getenv("PATH");
+  bool missing = false;
+  for (const auto& p : spec.processes) {
+    std::string exe;
+    if (p.enabled) {
+      exe = launch::resolve_executable(p.executable, bin_dir, path_env ? path_env : "");
+      if (exe.empty()) {
+        log.error("process '%s' (%s): executable '%s' not found in %s or $PATH (or not executable)",
+                  p.name.c_str(), p.where.c_str(), p.executable.c_str(), bin_dir.c_str());
+        missing = true;
+      }
+    }
+    executables.push_back(exe);
+  }
+  for (const auto& problem : launch::missing_files(spec)) {
+    log.error("%s", problem.c_str());
+    missing = true;
+  }
+  if (missing) return 1;
+  if (cli.has("check")) {
+    print_commands(spec, executables, cli.has("json"));
+    return 0;
+  }
+
+  launch::Supervisor supervisor(spec, executables, signal_fd, log);
+  const launch::LaunchResult result = supervisor.run();
+  for (const auto& p : result.processes) {
+    log.info("%s: %s (started %d, restarted %d)", p.name.c_str(), p.last_status.c_str(), p.starts,
+             p.restarts);
+  }
+  if (result.exit_code != 0) {
+    std::string failed;
+    for (const auto& p : result.processes) {
+      if (p.failed) failed += (failed.empty() ? "" : ", ") + p.name;
+    }
+    log.error("exit 1: %s%s", result.reason.c_str(),
+              failed.empty() ? "" : ("; failed: " + failed).c_str());
+  }
+  if (cli.has("json")) {
+    common::JsonWriter j;
+    j.begin_object().key("exit_code").value(result.exit_code).key("reason").value(result.reason);
+    j.key("processes").begin_array();
+    for (const auto& p : result.processes) {
+      j.begin_object().key("name").value(p.name).key("starts").value(p.starts);
+      j.key("restarts").value(p.restarts).key("failed").value(p.failed);
+      j.key("status").value(p.last_status).end_object();
+    }
+    j.end_array().end_object();
+    std::puts(j.str().c_str());
+  }
+  return result.exit_code;
+}

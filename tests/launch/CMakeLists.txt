@@ -1,0 +1,7 @@
+tweezers_add_test(NAME test_launch_spec SOURCES test_launch_spec.cpp
+  DEPS tweezers::launch LABELS unit)
+
+# Runs the real tweezers-launch binary on /bin/sh scripts.
+tweezers_add_test(NAME test_launch_processes SOURCES test_launch_processes.cpp
+  DEPS tweezers::launch LABELS integration TIMEOUT 120)
+add_dependencies(test_launch_processes tweezers-launch)
