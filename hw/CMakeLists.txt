@@ -17,3 +17,7 @@ if(TARGET tweezers::model)
   tweezers_add_executable(NAME tweezers-hw-emulator SOURCES emulator/main.cpp
     DEPS tweezers::hw_emulator)
 endif()
+if(TARGET tweezers::model)
+  tweezers_add_library(NAME hw_bridge_config SOURCES bridge/bridge_config.cpp
+    PUBLIC_DEPS tweezers::hw_safety PRIVATE_DEPS tweezers::model tweezers::common)
+endif()

@@ -1,2 +1,8 @@
 tweezers_add_test(NAME test_hw_codec SOURCES test_codec.cpp DEPS tweezers::hw_protocol LABELS unit)
 tweezers_add_test(NAME test_hw_safety SOURCES test_supervisor.cpp DEPS tweezers::hw_safety LABELS unit)
+if(TARGET tweezers-hw-emulator)
+  tweezers_add_test(NAME test_hw_loopback SOURCES test_loopback.cpp
+    DEPS tweezers::hw_link tweezers::hw_bridge_config tweezers::common LABELS integration
+    TIMEOUT 120)
+  add_dependencies(test_hw_loopback tweezers-hw-emulator)
+endif()
