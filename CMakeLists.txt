@@ -19,6 +19,8 @@ add_library(tweezers_warnings INTERFACE)
 target_compile_options(tweezers_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
                        -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+                       # C++20 designated initializers leave defaulted members out on purpose.
+                       -Wno-missing-field-initializers
                        $<$<BOOL:${TWEEZERS_WERROR}>:-Werror>)
 if(TWEEZERS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

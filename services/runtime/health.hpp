@@ -18,10 +18,11 @@ struct TopicHealth {
   std::atomic<std::uint64_t> deadline_missed{0};  // offered (writer) or requested (reader)
   std::atomic<std::uint64_t> liveliness_lost{0};  // writer: we lost it; reader: a writer died
   std::atomic<std::uint64_t> liveliness_changes{0};
-  std::atomic<std::uint64_t> samples_lost{0};  // reader: gaps seen by DDS
-  std::atomic<std::uint64_t> malformed{0};     // reader: failed to deserialize or broke a bound
-  std::atomic<std::int32_t> alive_writers{0};  // reader: writers currently alive
-  std::atomic<std::int32_t> matched{0};        // matched remote endpoints
+  std::atomic<std::uint64_t> samples_lost{0};      // reader: gaps seen by DDS
+  std::atomic<std::uint64_t> malformed{0};         // reader: failed to deserialize or broke a bound
+  std::atomic<std::uint64_t> incompatible_qos{0};  // remote endpoints refused for their QoS
+  std::atomic<std::int32_t> alive_writers{0};      // reader: writers currently alive
+  std::atomic<std::int32_t> matched{0};            // matched remote endpoints
 };
 
 struct TopicHealthSnapshot {

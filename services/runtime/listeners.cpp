@@ -17,6 +17,15 @@ void WriterHealthListener::on_liveliness_lost(DataWriter*, const LivelinessLostS
   health_.liveliness_lost.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
 }
 
+void WriterHealthListener::on_offered_incompatible_qos(DataWriter*,
+                                                       const OfferedIncompatibleQosStatus& s) {
+  health_.incompatible_qos.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+  log_.warn(
+      "writer on '%s' refused a reader with incompatible QoS (policy id %u); "
+      "a deadline must be set on both sides from the same rate",
+      health_.topic.c_str(), s.last_policy_id);
+}
+
 void ReaderHealthListener::on_subscription_matched(DataReader*,
                                                    const SubscriptionMatchedStatus& s) {
   health_.matched.store(s.current_count);
@@ -37,6 +46,19 @@ void ReaderHealthListener::on_liveliness_changed(DataReader*, const LivelinessCh
 
 void ReaderHealthListener::on_sample_lost(DataReader*, const SampleLostStatus& s) {
   health_.samples_lost.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+}
+
+}  // namespace tweezers::runtime
+
+namespace tweezers::runtime {
+
+void ReaderHealthListener::on_requested_incompatible_qos(DataReader*,
+                                                         const RequestedIncompatibleQosStatus& s) {
+  health_.incompatible_qos.fetch_add(static_cast<std::uint64_t>(s.total_count_change));
+  log_.warn(
+      "reader on '%s' refused a writer with incompatible QoS (policy id %u); "
+      "a deadline must be set on both sides from the same rate",
+      health_.topic.c_str(), s.last_policy_id);
 }
 
 }  // namespace tweezers::runtime

@@ -5,13 +5,14 @@
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
+#include "common/log.hpp"
 #include "services/runtime/health.hpp"
 
 namespace tweezers::runtime {
 
 class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
  public:
-  explicit WriterHealthListener(TopicHealth& health) : health_(health) {}
+  WriterHealthListener(TopicHealth& health, common::Logger& log) : health_(health), log_(log) {}
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override;
   void on_offered_deadline_missed(
@@ -19,14 +20,18 @@ class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
       const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) override;
   void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
                           const eprosima::fastdds::dds::LivelinessLostStatus& s) override;
+  void on_offered_incompatible_qos(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& s) override;
 
  private:
   TopicHealth& health_;
+  common::Logger& log_;
 };
 
 class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  explicit ReaderHealthListener(TopicHealth& health) : health_(health) {}
+  ReaderHealthListener(TopicHealth& health, common::Logger& log) : health_(health), log_(log) {}
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override;
   void on_requested_deadline_missed(
@@ -36,9 +41,13 @@ class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
                              const eprosima::fastdds::dds::LivelinessChangedStatus& s) override;
   void on_sample_lost(eprosima::fastdds::dds::DataReader*,
                       const eprosima::fastdds::dds::SampleLostStatus& s) override;
+  void on_requested_incompatible_qos(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override;
 
  private:
   TopicHealth& health_;
+  common::Logger& log_;
 };
 
 }  // namespace tweezers::runtime

@@ -69,7 +69,7 @@ class Node {
     auto* t = topic_for<PubSubType>(topic);
     auto qos = writer_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, true);
-    auto listener = std::make_unique<WriterHealthListener>(health);
+    auto listener = std::make_unique<WriterHealthListener>(health, log_);
     auto* w = publisher_->create_datawriter(t, qos, listener.get(),
                                             eprosima::fastdds::dds::StatusMask::all());
     if (w == nullptr) {
@@ -85,7 +85,7 @@ class Node {
     auto* t = topic_for<PubSubType>(topic);
     auto qos = reader_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, false);
-    auto listener = std::make_unique<ReaderHealthListener>(health);
+    auto listener = std::make_unique<ReaderHealthListener>(health, log_);
     // data_available is left to the reader's WaitSet, not the listener.
     auto mask = eprosima::fastdds::dds::StatusMask::all() >>
                 eprosima::fastdds::dds::StatusMask::data_available();
