@@ -6,3 +6,5 @@ if(TARGET tweezers-hw-emulator)
     TIMEOUT 120)
   add_dependencies(test_hw_loopback tweezers-hw-emulator)
 endif()
+# The fuzz target lives in fuzz/hw (the root CMakeLists.txt does not add fuzz/).
+add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz/hw ${PROJECT_BINARY_DIR}/fuzz/hw)
