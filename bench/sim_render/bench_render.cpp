@@ -3,6 +3,8 @@
 // 300 us.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -47,11 +49,18 @@ void BM_RenderFrame(benchmark::State& state) {
   Renderer renderer(sensor);
   const Scene sc = catching_scene(flags);
   std::vector<std::uint8_t> frame(static_cast<std::size_t>(kMaxWidth) * kMaxHeight);
+  // The fastest frame as well as the mean: on a shared 2-core machine the mean carries
+  // other processes' preemptions, the minimum is what the renderer itself costs.
+  double fastest_us = 1e30;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     renderer.render(sc, frame);
     benchmark::DoNotOptimize(frame.data());
     benchmark::ClobberMemory();
+    const std::chrono::duration<double, std::micro> took = std::chrono::steady_clock::now() - start;
+    fastest_us = std::min(fastest_us, took.count());
   }
+  state.counters["min_us"] = fastest_us;
   state.counters["blur_samples"] = renderer.last_sample_count();
   state.counters["pixels"] = static_cast<double>(sc.roi.width) * sc.roi.height;
 }

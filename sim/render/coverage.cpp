@@ -49,22 +49,25 @@ int clip_axis(const Point* in, int n, Point* out, bool along_x, double bound,
 
 }  // namespace
 
-double halfplane_fraction(double t, double nx, double ny) noexcept {
+Edge make_edge(double nx, double ny, double c) noexcept {
   const double a = std::max(std::abs(nx), std::abs(ny));
   const double b = std::min(std::abs(nx), std::abs(ny));
-  const double half = 0.5 * (a + b);
-  if (t <= -half) return 0.0;
-  if (t >= half) return 1.0;
-  const double flat = 0.5 * (a - b);
-  if (t < -flat) {
-    const double e = t + half;
-    return e * e / (2.0 * a * b);
-  }
-  if (t > flat) {
-    const double e = half - t;
-    return 1.0 - e * e / (2.0 * a * b);
-  }
-  return 0.5 + t / a;
+  Edge e;
+  e.nx = nx;
+  e.ny = ny;
+  e.c = c;
+  e.footprint = 0.5 * (a + b);
+  // Below 1e-12 the corner regions are narrower than rounding; treat the edge as axial.
+  const bool axial = b < 1e-12;
+  e.flat = axial ? e.footprint : 0.5 * (a - b);
+  e.inv_major = 1.0 / a;
+  e.inv_corner = axial ? 0.0 : 1.0 / (2.0 * a * b);
+  return e;
+}
+
+double halfplane_fraction(double t, double nx, double ny) noexcept {
+  // The edge through the origin with the pixel at (0, 0): t = c - n . p = c.
+  return edge_fraction(make_edge(nx, ny, t), 0.0, 0.0);
 }
 
 double disc_box_area(double x0, double x1, double y0, double y1, double r) noexcept {
@@ -97,11 +100,9 @@ bool make_convex_polygon(const Point* vertices, int count, ConvexPolygon& out) n
     if (!(len > 1e-9)) return false;
     // Outward normal: to the right of the edge for counter-clockwise winding (in a
     // y-up sense; the sign flips with the winding, so either order works).
-    ConvexPolygon::Edge e;
-    e.nx = winding * dy / len;
-    e.ny = -winding * dx / len;
-    e.c = e.nx * a.x + e.ny * a.y;
-    e.footprint = 0.5 * (std::abs(e.nx) + std::abs(e.ny));
+    const double nx = winding * dy / len;
+    const double ny = -winding * dx / len;
+    const Edge e = make_edge(nx, ny, nx * a.x + ny * a.y);
     out.vertex[static_cast<std::size_t>(i)] = a;
     out.edge[static_cast<std::size_t>(i)] = e;
   }
@@ -132,7 +133,6 @@ double polygon_pixel_coverage(const ConvexPolygon& poly, const int* edges, int e
                               double px, double py) noexcept {
   int crossing = 0;
   int crossing_edge = 0;
-  double crossing_distance = 0.0;
   for (int k = 0; k < edge_count; ++k) {
     const auto& e = poly.edge[static_cast<std::size_t>(edges[k])];
     const double s = e.nx * px + e.ny * py - e.c;
@@ -140,13 +140,11 @@ double polygon_pixel_coverage(const ConvexPolygon& poly, const int* edges, int e
     if (s > -e.footprint) {
       ++crossing;
       crossing_edge = edges[k];
-      crossing_distance = s;
     }
   }
   if (crossing == 0) return 1.0;
   if (crossing == 1) {
-    const auto& e = poly.edge[static_cast<std::size_t>(crossing_edge)];
-    return halfplane_fraction(-crossing_distance, e.nx, e.ny);
+    return edge_fraction(poly.edge[static_cast<std::size_t>(crossing_edge)], px, py);
   }
   return polygon_box_area(poly, px - 0.5, px + 0.5, py - 0.5, py + 0.5);
 }
@@ -162,6 +160,33 @@ int polygon_band_edges(const ConvexPolygon& poly, double y0, double y1, int* edg
     const double ya = poly.vertex[static_cast<std::size_t>(i)].y;
     const double yb = poly.vertex[static_cast<std::size_t>((i + 1) % poly.count)].y;
     if (std::max(ya, yb) >= y0 && std::min(ya, yb) <= y1) edges[n++] = i;
+  }
+  return n;
+}
+
+int polygon_band(const ConvexPolygon& poly, double y0, double y1, int* edges, double& x_min,
+                 double& x_max) noexcept {
+  x_min = std::numeric_limits<double>::infinity();
+  x_max = -std::numeric_limits<double>::infinity();
+  int n = 0;
+  for (int i = 0; i < poly.count; ++i) {
+    const Point& a = poly.vertex[static_cast<std::size_t>(i)];
+    const Point& b = poly.vertex[static_cast<std::size_t>((i + 1) % poly.count)];
+    if (std::max(a.y, b.y) < y0 || std::min(a.y, b.y) > y1) continue;
+    edges[n++] = i;
+    double t0 = 0.0;
+    double t1 = 1.0;
+    const double dy = b.y - a.y;
+    if (std::abs(dy) >= 1e-12) {
+      const double ta = (y0 - a.y) / dy;
+      const double tb = (y1 - a.y) / dy;
+      t0 = std::max(0.0, std::min(ta, tb));
+      t1 = std::min(1.0, std::max(ta, tb));
+    }
+    const double xa = a.x + t0 * (b.x - a.x);
+    const double xb = a.x + t1 * (b.x - a.x);
+    x_min = std::min({x_min, xa, xb});
+    x_max = std::max({x_max, xa, xb});
   }
   return n;
 }

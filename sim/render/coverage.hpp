@@ -22,14 +22,39 @@ double disc_box_area(double x0, double x1, double y0, double y1, double r) noexc
 
 // A convex polygon with its edges as outward half-planes: a point p is inside when
 // n . p - c < 0 for every edge. footprint is the half-extent of a unit pixel along n.
+// A straight edge as the half-plane n . p - c < 0 (n unit), with what
+// halfplane_fraction() needs precomputed, since edges are tested at many pixels.
+struct Edge {
+  double nx = 0.0;
+  double ny = 0.0;
+  double c = 0.0;
+  double footprint = 0.0;   // half-extent of a unit pixel along n: (|nx| + |ny|) / 2
+  double flat = 0.0;        // (max - min of |nx|, |ny|) / 2: where the fraction is linear
+  double inv_major = 0.0;   // 1 / max(|nx|, |ny|)
+  double inv_corner = 0.0;  // 1 / (2 |nx| |ny|), 0 for an axis-aligned edge
+};
+
+Edge make_edge(double nx, double ny, double c) noexcept;
+
+// Fraction of the pixel centred at (px, py) inside the edge's half-plane.
+inline double edge_fraction(const Edge& e, double px, double py) noexcept {
+  const double t = e.c - e.nx * px - e.ny * py;
+  if (t <= -e.footprint) return 0.0;
+  if (t >= e.footprint) return 1.0;
+  if (t < -e.flat) {
+    const double d = t + e.footprint;
+    return d * d * e.inv_corner;
+  }
+  if (t > e.flat) {
+    const double d = e.footprint - t;
+    return 1.0 - d * d * e.inv_corner;
+  }
+  return 0.5 + t * e.inv_major;
+}
+
 struct ConvexPolygon {
   static constexpr int kMaxVertices = 8;
-  struct Edge {
-    double nx = 0.0;
-    double ny = 0.0;
-    double c = 0.0;
-    double footprint = 0.0;
-  };
+  using Edge = sim_render::Edge;
   std::array<Point, kMaxVertices> vertex{};
   std::array<Edge, kMaxVertices> edge{};
   int count = 0;
@@ -54,6 +79,11 @@ double polygon_pixel_coverage(const ConvexPolygon& poly, double px, double py) n
 // a point of the band outside the polygon is outside one of them (convexity). Only for
 // bands the polygon meets (polygon_band_extent() true): otherwise no edge is listed.
 int polygon_band_edges(const ConvexPolygon& poly, double y0, double y1, int* edges) noexcept;
+
+// polygon_band_edges() and polygon_band_extent() in one pass; returns the edge count, 0
+// when the polygon misses the band.
+int polygon_band(const ConvexPolygon& poly, double y0, double y1, int* edges, double& x_min,
+                 double& x_max) noexcept;
 
 // polygon_pixel_coverage() testing only the given edges (from polygon_band_edges() for
 // the pixel's row): the same result, with fewer edges to test on a long thin outline.

@@ -179,8 +179,8 @@ Renderer::Renderer(const SensorConfig& sensor)
       noise_((check_sensor(sensor).empty() ? sensor.noise_sigma : 0.0), sensor.noise_seed,
              kMaxWidth),
       base_(kMaxWidth),
-      layer_(kMaxWidth),
-      sum_(kMaxWidth) {
+      disc_sum_(kMaxWidth),
+      cover_sum_(kMaxWidth) {
   if (const std::string e = check_sensor(sensor); !e.empty()) throw RenderError(e);
   noise_.fill_flat(sensor.background_grey, background_row_);
   noise_.fill_flat(sensor.table_grey, table_row_);
@@ -240,10 +240,7 @@ void Renderer::prepare(const Scene& sc) {
     // Outward normal of the table region {v > edge(u)}: pointing to smaller v.
     const double m = (sc.table.v1 - sc.table.v0) / (sc.table.u1 - sc.table.u0);
     const double n = std::sqrt(1.0 + m * m);
-    table_edge_.nx = m / n;
-    table_edge_.ny = -1.0 / n;
-    table_edge_.c = table_edge_.nx * sc.table.u0 + table_edge_.ny * sc.table.v0;
-    table_edge_.footprint = 0.5 * (std::abs(table_edge_.nx) + std::abs(table_edge_.ny));
+    table_edge_ = make_edge(m / n, -1.0 / n, (m * sc.table.u0 - sc.table.v0) / n);
   }
 }
 
@@ -259,15 +256,15 @@ Renderer::Span Renderer::disc_span(int k, int y) const noexcept {
   return s;
 }
 
-Renderer::Span Renderer::tweezers_span(int k, int y) const noexcept {
+Renderer::Span Renderer::tweezers_span(int k, int y) noexcept {
   const auto i = static_cast<std::size_t>(k);
+  tweezers_edge_count_[i] = 0;
   if (y + 0.5 < tweezers_top_[i] || y - 0.5 > tweezers_bottom_[i]) return {};
   double x_min = 0.0;
   double x_max = 0.0;
-  if (!polygon_band_extent(tweezers_[static_cast<std::size_t>(k)], y - 0.5, y + 0.5, x_min,
-                           x_max)) {
-    return {};
-  }
+  tweezers_edge_count_[i] =
+      polygon_band(tweezers_[i], y - 0.5, y + 0.5, tweezers_edges_[i], x_min, x_max);
+  if (tweezers_edge_count_[i] == 0) return {};
   Span s;
   columns(x_min, x_max, roi_lo_, roi_hi_, s.lo, s.hi);
   return s;
@@ -300,16 +297,15 @@ void Renderer::shade_disc(int k, int y, Span span) noexcept {
       cosine = (dx * light_[0] + dy * light_[1]) / std::sqrt(d2);
     }
     const double grey = shadow + gain * std::max(0.0, cosine);
-    float& px = layer_[static_cast<std::size_t>(x)];
-    const double under = px;
-    px = static_cast<float>(under + coverage * (grey - under));
+    const auto i = static_cast<std::size_t>(x);
+    disc_sum_[i] += static_cast<float>(coverage * (grey - static_cast<double>(base_[i])));
   }
 }
 
 void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
   const ConvexPolygon& poly = tweezers_[static_cast<std::size_t>(k)];
-  int edges[ConvexPolygon::kMaxVertices];
-  const int edge_count = polygon_band_edges(poly, y - 0.5, y + 0.5, edges);
+  const int* edges = tweezers_edges_[static_cast<std::size_t>(k)];
+  const int edge_count = tweezers_edge_count_[static_cast<std::size_t>(k)];
   // Columns whose whole pixel is inside every edge's half-plane need no coverage test.
   double inner_lo = -std::numeric_limits<double>::infinity();
   double inner_hi = std::numeric_limits<double>::infinity();
@@ -332,18 +328,14 @@ void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
     full_hi = static_cast<int>(std::clamp(std::floor(inner_hi) + 1.0, static_cast<double>(full_lo),
                                           static_cast<double>(span.hi)));
   }
-  const double grey = tweezers_grey_;
   const auto edge_pixels = [&](int lo, int hi) {
     for (int x = lo; x < hi; ++x) {
-      const double coverage = polygon_pixel_coverage(poly, edges, edge_count, x, y);
-      if (coverage <= 0.0) continue;
-      float& px = layer_[static_cast<std::size_t>(x)];
-      const double under = px;
-      px = static_cast<float>(under + coverage * (grey - under));
+      cover_sum_[static_cast<std::size_t>(x)] +=
+          static_cast<float>(polygon_pixel_coverage(poly, edges, edge_count, x, y));
     }
   };
   edge_pixels(span.lo, full_lo);
-  std::fill(layer_.begin() + full_lo, layer_.begin() + full_hi, tweezers_grey_);
+  for (int x = full_lo; x < full_hi; ++x) cover_sum_[static_cast<std::size_t>(x)] += 1.0f;
   edge_pixels(full_hi, span.hi);
 }
 
@@ -403,37 +395,32 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
   for (int x = dirty_lo; x < dirty_hi; ++x) {
     auto value = static_cast<float>(bg);
     if (sc.table.enabled) {
-      const double coverage = halfplane_fraction(-(te.nx * x + row_term), te.nx, te.ny);
+      const double coverage = edge_fraction(te, x, y);
       value = static_cast<float>(bg + coverage * (tg - bg));
     }
     base_[static_cast<std::size_t>(x)] = value;
   }
   const auto lo = static_cast<std::size_t>(dirty_lo);
   const auto hi = static_cast<std::size_t>(dirty_hi);
-  const auto shade_sample = [&](int k) {
-    std::copy(base_.begin() + dirty_lo, base_.begin() + dirty_hi, layer_.begin() + dirty_lo);
+  // Layers are blurred one by one: the grain's coverage-weighted contrast and the
+  // tweezers' coverage are each averaged over the samples, then the tweezers are laid over
+  // the blurred grain. Without blur this is exact compositing; with blur it treats the two
+  // motions as independent where both partly cover one pixel (a thin seam when they meet),
+  // and spares copying the whole row for every sample.
+  std::fill(disc_sum_.begin() + dirty_lo, disc_sum_.begin() + dirty_hi, 0.0f);
+  std::fill(cover_sum_.begin() + dirty_lo, cover_sum_.begin() + dirty_hi, 0.0f);
+  for (int k = 0; k < samples_; ++k) {
     const auto i = static_cast<std::size_t>(k);
     if (disc_spans_[i].lo < disc_spans_[i].hi) shade_disc(k, y, disc_spans_[i]);
-    if (tweezers_spans_[i].lo < tweezers_spans_[i].hi) {
-      shade_tweezers(k, y, tweezers_spans_[i]);
-    }
-  };
-  const float* signal = layer_.data();
-  if (samples_ == 1) {
-    shade_sample(0);
-  } else {
-    std::fill(sum_.begin() + dirty_lo, sum_.begin() + dirty_hi, 0.0f);
-    for (int k = 0; k < samples_; ++k) {
-      shade_sample(k);
-      for (std::size_t x = lo; x < hi; ++x) sum_[x] += layer_[x];
-    }
-    const float scale = 1.0f / static_cast<float>(samples_);
-    for (std::size_t x = lo; x < hi; ++x) sum_[x] *= scale;
-    signal = sum_.data();
+    if (tweezers_spans_[i].lo < tweezers_spans_[i].hi) shade_tweezers(k, y, tweezers_spans_[i]);
   }
+  const float scale = 1.0f / static_cast<float>(samples_);
+  const float tweezers = tweezers_grey_;
   const std::int16_t* noise = noise_.samples() + offset;
   for (std::size_t x = lo; x < hi; ++x) {
-    const int grey = static_cast<int>(signal[x] + 0.5f) + noise[x];
+    const float under = base_[x] + disc_sum_[x] * scale;
+    const float signal = under + cover_sum_[x] * scale * (tweezers - under);
+    const int grey = static_cast<int>(signal + 0.5f) + noise[x];
     out[x] = static_cast<std::uint8_t>(std::clamp(grey, 0, 255));
   }
 }

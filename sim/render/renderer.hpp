@@ -54,7 +54,7 @@ class Renderer {
   void prepare(const Scene& scene);
   void render_row(const Scene& scene, int y, std::uint8_t* out_row);
   Span disc_span(int k, int y) const noexcept;
-  Span tweezers_span(int k, int y) const noexcept;
+  Span tweezers_span(int k, int y) noexcept;  // also notes the edges the row meets
   void shade_disc(int k, int y, Span span) noexcept;
   void shade_tweezers(int k, int y, Span span) noexcept;
 
@@ -72,6 +72,8 @@ class Renderer {
   // Vertical extent of each sample's outline, so rows away from it skip the span search.
   double tweezers_top_[kMaxBlurSamples];
   double tweezers_bottom_[kMaxBlurSamples];
+  int tweezers_edges_[kMaxBlurSamples][ConvexPolygon::kMaxVertices];
+  int tweezers_edge_count_[kMaxBlurSamples];
   double disc_radius_ = 0.0;
   double lit_grey_ = 0.0;
   double shadow_grey_ = 0.0;
@@ -80,9 +82,10 @@ class Renderer {
   ConvexPolygon::Edge table_edge_{};
   Span disc_spans_[kMaxBlurSamples];
   Span tweezers_spans_[kMaxBlurSamples];
-  std::vector<float> base_;   // the backdrop (background / table) of the current row
-  std::vector<float> layer_;  // one blur sample of the current row
-  std::vector<float> sum_;    // the sum over blur samples
+  // Scratch rows, indexed by sensor column.
+  std::vector<float> base_;       // the backdrop (background / table)
+  std::vector<float> disc_sum_;   // sum over samples of grain coverage * (grain - backdrop)
+  std::vector<float> cover_sum_;  // sum over samples of tweezers coverage
 };
 
 // The tweezers' pentagon at one instant (see Tweezers in scene.hpp); false when the
