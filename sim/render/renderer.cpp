@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 namespace tweezers::sim_render {
 namespace {
@@ -16,7 +17,9 @@ constexpr double kHalfDiagonal = 0.70710678118654752 + 1e-9;
 constexpr double kMaxCoordinate = 1e6;
 constexpr double kMaxSpeed = 1e7;  // px/s
 
-std::string describe(const std::string& field, double value, const std::string& rule) {
+// Field names are string_views so that checking a good scene allocates nothing; the
+// message is only built for a bad one.
+std::string describe(std::string_view field, double value, std::string_view rule) {
   std::ostringstream s;
   s << field << " = " << value << ": " << rule;
   return s.str();
@@ -26,21 +29,21 @@ bool in_range(double x, double lo, double hi) {
   return std::isfinite(x) && x >= lo && x <= hi;
 }
 
-std::string check_coordinate(const std::string& field, double x) {
+std::string check_coordinate(std::string_view field, double x) {
   if (!in_range(x, -kMaxCoordinate, kMaxCoordinate)) {
     return describe(field, x, "must be a finite pixel coordinate within +-1e6");
   }
   return {};
 }
 
-std::string check_speed(const std::string& field, double x) {
+std::string check_speed(std::string_view field, double x) {
   if (!in_range(x, -kMaxSpeed, kMaxSpeed)) {
     return describe(field, x, "must be a finite image velocity within +-1e7 px/s");
   }
   return {};
 }
 
-std::string check_grey(const std::string& field, double x) {
+std::string check_grey(std::string_view field, double x) {
   if (!in_range(x, 0.0, 255.0)) return describe(field, x, "must be a grey level in [0, 255]");
   return {};
 }
@@ -107,10 +110,11 @@ std::string check_scene(const Scene& sc, const SensorConfig& sensor) {
   }
   std::string e;
   if (sc.table.enabled) {
-    for (const auto& [name, x] : {std::pair{"u0", sc.table.u0}, std::pair{"v0", sc.table.v0},
-                                  std::pair{"u1", sc.table.u1}, std::pair{"v1", sc.table.v1}}) {
-      if (!(e = check_coordinate(std::string("scene.table.") + name, x)).empty()) return e;
-    }
+    if (!(e = check_coordinate("scene.table.u0", sc.table.u0)).empty()) return e;
+    if (!(e = check_coordinate("scene.table.v0", sc.table.v0)).empty()) return e;
+    if (!(e = check_coordinate("scene.table.u1", sc.table.u1)).empty()) return e;
+    if (!(e = check_coordinate("scene.table.v1", sc.table.v1)).empty()) return e;
+
     if (!(std::abs(sc.table.u1 - sc.table.u0) > 1e-6)) {
       return describe("scene.table.u1", sc.table.u1,
                       "must differ from u0 (the edge is a "
