@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps
+  libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 
 missing=()
