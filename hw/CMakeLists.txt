@@ -21,3 +21,9 @@ if(TARGET tweezers::model)
   tweezers_add_library(NAME hw_bridge_config SOURCES bridge/bridge_config.cpp
     PUBLIC_DEPS tweezers::hw_safety PRIVATE_DEPS tweezers::model tweezers::common)
 endif()
+if(TARGET tweezers::model AND TARGET tweezers::runtime)
+  tweezers_add_library(NAME hw_bridge SOURCES bridge/messages.cpp bridge/diagnostics.cpp
+    PUBLIC_DEPS tweezers::hw_link tweezers::runtime tweezers::msgs)
+  tweezers_add_executable(NAME tweezers-hw-bridge SOURCES bridge/main.cpp
+    DEPS tweezers::hw_bridge tweezers::hw_bridge_config tweezers::common)
+endif()
