@@ -1,0 +1,136 @@
+// tweezers-monitor: subscribes to every topic and reports, per topic, rate, deadline,
+// misses, liveliness and losses; per stage and end to end the latency from the stamps;
+// and every node's system/diagnostics. Outputs: a live table, JSON lines, an HTTP
+// /metrics endpoint (Prometheus text) and a final JSON summary.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <set>
+
+#include "common/cli.hpp"
+#include "common/clock.hpp"
+#include "common/log.hpp"
+#include "services/monitor/config.hpp"
+#include "services/monitor/http_server.hpp"
+#include "services/monitor/prometheus.hpp"
+#include "services/monitor/report.hpp"
+#include "services/monitor/topics.hpp"
+#include "services/runtime/node.hpp"
+#include "services/runtime/options.hpp"
+#include "services/runtime/shutdown.hpp"
+
+namespace monitor = tweezers::monitor;
+namespace runtime = tweezers::runtime;
+namespace common = tweezers::common;
+
+int main(int argc, char** argv) {
+  runtime::ShutdownSignal shutdown;
+  common::Cli cli("tweezers-monitor",
+                  "Watches every topic: rate, deadline misses, liveliness and lost samples per "
+                  "topic, latency per stage and end to end from the message stamps, and every "
+                  "node's diagnostics.");
+  runtime::add_node_options(cli, "monitor", "config/services/monitor.yaml");
+  cli.option("json-out", "FILE",
+             "append one JSON report per period to FILE (overrides outputs.json_out)");
+  cli.option("metrics-port", "PORT",
+             "serve GET /metrics (Prometheus text) on this TCP port; 0 = off (overrides "
+             "outputs.metrics_port)");
+  cli.option("metrics-bind", "ADDR", "address of the metrics endpoint (default 127.0.0.1)");
+  cli.option("camera-rate", "HZ",
+             "camera rate the deadlines derive from (overrides camera_rate_hz)");
+  cli.option("duration", "S", "stop after S seconds (default: until SIGINT/SIGTERM)");
+  cli.flag("live", "show the live table even when stdout is not a terminal");
+  cli.flag("json", "print the final summary as JSON on stdout at exit");
+  if (auto rc = cli.parse(argc, argv)) return *rc;
+  common::Logger log("monitor");
+  try {
+    runtime::configure_logger(cli, log);
+    monitor::MonitorConfig config = monitor::MonitorConfig::load(cli.get("config"));
+    if (cli.has("camera-rate")) {
+      const double hz = cli.get_double("camera-rate");
+      if (hz <= 0.0) throw common::CliError("--camera-rate must be more than 0");
+      config.camera_rate_hz = hz;
+      config.derive_deadlines();
+    }
+    if (cli.has("json-out")) config.json_out = cli.get("json-out");
+    if (cli.has("metrics-port")) {
+      const long long port = cli.get_int("metrics-port");
+      if (port < 0 || port > 65535) throw common::CliError("--metrics-port must be in [0, 65535]");
+      config.metrics_port = static_cast<int>(port);
+    }
+    if (cli.has("metrics-bind")) config.metrics_bind = cli.get("metrics-bind");
+    if (cli.has("live")) config.live = monitor::LiveMode::kOn;
+    double duration_s = 0.0;
+    if (cli.has("duration")) {
+      duration_s = cli.get_double("duration");
+      if (duration_s <= 0.0) throw common::CliError("--duration must be more than 0");
+    }
+    const bool live = config.live == monitor::LiveMode::kOn ||
+                      (config.live == monitor::LiveMode::kAuto && isatty(1) && !cli.has("json"));
+
+    std::ofstream json_out;
+    if (!config.json_out.empty()) {
+      json_out.open(config.json_out, std::ios::app);
+      if (!json_out) throw std::runtime_error("cannot open '" + config.json_out + "' for writing");
+    }
+    std::unique_ptr<monitor::MetricsServer> metrics;
+    if (config.metrics_port > 0) {
+      metrics = std::make_unique<monitor::MetricsServer>(config.metrics_bind, config.metrics_port);
+      log.info("metrics at http://%s:%d/metrics", config.metrics_bind.c_str(), metrics->port());
+    }
+
+    runtime::Node node(runtime::node_options(cli), log);
+    monitor::TopicWatchers watchers(node, config);
+    node.start_diagnostics();
+    const std::uint64_t start_ns = common::monotonic_ns();
+    monitor::ReportBuilder builder(config, start_ns);
+    std::set<std::string> warned;
+    const auto period =
+        std::chrono::nanoseconds(static_cast<std::int64_t>(config.report_period_s * 1e9));
+    for (std::uint64_t seq = 1;; ++seq) {
+      std::uint64_t wake = start_ns + seq * static_cast<std::uint64_t>(period.count());
+      if (duration_s > 0.0) {
+        wake = std::min(wake, start_ns + static_cast<std::uint64_t>(duration_s * 1e9));
+      }
+      const std::uint64_t now0 = common::monotonic_ns();
+      bool stop = wake > now0 && shutdown.wait_for(std::chrono::nanoseconds(wake - now0));
+      stop = stop || shutdown.requested();
+      const std::uint64_t now = common::monotonic_ns();
+      if (duration_s > 0.0 && static_cast<double>(now - start_ns) / 1e9 >= duration_s) stop = true;
+
+      for (const auto& [topic, count] : watchers.incompatible_qos()) {
+        if (warned.insert(topic).second) {
+          log.warn(
+              "'%s': a writer's QoS is incompatible with the monitor's reader (%u times): "
+              "does it offer a deadline of at most the monitor's?",
+              topic.c_str(), count);
+        }
+      }
+      monitor::Report report;
+      const auto topics = watchers.topics();
+      auto nodes = watchers.nodes();
+      watchers.with_stages([&](monitor::StageLatencies& stages) {
+        report = builder.build(now, topics, stages, std::move(nodes), stop);
+        stages.clear_period();
+      });
+      if (metrics) metrics->publish(monitor::format_prometheus(report));
+      if (json_out.is_open()) json_out << monitor::to_json(report) << '\n' << std::flush;
+      if (live) {
+        const std::string screen = "\x1b[H\x1b[2J" + monitor::format_table(report);
+        std::fwrite(screen.data(), 1, screen.size(), stdout);
+        std::fflush(stdout);
+      }
+      if (stop) {
+        if (cli.has("json")) std::puts(monitor::to_json(report).c_str());
+        break;
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    log.error("%s", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,192 @@
+#include "services/monitor/prometheus.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace tweezers::monitor {
+
+std::string escape_label(std::string_view value) {
+  std::string out;
+  for (char c : value) {
+    if (c == '\\') {
+      out += "\\\\";
+    } else if (c == '"') {
+      out += "\\\"";
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string sanitize_metric_name(std::string_view name) {
+  std::string out;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == ':';
+    out += ok ? c : '_';
+  }
+  if (!out.empty() && out[0] >= '0' && out[0] <= '9') out.insert(out.begin(), '_');
+  return out;
+}
+
+namespace {
+
+class Writer {
+ public:
+  void family(const char* name, const char* type, const char* help) {
+    out_ += "# HELP ";
+    out_ += name;
+    out_ += ' ';
+    out_ += help;
+    out_ += "\n# TYPE ";
+    out_ += name;
+    out_ += ' ';
+    out_ += type;
+    out_ += '\n';
+  }
+  // labels: already formatted 'a="x",b="y"' (may be empty).
+  void sample(const std::string& name, const std::string& labels, double value) {
+    out_ += name;
+    if (!labels.empty()) out_ += "{" + labels + "}";
+    out_ += ' ';
+    if (std::isnan(value)) {
+      out_ += "NaN";
+    } else {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.9g", value);
+      out_ += buf;
+    }
+    out_ += '\n';
+  }
+  void sample(const std::string& name, const std::string& labels, std::uint64_t value) {
+    out_ += name;
+    if (!labels.empty()) out_ += "{" + labels + "}";
+    out_ += ' ' + std::to_string(value) + '\n';
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+std::string label(const char* key, std::string_view value) {
+  return std::string(key) + "=\"" + escape_label(value) + "\"";
+}
+
+}  // namespace
+
+std::string format_prometheus(const Report& r) {
+  Writer w;
+  w.family("tweezers_monitor_uptime_seconds", "gauge", "Time since the monitor started.");
+  w.sample("tweezers_monitor_uptime_seconds", "", r.uptime_s);
+
+  struct TopicMetric {
+    const char* name;
+    const char* type;
+    const char* help;
+    double (*get)(const TopicReport&);
+  };
+  static const TopicMetric kTopic[] = {
+      {"tweezers_topic_samples_total", "counter", "Samples the monitor took from the topic.",
+       [](const TopicReport& t) { return static_cast<double>(t.total.samples); }},
+      {"tweezers_topic_rate_hz", "gauge", "Sample rate over the last report period.",
+       [](const TopicReport& t) { return t.rate_hz; }},
+      {"tweezers_topic_deadline_seconds", "gauge",
+       "Requested deadline period of the monitor's reader (0: none).",
+       [](const TopicReport& t) { return t.deadline_ms / 1e3; }},
+      {"tweezers_topic_deadline_missed_total", "counter",
+       "Requested-deadline misses counted by DDS on the monitor's reader.",
+       [](const TopicReport& t) { return static_cast<double>(t.total.deadline_missed); }},
+      {"tweezers_topic_gap_missed_periods_total", "counter",
+       "Deadline periods without a sample, from arrival times at the monitor.",
+       [](const TopicReport& t) { return static_cast<double>(t.gap_missed); }},
+      {"tweezers_topic_max_gap_seconds", "gauge", "Longest time between two samples.",
+       [](const TopicReport& t) { return t.max_gap_ms / 1e3; }},
+      {"tweezers_topic_liveliness_changes_total", "counter",
+       "Liveliness changes of the topic's writers.",
+       [](const TopicReport& t) { return static_cast<double>(t.total.liveliness_changes); }},
+      {"tweezers_topic_alive_writers", "gauge", "Writers currently alive on the topic.",
+       [](const TopicReport& t) { return static_cast<double>(t.total.alive_writers); }},
+      {"tweezers_topic_samples_lost_total", "counter", "Samples DDS reports lost.",
+       [](const TopicReport& t) { return static_cast<double>(t.total.samples_lost); }},
+      {"tweezers_topic_malformed_total", "counter",
+       "Samples that failed to deserialize or broke their bounds.",
+       [](const TopicReport& t) { return static_cast<double>(t.total.malformed); }},
+  };
+  for (const auto& m : kTopic) {
+    w.family(m.name, m.type, m.help);
+    for (const auto& t : r.topics) w.sample(m.name, label("topic", t.topic), m.get(t));
+  }
+
+  w.family("tweezers_stage_latency_seconds", "summary",
+           "Per-stage and end-to-end latency from the message stamps since start (one host or "
+           "PTP).");
+  for (const auto& s : r.stages) {
+    const std::string stage = label("stage", s.stage);
+    w.sample("tweezers_stage_latency_seconds", stage + ",quantile=\"0.5\"", s.total.p50_us / 1e6);
+    w.sample("tweezers_stage_latency_seconds", stage + ",quantile=\"0.99\"", s.total.p99_us / 1e6);
+    w.sample("tweezers_stage_latency_seconds", stage + ",quantile=\"1\"", s.total.max_us / 1e6);
+    w.sample("tweezers_stage_latency_seconds_sum", stage, s.total.sum_s);
+    w.sample("tweezers_stage_latency_seconds_count", stage, s.total.count);
+  }
+  w.family("tweezers_stage_invalid_stamps_total", "counter",
+           "Traces with a stamp missing or out of order for the stage.");
+  for (const auto& s : r.stages) {
+    w.sample("tweezers_stage_invalid_stamps_total", label("stage", s.stage), s.invalid);
+  }
+
+  w.family("tweezers_node_diagnostics_age_seconds", "gauge",
+           "Time since the node's last system/diagnostics sample.");
+  for (const auto& n : r.nodes) {
+    w.sample("tweezers_node_diagnostics_age_seconds", label("node", n.node), n.age_s);
+  }
+  w.family("tweezers_node_loop_iterations_total", "counter", "Iterations of the node's loop.");
+  for (const auto& n : r.nodes) {
+    w.sample("tweezers_node_loop_iterations_total", label("node", n.node), n.loop_iterations);
+  }
+  w.family("tweezers_node_loop_overruns_total", "counter", "Overruns of the node's loop.");
+  for (const auto& n : r.nodes) {
+    w.sample("tweezers_node_loop_overruns_total", label("node", n.node), n.loop_overruns);
+  }
+  w.family("tweezers_node_loop_lateness_seconds", "gauge", "Wake-up lateness of the node's loop.");
+  for (const auto& n : r.nodes) {
+    const std::string node = label("node", n.node);
+    w.sample("tweezers_node_loop_lateness_seconds", node + ",quantile=\"0.99\"",
+             n.loop_lateness_p99_us / 1e6);
+    w.sample("tweezers_node_loop_lateness_seconds", node + ",quantile=\"1\"",
+             n.loop_lateness_max_us / 1e6);
+  }
+  w.family("tweezers_node_topic_deadline_missed_total", "counter",
+           "Deadline misses a node counted on its own endpoints.");
+  for (const auto& n : r.nodes) {
+    for (const auto& t : n.topics) {
+      w.sample("tweezers_node_topic_deadline_missed_total",
+               label("node", n.node) + "," + label("topic", t.topic) + "," +
+                   label("endpoint", t.is_writer ? "writer" : "reader"),
+               t.deadline_missed);
+    }
+  }
+  w.family("tweezers_node_topic_samples_total", "counter",
+           "Samples a node wrote or took on its own endpoints.");
+  for (const auto& n : r.nodes) {
+    for (const auto& t : n.topics) {
+      w.sample("tweezers_node_topic_samples_total",
+               label("node", n.node) + "," + label("topic", t.topic) + "," +
+                   label("endpoint", t.is_writer ? "writer" : "reader"),
+               t.samples);
+    }
+  }
+  w.family("tweezers_node_counter_total", "counter", "Named event counters of every node.");
+  for (const auto& n : r.nodes) {
+    for (const auto& [name, value] : n.counters) {
+      w.sample("tweezers_node_counter_total", label("node", n.node) + "," + label("name", name),
+               value);
+    }
+  }
+  return w.take();
+}
+
+}  // namespace tweezers::monitor

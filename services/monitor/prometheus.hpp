@@ -1,0 +1,19 @@
+#pragma once
+// A report in the Prometheus text exposition format (version 0.0.4), for Grafana:
+// counters are running totals since the monitor started, latencies are summaries over
+// the whole run, gauges are the latest values.
+#include <string>
+#include <string_view>
+
+#include "services/monitor/report.hpp"
+
+namespace tweezers::monitor {
+
+std::string format_prometheus(const Report& r);
+
+// Escapes a label value: backslash, double quote and newline.
+std::string escape_label(std::string_view value);
+// Metric-name characters only ([a-zA-Z0-9_:]); anything else becomes '_'.
+std::string sanitize_metric_name(std::string_view name);
+
+}  // namespace tweezers::monitor

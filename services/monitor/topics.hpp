@@ -1,0 +1,64 @@
+#pragma once
+// The monitor's DDS shell: one reader per topic, each drained by its own thread as soon
+// as samples arrive (arrival times feed the gap tracker; stamps feed the stage
+// latencies; diagnostics are kept per node). Everything it records is plain data for
+// the DDS-free statistics in this folder.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "services/monitor/config.hpp"
+#include "services/monitor/report.hpp"
+#include "services/monitor/stages.hpp"
+#include "services/runtime/node.hpp"
+
+namespace tweezers::monitor {
+
+class TopicWatchers {
+ public:
+  TopicWatchers(runtime::Node& node, const MonitorConfig& config);
+  ~TopicWatchers();
+  TopicWatchers(const TopicWatchers&) = delete;
+  TopicWatchers& operator=(const TopicWatchers&) = delete;
+
+  // Health counters and gap trackers of every topic, now.
+  std::vector<TopicInput> topics();
+  // Calls fn(StageLatencies&) under the stages' lock (build a report, clear the period).
+  void with_stages(const std::function<void(StageLatencies&)>& fn);
+  std::vector<NodeReport> nodes();
+  // Topics whose writers and our reader disagree on QoS (a writer offering no deadline,
+  // or a longer one than ours, never matches): topic -> incompatible count.
+  std::map<std::string, std::uint32_t> incompatible_qos();
+
+ private:
+  struct Watch {
+    std::string topic;
+    const runtime::TopicHealth* health = nullptr;
+    std::mutex mutex;
+    GapTracker gaps;
+    std::function<bool()> pump;  // waits briefly, takes what arrived; false when idle
+    std::function<std::uint32_t()> incompatible;
+    std::thread thread;
+  };
+  template <class PST, class OnSample>
+  void watch(runtime::Node& node, const std::string& topic, runtime::Role role,
+             std::optional<int> depth, OnSample on_sample);
+  void arrived(Watch& w, std::uint64_t now_ns);
+
+  const MonitorConfig& config_;
+  std::atomic<bool> stop_{false};
+  std::vector<std::unique_ptr<Watch>> watches_;
+  std::vector<std::shared_ptr<void>> readers_;  // type-erased runtime::Reader<...>
+  std::mutex stages_mutex_;
+  StageLatencies stages_;
+  std::mutex nodes_mutex_;
+  std::map<std::string, NodeReport> nodes_;
+};
+
+}  // namespace tweezers::monitor
