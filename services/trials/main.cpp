@@ -1,0 +1,425 @@
+// tweezers-trials: the main job. Runs the whole multi-process pipeline under
+// tweezers-launch, resets the simulator per trial over system/trial, and reports per
+// scenario how often the hand catches the grain and why it fails.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "common/cli.hpp"
+#include "common/clock.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/node.hpp"
+#include "services/runtime/options.hpp"
+#include "services/runtime/shutdown.hpp"
+#include "services/trials/outcome_stats.hpp"
+#include "services/trials/pipeline_process.hpp"
+#include "services/trials/plot.hpp"
+#include "services/trials/report.hpp"
+
+namespace fs = std::filesystem;
+namespace tr = tweezers::runtime;
+namespace msgs = tweezers::msgs;
+using namespace tweezers::trials;
+using tweezers::common::monotonic_ns;
+
+namespace {
+
+const std::vector<std::string> kScenarios = {"plane_slide", "upward", "downward"};
+
+Outcome from_msg(msgs::TrialOutcome o) {
+  switch (o) {
+    case msgs::OUTCOME_GRASPED:
+      return Outcome::kGrasped;
+    case msgs::OUTCOME_FLIPPED:
+      return Outcome::kFlipped;
+    case msgs::OUTCOME_MISSED:
+      return Outcome::kMissed;
+    case msgs::OUTCOME_DROPPED:
+      return Outcome::kDropped;
+    case msgs::OUTCOME_TIMEOUT:
+      return Outcome::kTimeout;
+    case msgs::OUTCOME_LOST:
+      return Outcome::kLost;
+    default:
+      return Outcome::kNoResult;
+  }
+}
+
+// One trial's image-plane and 3-D trajectories, for the report's plots.
+struct Trajectory {
+  std::vector<double> t, target_u, target_v, tip_u, tip_v, target_z, tip_z, target_x, tip_x;
+  void add(const msgs::GroundTruth& g) {
+    const double nan = std::nan("");
+    t.push_back(g.sim_time());
+    target_u.push_back(g.target_visible() ? g.target_u() : nan);
+    target_v.push_back(g.target_visible() ? g.target_v() : nan);
+    tip_u.push_back(g.tip_u());
+    tip_v.push_back(g.tip_v());
+    target_x.push_back(g.target_pos().x());
+    target_z.push_back(g.target_pos().z());
+    tip_x.push_back(g.tip_pos().x());
+    tip_z.push_back(g.tip_pos().z());
+  }
+};
+
+class ProgressBar {
+ public:
+  ProgressBar(std::size_t total, bool quiet)
+      : total_(total), tty_(isatty(STDERR_FILENO)), quiet_(quiet) {}
+  void update(std::size_t done, const std::string& what) {
+    if (quiet_) return;
+    if (tty_) {
+      const int width = 30;
+      const int filled = total_ ? static_cast<int>(width * done / total_) : width;
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, total_, what.c_str());
+      if (done == total_) std::fprintf(stderr, "\n");
+    } else if (done == total_ || done % 10 == 0) {
+      std::fprintf(stderr, "trials: %zu/%zu %s\n", done, total_, what.c_str());
+    }
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+  bool quiet_;
+};
+
+struct Options {
+  std::vector<std::string> scenarios;
+  int trials = 10;
+  std::uint64_t seed = 1;
+  bool realtime = false;
+  bool json = false;
+  bool attach = false;
+  std::string launch_file;
+  std::string out_dir;
+  double trial_timeout_s = 30.0;
+  double ready_timeout_s = 60.0;
+};
+
+class Runner {
+ public:
+  Runner(const Options& o, tr::Node& node, tr::ShutdownSignal& shutdown)
+      : o_(o),
+        node_(node),
+        shutdown_(shutdown),
+        trial_(
+            node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents)),
+        truth_(node.make_reader<msgs::GroundTruthPubSubType>(tr::topics::kGroundTruth,
+                                                             tr::Role::kStatus, {.depth = 4096})),
+        state_(node.make_reader<msgs::JointStatePubSubType>(tr::topics::kJointState,
+                                                            tr::Role::kState)),
+        diag_(node.make_reader<msgs::DiagnosticsPubSubType>(
+            tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {}
+
+  // Waits until the sim and the servo listen on system/trial and the sim publishes.
+  void wait_ready(PipelineProcess* pipeline) {
+    const std::uint64_t end = monotonic_ns() + static_cast<std::uint64_t>(o_.ready_timeout_s * 1e9);
+    while (monotonic_ns() < end && !shutdown_.requested()) {
+      if (pipeline && !pipeline->running()) {
+        throw std::runtime_error("the pipeline exited before it was ready; its log ends with:\n" +
+                                 pipeline->log_tail());
+      }
+      if (trial_.matched() >= 2 && truth_.matched() >= 1) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    throw std::runtime_error(
+        "the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) +
+        " s (system/trial readers matched: " + std::to_string(trial_.matched()) +
+        ", want the sim and the servo; sim/ground_truth writers: " +
+        std::to_string(truth_.matched()) + ")" +
+        (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
+  }
+
+  TrialRecord run_trial(const std::string& scenario, std::uint64_t trial_id, std::uint64_t seed,
+                        Trajectory* trajectory, PipelineProcess* pipeline) {
+    TrialRecord r;
+    r.trial_id = trial_id;
+    r.seed = seed;
+    msgs::TrialControl start;
+    start.trial_id(trial_id);
+    start.command(msgs::TRIAL_START);
+    start.scenario(scenario.c_str());
+    start.seed(seed);
+    start.stamp_ns(monotonic_ns());
+    const std::uint64_t t0 = monotonic_ns();
+    trial_.write(start);
+    const std::uint64_t end = t0 + static_cast<std::uint64_t>(o_.trial_timeout_s * 1e9);
+    msgs::GroundTruth g;
+    while (monotonic_ns() < end && !shutdown_.requested()) {
+      pump_side_topics();
+      if (!truth_.wait(std::chrono::milliseconds(20))) {
+        if (pipeline && !pipeline->running()) {
+          throw std::runtime_error("the pipeline exited during a trial; its log ends with:\n" +
+                                   pipeline->log_tail());
+        }
+        continue;
+      }
+      while (truth_.take(g)) {
+        if (g.trial_id() != trial_id) continue;
+        if (trajectory) trajectory->add(g);
+        if (g.outcome() != msgs::OUTCOME_RUNNING) {
+          r.outcome = from_msg(g.outcome());
+          if (r.outcome == Outcome::kGrasped && g.first_visible_time() >= 0.0) {
+            r.time_to_grasp_s = g.outcome_time() - g.first_visible_time();
+          }
+          r.wall_s = static_cast<double>(monotonic_ns() - t0) / 1e9;
+          return r;
+        }
+      }
+    }
+    r.wall_s = static_cast<double>(monotonic_ns() - t0) / 1e9;
+    return r;  // no_result
+  }
+
+  void stop_trials() {
+    msgs::TrialControl stop;
+    stop.command(msgs::TRIAL_STOP);
+    stop.stamp_ns(monotonic_ns());
+    trial_.write(stop);
+  }
+
+  // End-to-end latency samples (exposure -> command applied) since the last call.
+  std::vector<double> take_latencies() { return std::exchange(latency_us_, {}); }
+
+  // Deadline misses counted so far on every node's readers (sum of their latest reports).
+  std::uint64_t deadline_misses() {
+    pump_side_topics();
+    std::uint64_t total = 0;
+    for (const auto& [node, misses] : misses_by_node_) total += misses;
+    return total;
+  }
+
+ private:
+  void pump_side_topics() {
+    msgs::JointState s;
+    while (state_.take(s)) {
+      const auto& a = s.last_applied();
+      if (a.frame_seq() == last_applied_seq_ || a.applied_ns() == 0 || a.exposure_ns() == 0)
+        continue;
+      last_applied_seq_ = a.frame_seq();
+      if (a.applied_ns() > a.exposure_ns()) {
+        latency_us_.push_back(static_cast<double>(a.applied_ns() - a.exposure_ns()) / 1e3);
+      }
+    }
+    msgs::Diagnostics d;
+    while (diag_.take(d)) {
+      std::uint64_t misses = 0;
+      for (const auto& t : d.topics()) {
+        if (std::string(t.topic().c_str()).rfind("r:", 0) == 0) misses += t.deadline_missed();
+      }
+      misses_by_node_[d.node().c_str()] = misses;
+    }
+  }
+
+  const Options& o_;
+  tr::Node& node_;
+  tr::ShutdownSignal& shutdown_;
+  tr::Writer<msgs::TrialControlPubSubType> trial_;
+  tr::Reader<msgs::GroundTruthPubSubType> truth_;
+  tr::Reader<msgs::JointStatePubSubType> state_;
+  tr::Reader<msgs::DiagnosticsPubSubType> diag_;
+  std::uint64_t last_applied_seq_ = 0;
+  std::vector<double> latency_us_;
+  std::map<std::string, std::uint64_t> misses_by_node_;
+};
+
+std::vector<std::string> write_plots(const std::string& dir,
+                                     const std::vector<std::pair<std::string, Trajectory>>& shown,
+                                     const std::vector<double>& latency_us) {
+  std::vector<std::string> written;
+  for (const auto& [scenario, tr] : shown) {
+    if (tr.t.empty()) continue;
+    std::vector<double> t_ms;
+    const double t0 = tr.t.front();
+    for (double t : tr.t) t_ms.push_back((t - t0) * 1e3);
+    const std::string image = dir + "/" + scenario + "_image_plane.png";
+    write_line_plot(image,
+                    {.title = scenario + ": target and tweezers tip in the image plane",
+                     .x_label = "u [px]",
+                     .y_label = "v [px]",
+                     .invert_y = true,
+                     .equal_aspect = true},
+                    {{"target", tr.target_u, tr.target_v, 0xd62728, false},
+                     {"tweezers tip", tr.tip_u, tr.tip_v, 0x1f77b4, false}});
+    written.push_back(image);
+    const std::string time = dir + "/" + scenario + "_vs_time.png";
+    std::vector<double> tx_mm, tz_mm, px_mm, pz_mm;
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+      tx_mm.push_back(tr.target_x[i] * 1e3);
+      tz_mm.push_back(tr.target_z[i] * 1e3);
+      px_mm.push_back(tr.tip_x[i] * 1e3);
+      pz_mm.push_back(tr.tip_z[i] * 1e3);
+    }
+    write_line_plot(time,
+                    {.title = scenario + ": target and tip against time (cf. paper Figs. 9-10)",
+                     .x_label = "t [ms]",
+                     .y_label = "position [mm]"},
+                    {{"target x", t_ms, tx_mm, 0xd62728, false},
+                     {"tip x", t_ms, px_mm, 0x1f77b4, false},
+                     {"target z", t_ms, tz_mm, 0xff7f0e, true},
+                     {"tip z", t_ms, pz_mm, 0x2ca02c, true}});
+    written.push_back(time);
+  }
+  if (!latency_us.empty()) {
+    const std::string hist = dir + "/latency_histogram.png";
+    write_histogram(hist,
+                    {.title = "end-to-end latency: exposure to command applied",
+                     .x_label = "latency [us]",
+                     .y_label = "count"},
+                    latency_us, 40);
+    written.push_back(hist);
+  }
+  return written;
+}
+
+std::string bin_dir() {
+  std::error_code ec;
+  return fs::read_symlink("/proc/self/exe", ec).parent_path().string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tr::ShutdownSignal shutdown;
+  tweezers::common::Cli cli(
+      "tweezers-trials",
+      "Runs simulated grasp trials of the whole pipeline (sim, tracker, servo, monitor as separate "
+      "processes under tweezers-launch) and reports success rate, time to grasp, failure causes, "
+      "deadline misses and end-to-end latency per scenario.");
+  cli.option("scenario", "NAME", "plane_slide, upward, downward or all", "all");
+  cli.option("trials", "N", "trials per scenario", "10");
+  cli.option("seed", "S", "base seed; trial seeds derive from it", "1");
+  cli.flag("realtime", "run the sim at wall-clock rate (default: lockstep, deterministic)");
+  cli.flag("json", "print the JSON report on stdout instead of the table");
+  cli.option("launch", "FILE", "launch file of the pipeline", "config/launch/sim.yaml");
+  cli.option("out", "DIR", "where the JSON report, plots and pipeline log go", "out/trials");
+  cli.option("trial-timeout", "S", "wall-clock limit of one trial", "30");
+  cli.option("ready-timeout", "S", "wall-clock limit for the pipeline to come up", "60");
+  cli.flag("attach", "use an already running pipeline instead of launching one");
+  cli.option("domain", "ID", "DDS domain id of the pipeline", "0");
+  cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
+  cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
+  cli.epilog(
+      "Exit status: 0 when every trial produced an outcome, 1 otherwise or on error, 2 on bad "
+      "options.");
+  if (auto rc = cli.parse(argc, argv)) return *rc;
+  tweezers::common::Logger log("trials", tweezers::common::LogLevel::kWarn);
+  try {
+    tr::configure_logger(cli, log);
+    Options o;
+    const std::string scenario = cli.get("scenario");
+    if (scenario == "all") {
+      o.scenarios = kScenarios;
+    } else if (std::find(kScenarios.begin(), kScenarios.end(), scenario) != kScenarios.end()) {
+      o.scenarios = {scenario};
+    } else {
+      throw tweezers::common::CliError("--scenario '" + scenario +
+                                       "' is not one of plane_slide, upward, downward, all");
+    }
+    o.trials = static_cast<int>(cli.get_int("trials"));
+    if (o.trials < 1 || o.trials > 100000)
+      throw tweezers::common::CliError("--trials must be 1..100000");
+    o.seed = static_cast<std::uint64_t>(cli.get_int("seed"));
+    o.realtime = cli.has("realtime");
+    o.json = cli.has("json");
+    o.attach = cli.has("attach");
+    o.launch_file = cli.get("launch");
+    o.out_dir = cli.get("out");
+    o.trial_timeout_s = cli.get_double("trial-timeout");
+    o.ready_timeout_s = cli.get_double("ready-timeout");
+    const int domain = static_cast<int>(cli.get_int("domain"));
+    const std::string qos = tr::resolve_qos_file(cli.get_or("qos", ""));
+    std::error_code ec;
+    fs::create_directories(o.out_dir, ec);
+    if (ec) throw std::runtime_error("cannot create --out '" + o.out_dir + "': " + ec.message());
+
+    std::optional<PipelineProcess> pipeline;
+    if (!o.attach) {
+      if (!fs::is_regular_file(o.launch_file, ec)) {
+        throw std::runtime_error("launch file '" + o.launch_file + "' does not exist");
+      }
+      std::vector<std::string> args = {bin_dir() + "/tweezers-launch", o.launch_file, "--domain",
+                                       std::to_string(domain),         "--qos",       qos};
+      if (o.realtime) {
+        args.push_back("--set");
+        args.push_back("sim.arg=--realtime");
+      }
+      pipeline.emplace(args, o.out_dir + "/pipeline.log");
+    }
+    tr::Node node({.name = "trials", .domain_id = domain, .qos_file = qos}, log);
+    Runner runner(o, node, shutdown);
+    if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
+    runner.wait_ready(pipeline ? &*pipeline : nullptr);
+
+    const std::size_t total = o.scenarios.size() * static_cast<std::size_t>(o.trials);
+    ProgressBar bar(total, false);
+    std::vector<ScenarioSummary> summaries;
+    std::vector<std::pair<std::string, std::vector<TrialRecord>>> all_records;
+    std::vector<std::pair<std::string, Trajectory>> shown;
+    std::vector<double> all_latency;
+    std::size_t done = 0;
+    bool all_decided = true;
+    const std::uint64_t run_t0 = monotonic_ns();
+    std::uint64_t trial_id = (monotonic_ns() / 1000) * 1000;  // unique across runner restarts
+    for (std::size_t si = 0; si < o.scenarios.size() && !shutdown.requested(); ++si) {
+      const std::string& name = o.scenarios[si];
+      std::vector<TrialRecord> records;
+      Trajectory first;
+      const std::uint64_t misses_before = runner.deadline_misses();
+      runner.take_latencies();
+      const std::uint64_t t0 = monotonic_ns();
+      for (int i = 0; i < o.trials && !shutdown.requested(); ++i) {
+        const std::uint64_t seed = trial_seed(o.seed, si, static_cast<std::uint64_t>(i));
+        records.push_back(runner.run_trial(name, ++trial_id, seed, i == 0 ? &first : nullptr,
+                                           pipeline ? &*pipeline : nullptr));
+        all_decided = all_decided && records.back().outcome != Outcome::kNoResult;
+        bar.update(++done, name + ": " + outcome_name(records.back().outcome));
+      }
+      const double wall = static_cast<double>(monotonic_ns() - t0) / 1e9;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // one more diagnostics report
+      const std::uint64_t misses = runner.deadline_misses() - misses_before;
+      auto latency = runner.take_latencies();
+      all_latency.insert(all_latency.end(), latency.begin(), latency.end());
+      summaries.push_back(summarize_trials(name, records, misses, latency, wall));
+      all_records.emplace_back(name, std::move(records));
+      shown.emplace_back(name, std::move(first));
+    }
+    runner.stop_trials();
+    const auto plots = write_plots(o.out_dir, shown, all_latency);
+    RunInfo info{o.seed, o.realtime, domain, o.launch_file,
+                 static_cast<double>(monotonic_ns() - run_t0) / 1e9};
+    const std::string json = format_json(info, summaries, all_records, plots);
+    {
+      std::ofstream f(o.out_dir + "/report.json");
+      f << json << "\n";
+      if (!f) throw std::runtime_error("cannot write " + o.out_dir + "/report.json");
+    }
+    if (o.json) {
+      std::puts(json.c_str());
+    } else {
+      std::printf("%s", format_table(summaries).c_str());
+      std::printf("mode: %s, seed %llu; report %s/report.json; plots:",
+                  o.realtime ? "realtime" : "lockstep", static_cast<unsigned long long>(o.seed),
+                  o.out_dir.c_str());
+      for (const auto& p : plots) std::printf(" %s", p.c_str());
+      std::printf("\n");
+    }
+    if (!all_decided) log.error("some trials produced no outcome within --trial-timeout");
+    return all_decided && !shutdown.requested() ? 0 : 1;
+  } catch (const tweezers::common::CliError& e) {
+    log.error("%s", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log.error("%s", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,98 @@
+#include "services/trials/report.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+
+#include "common/json.hpp"
+
+namespace tweezers::trials {
+
+namespace {
+
+std::string line(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string line(const char* fmt, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  return buf;
+}
+
+void summary_json(common::JsonWriter& j, const common::Summary& s) {
+  j.begin_object().key("count").value(s.count).key("p50").value(s.p50).key("p95").value(s.p95);
+  j.key("p99").value(s.p99).key("max").value(s.max).key("mean").value(s.mean).end_object();
+}
+
+}  // namespace
+
+std::string format_table(const std::vector<ScenarioSummary>& summaries) {
+  std::string out;
+  out += line("%-12s %6s %8s %15s %9s %9s  %-40s %8s %9s %9s\n", "scenario", "trials", "success",
+              "95% CI", "ttg p50", "ttg p95", "failures", "dl miss", "e2e p50", "e2e p99");
+  out += line("%-12s %6s %8s %15s %9s %9s  %-40s %8s %9s %9s\n", "", "", "", "", "[ms]", "[ms]", "",
+              "", "[us]", "[us]");
+  for (const auto& s : summaries) {
+    std::string failures;
+    for (std::size_t i = 1; i < kOutcomeNames.size(); ++i) {
+      if (s.outcomes[i] == 0) continue;
+      // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on a chained operator+.
+      if (!failures.empty()) failures.append(" ");
+      failures.append(kOutcomeNames[i]).append("=").append(std::to_string(s.outcomes[i]));
+    }
+    out += line("%-12s %6zu %7.1f%% %6.1f-%5.1f%% %9.1f %9.1f  %-40s %8llu %9.0f %9.0f\n",
+                s.scenario.c_str(), s.trials, 100.0 * s.success_rate, 100.0 * s.success_ci.low,
+                100.0 * s.success_ci.high, s.time_to_grasp_ms.p50, s.time_to_grasp_ms.p95,
+                failures.empty() ? "-" : failures.c_str(),
+                static_cast<unsigned long long>(s.deadline_misses), s.e2e_latency_us.p50,
+                s.e2e_latency_us.p99);
+  }
+  return out;
+}
+
+std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>& summaries,
+                        const std::vector<std::pair<std::string, std::vector<TrialRecord>>>& trials,
+                        const std::vector<std::string>& plots) {
+  common::JsonWriter j;
+  j.begin_object();
+  j.key("seed").value(info.base_seed).key("mode").value(info.realtime ? "realtime" : "lockstep");
+  j.key("domain").value(info.domain).key("launch").value(info.launch_file);
+  j.key("wall_s").value(info.wall_s);
+  j.key("scenarios").begin_array();
+  for (const auto& s : summaries) {
+    j.begin_object().key("scenario").value(s.scenario).key("trials").value(s.trials);
+    j.key("grasped").value(s.grasped).key("success_rate").value(s.success_rate);
+    j.key("success_ci95")
+        .begin_array()
+        .value(s.success_ci.low)
+        .value(s.success_ci.high)
+        .end_array();
+    j.key("time_to_grasp_ms");
+    summary_json(j, s.time_to_grasp_ms);
+    j.key("outcomes").begin_object();
+    for (std::size_t i = 0; i < kOutcomeNames.size(); ++i)
+      j.key(kOutcomeNames[i]).value(s.outcomes[i]);
+    j.end_object();
+    j.key("deadline_misses").value(s.deadline_misses);
+    j.key("e2e_latency_us");
+    summary_json(j, s.e2e_latency_us);
+    j.key("trials_per_second").value(s.trials_per_second);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("trials").begin_array();
+  for (const auto& [scenario, records] : trials) {
+    for (const auto& r : records) {
+      j.begin_object().key("scenario").value(scenario).key("trial_id").value(r.trial_id);
+      j.key("seed").value(r.seed).key("outcome").value(outcome_name(r.outcome));
+      j.key("time_to_grasp_ms").value(r.time_to_grasp_s >= 0 ? r.time_to_grasp_s * 1e3 : -1.0);
+      j.key("wall_s").value(r.wall_s).end_object();
+    }
+  }
+  j.end_array();
+  j.key("plots").array(plots);
+  j.end_object();
+  return j.str();
+}
+
+}  // namespace tweezers::trials

@@ -1,0 +1,2 @@
+tweezers_add_test(NAME test_trials_stats SOURCES test_outcome_stats.cpp test_plot.cpp
+  DEPS tweezers::trials opencv_imgcodecs LABELS unit)
