@@ -1,0 +1,12 @@
+# model/ tests: URDF refusals, the project's hand, Jacobians vs finite differences, camera
+# and image Jacobian, Table I, Eq. 5 vs its integral, grip analysis, no allocation per cycle.
+tweezers_add_test(NAME test_model
+  SOURCES test_urdf_refusals.cpp test_hand_model.cpp test_kinematics.cpp test_camera.cpp
+          test_contact.cpp test_finger_skin.cpp test_grip.cpp
+  DEPS tweezers::model
+  LABELS unit)
+# Its own binary: it replaces operator new to count allocations.
+tweezers_add_test(NAME test_model_no_allocation
+  SOURCES test_no_allocation.cpp
+  DEPS tweezers::model
+  LABELS unit)
