@@ -43,6 +43,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 if(TWEEZERS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)  # tests read the tools' --json output
 endif()
 if(TWEEZERS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
