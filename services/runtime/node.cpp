@@ -121,7 +121,7 @@ DataWriterQos Node::writer_qos(Role role, const EntityOverrides& o) {
       ReturnCode_t::RETCODE_OK) {
     throw RuntimeError("QoS profiles have no data_writer profile '" + writer_profile(role) + "'");
   }
-  if (o.deadline) qos.deadline().period = to_duration(*o.deadline);
+  if (o.deadline && o.deadline->count() > 0) qos.deadline().period = to_duration(*o.deadline);
   if (o.data_sharing) {
     if (*o.data_sharing) {
       qos.data_sharing().automatic();
@@ -139,7 +139,7 @@ DataReaderQos Node::reader_qos(Role role, const EntityOverrides& o) {
       ReturnCode_t::RETCODE_OK) {
     throw RuntimeError("QoS profiles have no data_reader profile '" + reader_profile(role) + "'");
   }
-  if (o.deadline) qos.deadline().period = to_duration(*o.deadline);
+  if (o.deadline && o.deadline->count() > 0) qos.deadline().period = to_duration(*o.deadline);
   if (o.data_sharing) {
     if (*o.data_sharing) {
       qos.data_sharing().automatic();

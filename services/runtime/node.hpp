@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "common/log.hpp"
+#include "services/runtime/deadlines.hpp"
 #include "services/runtime/health.hpp"
 #include "services/runtime/reader.hpp"
 #include "services/runtime/role.hpp"
@@ -46,13 +47,17 @@ struct NodeOptions {
   int domain_id = 0;
   std::string qos_file;  // "" = $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/tweezers.xml
   std::string participant_profile = "tweezers_participant";
+  // Deadlines of the periodic topics derive from this (deadlines.hpp); applied to
+  // every writer and reader unless EntityOverrides::deadline says otherwise.
+  DeadlinePolicy deadlines;
 };
 
 // Per-entity changes on top of the role's XML profile.
 struct EntityOverrides {
-  std::optional<std::chrono::nanoseconds> deadline;  // from the configured rate
-  std::optional<bool> data_sharing;                  // false: force the transports (fault tests)
-  std::optional<int> depth;                          // history depth
+  // Default: deadline_for(topic, NodeOptions::deadlines). A zero duration means none.
+  std::optional<std::chrono::nanoseconds> deadline;
+  std::optional<bool> data_sharing;  // false: force the transports (fault tests)
+  std::optional<int> depth;          // history depth
 };
 
 class LoopStats;  // loop.hpp
@@ -67,6 +72,7 @@ class Node {
   template <class PubSubType>
   Writer<PubSubType> make_writer(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
+    if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
     auto qos = writer_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, true);
     auto listener = std::make_unique<WriterHealthListener>(health, log_);
@@ -83,6 +89,7 @@ class Node {
   template <class PubSubType>
   Reader<PubSubType> make_reader(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
+    if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
     auto qos = reader_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, false);
     auto listener = std::make_unique<ReaderHealthListener>(health, log_);

@@ -15,6 +15,9 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE or "
              "config/qos/tweezers.xml)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
+  cli.option("camera-rate", "HZ",
+             "camera rate the topic deadlines derive from; 0 disables them (default: "
+             "$TWEEZERS_CAMERA_RATE_HZ or 1000)");
 }
 
 NodeOptions node_options(const common::Cli& cli) {
@@ -29,6 +32,15 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--domain " + std::to_string(o.domain_id) + " is out of range [0, 232]");
   }
   o.qos_file = cli.get_or("qos", "");
+  o.deadlines.camera_rate_hz = 1000.0;
+  if (cli.has("camera-rate")) {
+    o.deadlines.camera_rate_hz = cli.get_double("camera-rate");
+  } else if (const char* env = std::getenv("TWEEZERS_CAMERA_RATE_HZ"); env && *env) {
+    o.deadlines.camera_rate_hz = common::parse_double(env, "$TWEEZERS_CAMERA_RATE_HZ");
+  }
+  if (o.deadlines.camera_rate_hz < 0.0 || o.deadlines.camera_rate_hz > 100000.0) {
+    throw common::CliError("--camera-rate must be 0 (no deadlines) or a rate up to 100000 Hz");
+  }
   return o;
 }
 
