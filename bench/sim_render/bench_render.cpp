@@ -13,7 +13,7 @@
 namespace tweezers::sim_render {
 namespace {
 
-enum Flags { kNoise = 1, kBlur = 2, kTable = 4, kSmallRoi = 8 };
+enum Flags { kNoise = 1, kBlur = 2, kTable = 4, kSmallRoi = 8, kNoDisc = 16, kNoTweezers = 32 };
 
 Scene catching_scene(int flags) {
   Scene sc;
@@ -39,6 +39,8 @@ Scene catching_scene(int flags) {
     sc.tweezers.tip_dv = 500.0;
   }
   if (flags & kTable) sc.table = {true, 0.0, 540.0, 1280.0, 548.0};
+  if (flags & kNoDisc) sc.disc.enabled = false;
+  if (flags & kNoTweezers) sc.tweezers.enabled = false;
   return sc;
 }
 
@@ -73,6 +75,9 @@ BENCHMARK(BM_RenderFrame)
     ->Arg(kNoise | kBlur)
     ->Arg(kNoise | kBlur | kTable)
     ->Arg(kNoise | kBlur | kTable | kSmallRoi)
+    ->Arg(kNoise | kBlur | kNoDisc)
+    ->Arg(kNoise | kBlur | kNoTweezers)
+    ->Arg(kNoise | kNoDisc | kNoTweezers)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

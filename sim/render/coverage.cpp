@@ -62,6 +62,7 @@ Edge make_edge(double nx, double ny, double c) noexcept {
   e.flat = axial ? e.footprint : 0.5 * (a - b);
   e.inv_major = 1.0 / a;
   e.inv_corner = axial ? 0.0 : 1.0 / (2.0 * a * b);
+  e.inv_nx = std::abs(nx) < 1e-12 ? 0.0 : 1.0 / nx;
   return e;
 }
 
@@ -76,6 +77,42 @@ double disc_box_area(double x0, double x1, double y0, double y1, double r) noexc
     return area_above(x0, x1, 0.0, r) * 2.0 - area_above(x0, x1, -y0, r) -
            area_above(x0, x1, y1, r);
   return area_above(x0, x1, y0, r) - area_above(x0, x1, y1, r);
+}
+
+DiscRow make_disc_row(double r, double y0, double y1) noexcept {
+  if (y1 <= 0.0) return make_disc_row(r, -y1, -y0);
+  DiscRow row;
+  row.r = r;
+  // Band area = sum of weight * (cap above line h); caps above y0 minus above y1, or
+  // for a band across the centre the two half-discs minus the caps beyond each side.
+  const auto add = [&row, r](double h, double weight) {
+    const int i = row.lines++;
+    row.h[i] = h;
+    row.half[i] = section(h, r);
+    row.weight[i] = weight;
+    row.start[i] = chord_integral(-row.half[i], h, r);
+  };
+  if (y0 < 0.0) {
+    add(0.0, 2.0);
+    add(-y0, -1.0);
+    add(y1, -1.0);
+  } else {
+    add(y0, 1.0);
+    add(y1, -1.0);
+  }
+  return row;
+}
+
+double disc_row_area_left_of(const DiscRow& row, double x) noexcept {
+  double area = 0.0;
+  for (int i = 0; i < row.lines; ++i) {
+    const double s = row.half[i];
+    if (x <= -s) continue;
+    // Right of the chord the cap is whole: its area is the integral up to +half.
+    const double end = x >= s ? s : x;
+    area += row.weight[i] * (chord_integral(end, row.h[i], row.r) - row.start[i]);
+  }
+  return area;
 }
 
 bool make_convex_polygon(const Point* vertices, int count, ConvexPolygon& out) noexcept {
@@ -104,6 +141,7 @@ bool make_convex_polygon(const Point* vertices, int count, ConvexPolygon& out) n
     const double ny = -winding * dx / len;
     const Edge e = make_edge(nx, ny, nx * a.x + ny * a.y);
     out.vertex[static_cast<std::size_t>(i)] = a;
+    out.dx_dy[static_cast<std::size_t>(i)] = std::abs(dy) < 1e-12 ? 0.0 : dx / dy;
     out.edge[static_cast<std::size_t>(i)] = e;
   }
   return true;
@@ -170,21 +208,20 @@ int polygon_band(const ConvexPolygon& poly, double y0, double y1, int* edges, do
   x_max = -std::numeric_limits<double>::infinity();
   int n = 0;
   for (int i = 0; i < poly.count; ++i) {
-    const Point& a = poly.vertex[static_cast<std::size_t>(i)];
+    const auto ii = static_cast<std::size_t>(i);
+    const Point& a = poly.vertex[ii];
     const Point& b = poly.vertex[static_cast<std::size_t>((i + 1) % poly.count)];
-    if (std::max(a.y, b.y) < y0 || std::min(a.y, b.y) > y1) continue;
+    const double lo = std::max(y0, std::min(a.y, b.y));
+    const double hi = std::min(y1, std::max(a.y, b.y));
+    if (lo > hi) continue;
     edges[n++] = i;
-    double t0 = 0.0;
-    double t1 = 1.0;
-    const double dy = b.y - a.y;
-    if (std::abs(dy) >= 1e-12) {
-      const double ta = (y0 - a.y) / dy;
-      const double tb = (y1 - a.y) / dy;
-      t0 = std::max(0.0, std::min(ta, tb));
-      t1 = std::min(1.0, std::max(ta, tb));
+    const double slope = poly.dx_dy[ii];
+    double xa = a.x + (lo - a.y) * slope;
+    double xb = a.x + (hi - a.y) * slope;
+    if (std::abs(b.y - a.y) < 1e-12) {  // horizontal: the whole edge lies in the band
+      xa = a.x;
+      xb = b.x;
     }
-    const double xa = a.x + t0 * (b.x - a.x);
-    const double xb = a.x + t1 * (b.x - a.x);
     x_min = std::min({x_min, xa, xb});
     x_max = std::max({x_max, xa, xb});
   }

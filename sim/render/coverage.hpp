@@ -20,6 +20,20 @@ double halfplane_fraction(double t, double nx, double ny) noexcept;
 // (x0 <= x1, y0 <= y1). Exact, by integrating the circle's chord in closed form.
 double disc_box_area(double x0, double x1, double y0, double y1, double r) noexcept;
 
+// One pixel row y0 <= y <= y1 of a disc of radius r centred at the origin, set up so that
+// the area left of x, F(x), costs at most one arcsine per chord line: a pixel's coverage
+// is F(x1) - F(x0) and neighbours share their common boundary.
+struct DiscRow {
+  double r = 0.0;
+  int lines = 0;          // 2, or 3 when the row straddles the centre
+  double h[3] = {};       // chord lines y = h (h >= 0, mirrored below the centre)
+  double half[3] = {};    // half-chord of each line: it meets the circle at x = +-half
+  double weight[3] = {};  // +1 / -1 / +2: how each line's cap adds up to the row band
+  double start[3] = {};   // the antiderivative at x = -half, so F(-infinity) = 0
+};
+DiscRow make_disc_row(double r, double y0, double y1) noexcept;
+double disc_row_area_left_of(const DiscRow& row, double x) noexcept;
+
 // A convex polygon with its edges as outward half-planes: a point p is inside when
 // n . p - c < 0 for every edge. footprint is the half-extent of a unit pixel along n.
 // A straight edge as the half-plane n . p - c < 0 (n unit), with what
@@ -32,6 +46,7 @@ struct Edge {
   double flat = 0.0;        // (max - min of |nx|, |ny|) / 2: where the fraction is linear
   double inv_major = 0.0;   // 1 / max(|nx|, |ny|)
   double inv_corner = 0.0;  // 1 / (2 |nx| |ny|), 0 for an axis-aligned edge
+  double inv_nx = 0.0;      // 1 / nx, 0 for a horizontal edge (nx == 0)
 };
 
 Edge make_edge(double nx, double ny, double c) noexcept;
@@ -56,6 +71,9 @@ struct ConvexPolygon {
   static constexpr int kMaxVertices = 8;
   using Edge = sim_render::Edge;
   std::array<Point, kMaxVertices> vertex{};
+  // d x / d y along edge i (vertex i to i + 1), 0 for a horizontal edge: row extents
+  // without divisions.
+  std::array<double, kMaxVertices> dx_dy{};
   std::array<Edge, kMaxVertices> edge{};
   int count = 0;
 };

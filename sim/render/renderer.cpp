@@ -231,8 +231,13 @@ void Renderer::prepare(const Scene& sc) {
       }
     }
   }
+  tweezers_top_all_ = *std::min_element(tweezers_top_, tweezers_top_ + samples_);
+  tweezers_bottom_all_ = *std::max_element(tweezers_bottom_, tweezers_bottom_ + samples_);
   if (sc.disc.enabled) {
     disc_radius_ = sc.disc.radius;
+    const double v_end = sc.disc.v + sc.disc.dv * t_exp;
+    disc_top_ = std::min(sc.disc.v, v_end) - sc.disc.radius;
+    disc_bottom_ = std::max(sc.disc.v, v_end) + sc.disc.radius;
     const double n =
         std::sqrt(sc.disc.light_x * sc.disc.light_x + sc.disc.light_y * sc.disc.light_y +
                   sc.disc.light_z * sc.disc.light_z);
@@ -284,12 +289,26 @@ void Renderer::shade_disc(int k, int y, Span span) noexcept {
   const double dy = y - c.v;
   const double shadow = shadow_grey_;
   const double gain = lit_grey_ - shadow_grey_;
+  const DiscRow row = make_disc_row(r, dy - 0.5, dy + 0.5);
+  // Area left of the boundary between columns x and x + 1, kept for the next pixel: rim
+  // pixels come in runs, so each boundary's arcsines are evaluated once.
+  int known_boundary = span.lo - 2;
+  double known_area = 0.0;
+  const auto area_left_of_boundary = [&](int boundary) {
+    if (boundary == known_boundary) return known_area;
+    return disc_row_area_left_of(row, boundary + 0.5 - c.u);
+  };
   for (int x = span.lo; x < span.hi; ++x) {
     const double dx = x - c.u;
     const double d2 = dx * dx + dy * dy;
     if (d2 >= outer2) continue;
-    const double coverage =
-        d2 <= inner2 ? 1.0 : disc_box_area(dx - 0.5, dx + 0.5, dy - 0.5, dy + 0.5, r);
+    double coverage = 1.0;
+    if (d2 > inner2) {
+      const double left = area_left_of_boundary(x - 1);
+      known_area = area_left_of_boundary(x);
+      known_boundary = x;
+      coverage = known_area - left;
+    }
     if (coverage <= 0.0) continue;
     // Shade with the normal under the pixel centre (on the limb for rim pixels whose
     // centre lies outside).
@@ -319,9 +338,9 @@ void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
     if (std::abs(e.nx) < 1e-12) {
       if (rhs < 0.0) inner_lo = std::numeric_limits<double>::infinity();  // none inside
     } else if (e.nx > 0.0) {
-      inner_hi = std::min(inner_hi, rhs / e.nx);
+      inner_hi = std::min(inner_hi, rhs * e.inv_nx);
     } else {
-      inner_lo = std::max(inner_lo, rhs / e.nx);
+      inner_lo = std::max(inner_lo, rhs * e.inv_nx);
     }
   }
   int full_lo = span.hi;
@@ -333,9 +352,28 @@ void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
                                           static_cast<double>(span.hi)));
   }
   const auto edge_pixels = [&](int lo, int hi) {
+    if (lo >= hi) return;
+    // Edges that hold the whole run inside their half-plane cannot change its coverage
+    // (s is linear in x, so both ends tell); usually one edge is left, and its exact
+    // fraction is all a pixel needs.
+    int active[ConvexPolygon::kMaxVertices];
+    int n = 0;
+    for (int i = 0; i < edge_count; ++i) {
+      const auto& e = poly.edge[static_cast<std::size_t>(edges[i])];
+      const double s_lo = e.nx * lo + e.ny * y - e.c;
+      const double s_hi = e.nx * (hi - 1) + e.ny * y - e.c;
+      if (std::max(s_lo, s_hi) > -e.footprint) active[n++] = edges[i];
+    }
+    if (n == 1) {
+      const Edge& e = poly.edge[static_cast<std::size_t>(active[0])];
+      for (int x = lo; x < hi; ++x) {
+        cover_sum_[static_cast<std::size_t>(x)] += static_cast<float>(edge_fraction(e, x, y));
+      }
+      return;
+    }
     for (int x = lo; x < hi; ++x) {
       cover_sum_[static_cast<std::size_t>(x)] +=
-          static_cast<float>(polygon_pixel_coverage(poly, edges, edge_count, x, y));
+          static_cast<float>(polygon_pixel_coverage(poly, active, n, x, y));
     }
   };
   edge_pixels(span.lo, full_lo);
@@ -353,10 +391,15 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
       dirty_hi = std::max(dirty_hi, s.hi);
     }
   };
+  // Most rows meet neither primitive at any sample: one test each instead of a span
+  // search per sample.
+  const bool disc_row = sc.disc.enabled && y + 0.5 > disc_top_ && y - 0.5 < disc_bottom_;
+  const bool tweezers_row =
+      sc.tweezers.enabled && y + 0.5 >= tweezers_top_all_ && y - 0.5 <= tweezers_bottom_all_;
   for (int k = 0; k < samples_; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    disc_spans_[i] = sc.disc.enabled ? disc_span(k, y) : Span{};
-    tweezers_spans_[i] = sc.tweezers.enabled ? tweezers_span(k, y) : Span{};
+    disc_spans_[i] = disc_row ? disc_span(k, y) : Span{};
+    tweezers_spans_[i] = tweezers_row ? tweezers_span(k, y) : Span{};
     add(disc_spans_[i]);
     add(tweezers_spans_[i]);
   }
@@ -420,12 +463,18 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
   }
   const float scale = 1.0f / static_cast<float>(samples_);
   const float tweezers = tweezers_grey_;
-  const std::int16_t* noise = noise_.samples() + offset;
+  // Restrict-qualified: the byte stores could otherwise alias the float rows, which
+  // keeps the compiler from vectorising the loop.
+  const float* __restrict base = base_.data();
+  const float* __restrict disc = disc_sum_.data();
+  const float* __restrict cover = cover_sum_.data();
+  const std::int16_t* __restrict noise = noise_.samples() + offset;
+  std::uint8_t* __restrict pixels = out;
   for (std::size_t x = lo; x < hi; ++x) {
-    const float under = base_[x] + disc_sum_[x] * scale;
-    const float signal = under + cover_sum_[x] * scale * (tweezers - under);
+    const float under = base[x] + disc[x] * scale;
+    const float signal = under + cover[x] * scale * (tweezers - under);
     const int grey = static_cast<int>(signal + 0.5f) + noise[x];
-    out[x] = static_cast<std::uint8_t>(std::clamp(grey, 0, 255));
+    pixels[x] = static_cast<std::uint8_t>(std::clamp(grey, 0, 255));
   }
 }
 

@@ -70,8 +70,12 @@ class Renderer {
   DiscSample disc_[kMaxBlurSamples];
   ConvexPolygon tweezers_[kMaxBlurSamples];
   // Vertical extent of each sample's outline, so rows away from it skip the span search.
-  double tweezers_top_[kMaxBlurSamples];
-  double tweezers_bottom_[kMaxBlurSamples];
+  double tweezers_top_[kMaxBlurSamples] = {};
+  double tweezers_bottom_[kMaxBlurSamples] = {};
+  double tweezers_top_all_ = 0.0;  // over all samples
+  double tweezers_bottom_all_ = 0.0;
+  double disc_top_ = 0.0;  // rows the grain can touch during the exposure
+  double disc_bottom_ = 0.0;
   int tweezers_edges_[kMaxBlurSamples][ConvexPolygon::kMaxVertices];
   int tweezers_edge_count_[kMaxBlurSamples];
   double disc_radius_ = 0.0;

@@ -72,6 +72,25 @@ TEST(DiscBoxArea, MatchesGridIntegrationOnRimPixels) {
   }
 }
 
+TEST(DiscRow, DifferencesAreTheBoxAreas) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> radius(0.6, 40.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const double r = radius(rng);
+    const double y0 = unit(rng) * (r + 1.0);
+    const DiscRow row = make_disc_row(r, y0, y0 + 1.0);
+    const double x0 = unit(rng) * (r + 1.0);
+    const double width = 0.5 * (unit(rng) + 1.0) * r;
+    EXPECT_NEAR(disc_row_area_left_of(row, x0 + width) - disc_row_area_left_of(row, x0),
+                disc_box_area(x0, x0 + width, y0, y0 + 1.0, r), 1e-9)
+        << "r " << r << " y0 " << y0 << " x0 " << x0;
+  }
+  const DiscRow middle = make_disc_row(2.0, -0.5, 0.5);
+  EXPECT_DOUBLE_EQ(disc_row_area_left_of(middle, -5.0), 0.0);
+  EXPECT_NEAR(disc_row_area_left_of(middle, 5.0), disc_box_area(-5, 5, -0.5, 0.5, 2.0), 1e-12);
+}
+
 TEST(ConvexPolygon, RefusesDegenerateAndConcaveOutlines) {
   ConvexPolygon poly;
   const Point line[3] = {{0, 0}, {1, 1}, {2, 2}};
