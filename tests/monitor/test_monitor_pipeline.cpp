@@ -1,0 +1,228 @@
+// tweezers-monitor against a real publisher process: features and joint states at
+// 500 Hz with known stamps, a 200 ms pause, then 500 Hz again. The monitor must count
+// the pause's deadline misses (DDS and its own arrival gaps), report the stage
+// latencies the stamps encode, show the publisher's diagnostics, and serve /metrics.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  std::vector<std::string> copy = args;
+  std::vector<char*> argv;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+// Exit code, or -1 if it did not end within the timeout.
+int wait_exit(pid_t pid, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return -1;
+}
+
+std::string http_get(int port, const std::string& path) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    ::close(fd);
+    return "";
+  }
+  const std::string req = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  ::send(fd, req.data(), req.size(), 0);
+  std::string out;
+  char buf[8192];
+  ssize_t n = 0;
+  while ((n = ::recv(fd, buf, sizeof buf, 0)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  ::close(fd);
+  return out;
+}
+
+// The flat JSON object of one topic or stage inside a report line.
+std::string object_with(const std::string& json, const std::string& key_value) {
+  const auto at = json.find(key_value);
+  if (at == std::string::npos) return "";
+  const auto begin = json.rfind('{', at);
+  return json.substr(begin, json.find('}', at) - begin + 1);
+}
+
+double number(const std::string& object, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(object, m, std::regex("\"" + key + "\":(-?[0-9.eE+-]+)"))) return -1.0;
+  return std::stod(m[1]);
+}
+
+class MonitorPipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* bin = std::getenv("TWEEZERS_BIN_DIR");
+    const char* domain = std::getenv("TWEEZERS_TEST_DOMAIN");
+    ASSERT_TRUE(bin && domain) << "run through ctest (TWEEZERS_BIN_DIR, TWEEZERS_TEST_DOMAIN)";
+    monitor_ = (fs::path(bin) / "tweezers-monitor").string();
+    domain_ = domain;
+    dir_ = fs::temp_directory_path() / ("monitor_it_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    for (pid_t p : {monitor_pid_, publisher_pid_}) {
+      if (p > 0) {
+        kill(p, SIGKILL);
+        waitpid(p, nullptr, 0);
+      }
+    }
+    fs::remove_all(dir_);
+    [[maybe_unused]] const int rc = std::system("fastdds shm clean > /dev/null 2>&1");
+  }
+  std::string monitor_, domain_;
+  fs::path dir_;
+  pid_t monitor_pid_ = -1, publisher_pid_ = -1;
+};
+
+TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
+  std::ofstream(dir_ / "monitor.yaml") << "camera_rate_hz: 500\nstate_rate_hz: 500\n"
+                                          "deadline_factor: 2\nreport_period_s: 0.5\n";
+  const int port = 20000 + std::atoi(domain_.c_str());
+  monitor_pid_ = spawn(
+      {monitor_, "--config", (dir_ / "monitor.yaml").string(), "--domain", domain_, "--json-out",
+       (dir_ / "report.jsonl").string(), "--metrics-port", std::to_string(port), "--json"},
+      dir_ / "monitor.out", dir_ / "monitor.err");
+  ASSERT_GT(monitor_pid_, 0);
+  publisher_pid_ = spawn({MONITOR_TEST_PUBLISHER, "--domain", domain_, "--rate", "500", "--run-s",
+                          "1", "--pause-ms", "200", "--deadline-ms", "4"},
+                         dir_ / "pub.out", dir_ / "pub.err");
+  ASSERT_GT(publisher_pid_, 0);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (read_file(dir_ / "pub.out").find("resumed") == std::string::npos &&
+         std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_NE(read_file(dir_ / "pub.out").find("resumed"), std::string::npos)
+      << read_file(dir_ / "pub.err");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // 1.2 s more at 500 Hz
+
+  const std::string metrics = http_get(port, "/metrics");
+  EXPECT_EQ(metrics.rfind("HTTP/1.0 200 OK", 0), 0u)
+      << metrics.substr(0, 200) << read_file(dir_ / "monitor.err");
+  for (const char* name : {"# TYPE tweezers_topic_deadline_missed_total counter",
+                           "tweezers_topic_samples_total{topic=\"vision/features\"}",
+                           "tweezers_topic_rate_hz{topic=\"hand/joint_state\"}",
+                           "tweezers_topic_liveliness_changes_total{topic=\"vision/features\"}",
+                           "tweezers_topic_samples_lost_total{topic=\"camera/frame\"}",
+                           "# TYPE tweezers_stage_latency_seconds summary",
+                           "tweezers_stage_latency_seconds{stage=\"end_to_end\",quantile=\"0.99\"}",
+                           "tweezers_node_loop_overruns_total{node=\"test-publisher\"}"}) {
+    EXPECT_NE(metrics.find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(http_get(port, "/").rfind("HTTP/1.0 404", 0), 0u);
+
+  kill(monitor_pid_, SIGTERM);
+  ASSERT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(15)), 0)
+      << read_file(dir_ / "monitor.err");
+  monitor_pid_ = -1;
+
+  // Stopped after the monitor, so every report saw the writers alive.
+  kill(publisher_pid_, SIGTERM);
+  ASSERT_EQ(wait_exit(publisher_pid_, std::chrono::seconds(15)), 0) << read_file(dir_ / "pub.err");
+  publisher_pid_ = -1;
+
+  const std::string summary = read_file(dir_ / "monitor.out");
+  ASSERT_NE(summary.find("\"final\":true"), std::string::npos) << summary;
+  const std::string lines = read_file(dir_ / "report.jsonl");
+  EXPECT_GE(std::count(lines.begin(), lines.end(), '\n'), 4);
+
+  const std::string features = object_with(summary, "\"topic\":\"vision/features\"");
+  ASSERT_FALSE(features.empty()) << summary;
+  // 1 s + 1.2 s at 500 Hz; the monitor may lose a few to scheduling, not hundreds.
+  EXPECT_GE(number(features, "samples"), 1000.0) << features;
+  EXPECT_LE(number(features, "samples"), 1300.0) << features;
+  EXPECT_DOUBLE_EQ(number(features, "deadline_ms"), 4.0);
+  // A 200 ms pause is 50 deadline periods of 4 ms: DDS and the arrival gaps see them
+  // (more only if this loaded machine stalls the publisher as well).
+  EXPECT_GE(number(features, "deadline_missed"), 45.0) << features;
+  EXPECT_LE(number(features, "deadline_missed"), 400.0) << features;
+  EXPECT_GE(number(features, "gap_missed"), 45.0) << features;
+  EXPECT_GE(number(features, "max_gap_ms"), 195.0) << features;
+  // The writer came alive and still is.
+  EXPECT_GE(number(features, "liveliness_changes"), 1.0) << features;
+  EXPECT_EQ(number(features, "alive_writers"), 1.0) << features;
+  EXPECT_LT(number(features, "max_gap_ms"), 1000.0) << features;
+  EXPECT_EQ(number(features, "malformed"), 0.0) << features;
+  const std::string state = object_with(summary, "\"topic\":\"hand/joint_state\"");
+  EXPECT_GE(number(state, "deadline_missed"), 45.0) << state;
+
+  // Stage latencies are those the publisher wrote into the stamps (1/64 resolution).
+  const auto total_p50 = [&](const std::string& stage) {
+    const auto at = summary.find("\"stage\":\"" + stage + "\"");
+    const std::string rest = summary.substr(at, summary.find("\"stage\"", at + 8) - at);
+    const std::string total = rest.substr(rest.find("\"total\""));
+    return std::pair{number(total, "p50_us"), number(total, "count")};
+  };
+  const auto [f2f, f2f_n] = total_p50("frame_to_features");
+  EXPECT_NEAR(f2f, 200.0, 200.0 / 64 + 0.01);
+  EXPECT_GE(f2f_n, 900.0);
+  const auto [e2e, e2e_n] = total_p50("end_to_end");
+  EXPECT_NEAR(e2e, 800.0, 800.0 / 64 + 0.01);
+  EXPECT_GE(e2e_n, 900.0);
+  const auto [c2a, c2a_n] = total_p50("command_to_applied");
+  EXPECT_NEAR(c2a, 100.0, 100.0 / 64 + 0.01);
+  // Nothing published frames: that stage stays empty rather than invented.
+  EXPECT_EQ(total_p50("exposure_to_frame").second, 0.0);
+
+  // The publisher's own diagnostics reached the monitor.
+  EXPECT_NE(summary.find("\"node\":\"test-publisher\""), std::string::npos) << summary;
+}
+
+TEST_F(MonitorPipeline, BadConfigurationIsRefusedWithFileAndKey) {
+  std::ofstream(dir_ / "bad.yaml") << "camera_rate_hz: 500\nreport_period: 1\n";
+  monitor_pid_ = spawn({monitor_, "--config", (dir_ / "bad.yaml").string(), "--domain", domain_},
+                       dir_ / "out", dir_ / "err");
+  EXPECT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(10)), 1);
+  monitor_pid_ = -1;
+  EXPECT_NE(read_file(dir_ / "err").find("bad.yaml:2: key 'report_period': unknown key"),
+            std::string::npos)
+      << read_file(dir_ / "err");
+}
+
+}  // namespace
