@@ -35,3 +35,6 @@ filter:
   predict_s: 0.0         # report positions this far ahead of the exposure (pipeline latency)
   nominal_dt_s: 0.001    # frame period assumed when stamps do not advance
   gate_px: 20            # a larger jump restarts the filter
+
+node:
+  frame_deadline_ms: 5   # camera/frame deadline; misses are counted in system/diagnostics

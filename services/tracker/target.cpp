@@ -8,10 +8,13 @@
 
 namespace tweezers::tracker {
 namespace {
-// Levels are read this far inside and outside the edge: beyond the one-pixel
-// anti-aliasing ramp and a little motion blur.
-constexpr double kLevelNear = 2.5;
-constexpr double kLevelFar = 4.0;
+// The inside level is read just past the anti-aliasing ramp (which bilinear sampling
+// widens to +-1 px): a shaded ball's brightness changes fast near its limb, so a level read
+// deeper inside would set the half-way threshold too high on the lit side.
+constexpr double kInsideNear = 1.1;
+constexpr double kInsideFar = 1.6;
+constexpr double kOutsideNear = 1.5;
+constexpr double kOutsideFar = 3.0;
 constexpr int kMaxSamples = 512;
 }  // namespace
 
@@ -35,7 +38,7 @@ TargetRefiner::TargetRefiner(const TargetConfig& config, double bright_delta)
 
 int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, double range,
                           double step, double background, bool local_threshold) noexcept {
-  const double reach = std::max(range, kLevelFar);
+  const double reach = std::max(range, kOutsideFar);
   const double t0 = std::max(0.5, r - reach);
   const double t1 = r + reach;
   const int n = std::min(kMaxSamples, static_cast<int>((t1 - t0) / step) + 1);
@@ -51,8 +54,8 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
     if (!inside_image) continue;
     auto index_of = [&](double t) { return static_cast<int>(std::lround((t - t0) / step)); };
     double inside = 0, outside = 0;
-    if (!mean_range(p, n, index_of(r - kLevelFar), index_of(r - kLevelNear), inside) ||
-        !mean_range(p, n, index_of(r + kLevelNear), index_of(r + kLevelFar), outside))
+    if (!mean_range(p, n, index_of(r - kInsideFar), index_of(r - kInsideNear), inside) ||
+        !mean_range(p, n, index_of(r + kOutsideNear), index_of(r + kOutsideFar), outside))
       continue;
     double thr = background + 0.5 * bright_delta_;
     if (local_threshold) {

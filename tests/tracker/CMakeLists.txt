@@ -4,3 +4,8 @@ tweezers_add_test(NAME test_tracker_tracking SOURCES test_tracker_tracking.cpp
   DEPS tweezers::tracker tweezers::sim_render LABELS unit)
 tweezers_add_test(NAME test_tracker_config SOURCES test_tracker_config.cpp
   DEPS tweezers::tracker LABELS unit)
+tweezers_add_test(NAME test_tracker_offline SOURCES test_tracker_offline.cpp
+  DEPS tweezers::tracker_offline tweezers::sim_render opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
+  LABELS unit)
+# The executable under test must be built with the test.
+add_dependencies(test_tracker_offline tweezers-tracker)

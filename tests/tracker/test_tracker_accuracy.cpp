@@ -2,6 +2,7 @@
 // target < 0.1 px RMS and tip < 0.5 px RMS at noise sigma 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -24,6 +25,13 @@ struct Errors {
   double tip_rms() const { return std::sqrt(tip_sq / tip_found); }
 };
 
+double distance_to_segment(double u, double v, const sim_render::Tweezers& t) {
+  const double ex = t.grip_u - t.tip_u, ey = t.grip_v - t.tip_v;
+  const double s =
+      std::clamp(((u - t.tip_u) * ex + (v - t.tip_v) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+  return std::hypot(u - t.tip_u - s * ex, v - t.tip_v - s * ey);
+}
+
 // Each frame is acquired from scratch (reset), so this measures single-frame accuracy,
 // not the filter's smoothing.
 Errors run(const sim_render::SensorConfig& sc, int frames, std::uint32_t seed,
@@ -41,6 +49,10 @@ Errors run(const sim_render::SensorConfig& sc, int frames, std::uint32_t seed,
       s.disc.u += 150;
     }
     s.tweezers.grip_v = s.tweezers.tip_v - 80.0 - 200.0 * frac(rng);
+    // Nor behind the shaft (occlusion is tested in test_tracker_tracking).
+    while (distance_to_segment(s.disc.u, s.disc.v, s.tweezers) < s.disc.radius + 20.0) {
+      s.disc.v += 60.0;
+    }
     if (tweak) tweak(s);
     const auto f = render(renderer, s);
     tracker.reset();
@@ -48,15 +60,19 @@ Errors run(const sim_render::SensorConfig& sc, int frames, std::uint32_t seed,
     EXPECT_EQ(tracker.step(f.view(), 1000, out), StepStatus::kOk);
     ++e.n;
     if (out.target.valid) {
-      const double d =
-          std::hypot(out.target.measured_u - s.disc.u, out.target.measured_v - s.disc.v);
+      // With motion blur the truth is the mid-exposure position.
+      const double half = 0.5 * s.exposure_s;
+      const double d = std::hypot(out.target.measured_u - (s.disc.u + s.disc.du * half),
+                                  out.target.measured_v - (s.disc.v + s.disc.dv * half));
       e.target_sq += d * d;
       e.target_max = std::max(e.target_max, d);
       ++e.target_found;
     }
     if (out.tip.valid) {
+      const double half = 0.5 * s.exposure_s;
       const double d =
-          std::hypot(out.tip.measured_u - s.tweezers.tip_u, out.tip.measured_v - s.tweezers.tip_v);
+          std::hypot(out.tip.measured_u - (s.tweezers.tip_u + s.tweezers.tip_du * half),
+                     out.tip.measured_v - (s.tweezers.tip_v + s.tweezers.tip_dv * half));
       e.tip_sq += d * d;
       e.tip_max = std::max(e.tip_max, d);
       ++e.tip_found;
@@ -78,6 +94,31 @@ TEST(TrackerAccuracy, NoiseFreeFramesAreMeasuredAlmostExactly) {
 
 TEST(TrackerAccuracy, WithSensorNoiseSigma2MeetsTheIssuesFigures) {
   const Errors e = run(sensor(2.0), 60, 2);
+  EXPECT_EQ(e.target_found, e.n);
+  EXPECT_EQ(e.tip_found, e.n);
+  EXPECT_LT(e.target_rms(), 0.1);
+  EXPECT_LT(e.tip_rms(), 0.5);
+}
+
+TEST(TrackerAccuracy, OffAxisLightStillGivesTheSilhouettesCentre) {
+  // The intensity centroid of such a ball leans toward the light; its outline does not.
+  const Errors e = run(sensor(2.0), 60, 3, [](sim_render::Scene& s) {
+    s.disc.light_x = 0.3;
+    s.disc.light_y = -0.4;
+  });
+  EXPECT_EQ(e.target_found, e.n);
+  EXPECT_LT(e.target_rms(), 0.1);
+}
+
+TEST(TrackerAccuracy, MotionBlurKeepsTheMidExposurePosition) {
+  // 1 ms exposure at 2000 px/s: 2 px of blur. The truth is the mid-exposure position.
+  sim_render::SensorConfig sc = sensor(2.0);
+  const Errors e = run(sc, 40, 4, [](sim_render::Scene& s) {
+    s.exposure_s = 0.001;
+    s.disc.du = -2000.0;
+    s.disc.dv = 600.0;
+    s.tweezers.tip_du = s.tweezers.grip_du = 400.0;
+  });
   EXPECT_EQ(e.target_found, e.n);
   EXPECT_EQ(e.tip_found, e.n);
   EXPECT_LT(e.target_rms(), 0.1);

@@ -1,0 +1,86 @@
+#include "services/tracker/node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "common/clock.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/node.hpp"
+#include "services/runtime/options.hpp"
+#include "services/runtime/role.hpp"
+#include "services/tracker/frame_check.hpp"
+#include "services/tracker/tracker.hpp"
+
+namespace tweezers::tracker {
+namespace {
+
+void fill_point(const FeatureEstimate& e, msgs::ImagePoint& p) {
+  p.valid(e.valid);
+  p.quality(static_cast<float>(e.quality));
+  p.u(e.u);
+  p.v(e.v);
+  p.du(e.du);
+  p.dv(e.dv);
+}
+
+}  // namespace
+
+int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger& log,
+             runtime::ShutdownSignal& shutdown) {
+  runtime::Node node(runtime::node_options(cli), log);
+  const auto deadline =
+      std::chrono::nanoseconds(static_cast<std::int64_t>(config.node.frame_deadline_ms * 1e6));
+  auto frames = node.make_reader<msgs::FramePubSubType>(
+      runtime::topics::kFrame, runtime::Role::kFrames, {.deadline = deadline});
+  auto features = node.make_writer<msgs::FeaturesPubSubType>(runtime::topics::kFeatures,
+                                                             runtime::Role::kFeatures);
+  auto& bad_frames = node.counter("tracker.bad_frames");
+  auto& acquisitions = node.counter("tracker.acquisitions");
+  auto& target_missing = node.counter("tracker.target_missing");
+  auto& tip_missing = node.counter("tracker.tip_missing");
+  auto& write_failures = node.counter("tracker.write_failures");
+  node.start_diagnostics();
+
+  Tracker tracker(config);
+  TrackerOutput out;
+  msgs::Features msg;
+  std::uint64_t seq = 0;
+  log.info("tracking camera/frame -> vision/features (domain %d)", node.options().domain_id);
+  while (!shutdown.requested()) {
+    if (!frames.wait(std::chrono::milliseconds(100))) continue;
+    frames.take_loaned([&](const msgs::Frame& f, const auto&) {
+      const std::uint64_t received = common::monotonic_ns();
+      const FrameGeometry g{f.width(), f.height(),       f.roi_x(),
+                            f.roi_y(), f.sensor_width(), f.sensor_height()};
+      if (const char* why = check_frame_geometry(g, f.data().size())) {
+        bad_frames.add();
+        log.warn("frame %llu refused: %s", static_cast<unsigned long long>(f.trace().frame_seq()),
+                 why);
+        return;
+      }
+      const ImageView view{f.data().data(), f.width(), f.height(), f.width(), f.roi_x(), f.roi_y()};
+      if (tracker.step(view, f.trace().exposure_ns(), out) != StepStatus::kOk) {
+        bad_frames.add();
+        return;
+      }
+      if (out.acquisition_ran) acquisitions.add();
+      if (!out.target.valid) target_missing.add();
+      if (!out.tip.valid) tip_missing.add();
+      msg.trace(f.trace());
+      fill_point(out.target, msg.target());
+      fill_point(out.tip, msg.tip());
+      msg.target_radius_px(static_cast<float>(out.target_radius_px));
+      msg.tracker_seq(++seq);
+      const std::uint64_t done = common::monotonic_ns();
+      msg.processing_ns(static_cast<std::uint32_t>(
+          std::min<std::uint64_t>(done - received, std::numeric_limits<std::uint32_t>::max())));
+      msg.trace().features_pub_ns(done);
+      if (!features.write(msg)) write_failures.add();
+    });
+  }
+  node.publish_diagnostics();
+  return 0;
+}
+
+}  // namespace tweezers::tracker

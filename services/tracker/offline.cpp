@@ -1,0 +1,172 @@
+#include "services/tracker/offline.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/json.hpp"
+
+namespace tweezers::tracker {
+namespace {
+
+void feature_json(common::JsonWriter& j, const FeatureEstimate& f) {
+  j.begin_object();
+  j.key("valid").value(f.valid);
+  j.key("acquired").value(f.acquired);
+  j.key("quality").value(f.quality);
+  j.key("u").value(f.u);
+  j.key("v").value(f.v);
+  j.key("du").value(f.du);
+  j.key("dv").value(f.dv);
+  j.key("measured_u").value(f.measured_u);
+  j.key("measured_v").value(f.measured_v);
+}
+
+// Runs one decoded image through the tracker, filling frame.
+void process(Tracker& tracker, const cv::Mat& decoded, OfflineFrame& frame) {
+  cv::Mat gray;
+  if (decoded.channels() == 3) {
+    cv::cvtColor(decoded, gray, cv::COLOR_BGR2GRAY);
+  } else if (decoded.channels() == 4) {
+    cv::cvtColor(decoded, gray, cv::COLOR_BGRA2GRAY);
+  } else {
+    gray = decoded;
+  }
+  if (gray.depth() != CV_8U) {
+    frame.error = "not an 8-bit image (depth " + std::to_string(gray.depth()) + ")";
+    return;
+  }
+  if (!gray.isContinuous()) gray = gray.clone();
+  frame.width = gray.cols;
+  frame.height = gray.rows;
+  const ImageView view{gray.ptr<std::uint8_t>(0),      gray.cols, gray.rows,
+                       static_cast<int>(gray.step[0]), 0,         0};
+  const StepStatus st = tracker.step(view, frame.stamp_ns, frame.output);
+  if (st != StepStatus::kOk) {
+    frame.error = std::string(to_string(st)) + " (" + std::to_string(gray.cols) + "x" +
+                  std::to_string(gray.rows) + ")";
+    return;
+  }
+  frame.ok = true;
+}
+
+}  // namespace
+
+std::string to_json(const OfflineFrame& f) {
+  common::JsonWriter j;
+  j.begin_object();
+  j.key("frame").value(f.index);
+  j.key("source").value(f.source);
+  j.key("ok").value(f.ok);
+  if (!f.ok) {
+    j.key("error").value(f.error);
+    j.end_object();
+    return j.str();
+  }
+  j.key("stamp_ns").value(f.stamp_ns);
+  j.key("width").value(f.width);
+  j.key("height").value(f.height);
+  j.key("processing_ns").value(f.output.processing_ns);
+  j.key("acquisition_ran").value(f.output.acquisition_ran);
+  j.key("background").value(f.output.background);
+  j.key("target");
+  feature_json(j, f.output.target);
+  j.key("radius_px").value(f.output.target_radius_px);
+  j.end_object();
+  j.key("tip");
+  feature_json(j, f.output.tip);
+  j.key("axis_u").value(f.output.tip_axis_u);
+  j.key("axis_v").value(f.output.tip_axis_v);
+  j.end_object();
+  j.end_object();
+  return j.str();
+}
+
+std::string to_text(const OfflineFrame& f) {
+  char buf[512];
+  if (!f.ok) {
+    std::snprintf(buf, sizeof buf, "%zu %s: error: %s", f.index, f.source.c_str(), f.error.c_str());
+    return buf;
+  }
+  const auto& t = f.output.target;
+  const auto& p = f.output.tip;
+  std::snprintf(
+      buf, sizeof buf,
+      "%zu %s: target %s (%.3f, %.3f) r %.2f q %.2f | tip %s (%.3f, %.3f) q %.2f | %.1f us",
+      f.index, f.source.c_str(), t.valid ? "ok  " : "lost", t.measured_u, t.measured_v,
+      f.output.target_radius_px, t.quality, p.valid ? "ok  " : "lost", p.measured_u, p.measured_v,
+      p.quality, static_cast<double>(f.output.processing_ns) * 1e-3);
+  return buf;
+}
+
+OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& paths,
+                          std::uint64_t period_ns,
+                          const std::function<void(const OfflineFrame&)>& sink) {
+  OfflineSummary summary;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    OfflineFrame frame;
+    frame.index = i;
+    frame.source = paths[i];
+    frame.stamp_ns = i * period_ns;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(paths[i], ec)) {
+      frame.error = "no such file";
+    } else {
+      cv::Mat decoded;
+      try {
+        decoded = cv::imread(paths[i], cv::IMREAD_UNCHANGED);
+      } catch (const cv::Exception& e) {
+        frame.error = std::string("cannot decode: ") + e.what();
+      }
+      if (frame.error.empty() && decoded.empty()) {
+        frame.error = "cannot decode (corrupt, truncated or not a PNG/PGM image)";
+      } else if (frame.error.empty()) {
+        process(tracker, decoded, frame);
+      }
+    }
+    // A gap in the sequence: the next frame must not be matched to stale tracks.
+    if (!frame.ok) tracker.reset();
+    ++summary.frames;
+    if (!frame.ok) ++summary.failed;
+    sink(frame);
+  }
+  return summary;
+}
+
+OfflineSummary run_video(Tracker& tracker, const std::string& path, std::uint64_t period_ns,
+                         const std::function<void(const OfflineFrame&)>& sink) {
+  OfflineSummary summary;
+  cv::VideoCapture capture;
+  std::error_code ec;
+  const bool exists = std::filesystem::is_regular_file(path, ec);
+  if (exists) capture.open(path);
+  if (!exists || !capture.isOpened()) {
+    OfflineFrame frame;
+    frame.source = path;
+    frame.error = exists ? "cannot open video (unsupported or corrupt)" : "no such file";
+    summary.frames = summary.failed = 1;
+    sink(frame);
+    return summary;
+  }
+  cv::Mat decoded;
+  for (std::size_t i = 0; capture.read(decoded); ++i) {
+    OfflineFrame frame;
+    frame.index = i;
+    frame.source = path + ":" + std::to_string(i);
+    frame.stamp_ns = i * period_ns;
+    if (decoded.empty()) {
+      frame.error = "empty frame";
+    } else {
+      process(tracker, decoded, frame);
+    }
+    ++summary.frames;
+    if (!frame.ok) ++summary.failed;
+    sink(frame);
+  }
+  return summary;
+}
+
+}  // namespace tweezers::tracker

@@ -1,0 +1,43 @@
+#pragma once
+// Offline mode: the tracker run over image files or a video, one JSON object per frame,
+// so thresholds can be tuned on recordings and tests run without DDS. A file that cannot
+// be decoded is reported (naming it) and skipped; the rest of the sequence still runs.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "services/tracker/tracker.hpp"
+
+namespace tweezers::tracker {
+
+struct OfflineFrame {
+  std::size_t index = 0;
+  std::string source;  // file name, or "video:N"
+  bool ok = false;
+  std::string error;  // why the frame could not be processed
+  std::uint64_t stamp_ns = 0;
+  int width = 0;
+  int height = 0;
+  TrackerOutput output;
+};
+
+// One line of JSON for a frame (ok or not).
+std::string to_json(const OfflineFrame& frame);
+// A short human-readable line.
+std::string to_text(const OfflineFrame& frame);
+
+struct OfflineSummary {
+  std::size_t frames = 0;
+  std::size_t failed = 0;  // frames that could not be read
+};
+
+// Frame i is stamped at i * period_ns. sink gets every frame in order.
+OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& paths,
+                          std::uint64_t period_ns,
+                          const std::function<void(const OfflineFrame&)>& sink);
+// A video that cannot be opened counts as one failed frame.
+OfflineSummary run_video(Tracker& tracker, const std::string& path, std::uint64_t period_ns,
+                         const std::function<void(const OfflineFrame&)>& sink);
+
+}  // namespace tweezers::tracker
