@@ -1,0 +1,284 @@
+#include "services/servo/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/config.hpp"
+#include "model/tool_params.hpp"
+#include "services/servo/saturation.hpp"
+
+namespace tweezers::servo {
+
+namespace {
+
+[[noreturn]] void config_fail(const std::string& where, const std::string& what) {
+  throw common::ConfigError(where + ": " + what);
+}
+
+ToolGeometry tool_geometry(const model::RobotModel& robot, model::KinematicsWorkspace& ws,
+                           const std::string& tool_link, model::LinkIndex tip,
+                           const model::GripModel& grip) {
+  ToolGeometry t;
+  t.inertia = model::tool_inertia(robot, tool_link);
+  const model::LinkIndex tool = robot.link_index(tool_link);
+  const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
+  const model::PassiveState open{0.0, grip.spring.max_opening()};
+  t.world_from_tool = model::link_pose(robot, ws, home, open, tool);
+  t.grip_axis = (t.world_from_tool.linear() * robot.link(tool).axis).normalized();
+  t.tip_point = model::link_position(robot, ws, home, open, tip);
+  return t;
+}
+
+bool finite_state(const JointStateIn& s, int n) noexcept {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(s.q[static_cast<std::size_t>(i)]) ||
+        !std::isfinite(s.qdot[static_cast<std::size_t>(i)])) {
+      return false;
+    }
+  }
+  return std::isfinite(s.grip_opening) && std::isfinite(s.passive_angle);
+}
+
+bool finite_point(const ImagePoint& p) noexcept {
+  return std::isfinite(p.u) && std::isfinite(p.v) && std::isfinite(p.du) && std::isfinite(p.dv);
+}
+
+}  // namespace
+
+Controller::Controller(const ServoConfig& config, const model::RobotModel& robot,
+                       const model::Camera& camera, const model::GripModel& grip)
+    : cfg_(config),
+      robot_(robot),
+      camera_(camera),
+      ws_(robot),
+      tip_(robot.link_index(config.tip_link)),
+      n_(robot.num_actuated()),
+      forces_(servo::grip_forces(grip, tool_geometry(robot, ws_, config.tool_link, tip_, grip),
+                                 config.grip)),
+      dt_(config.frame_period_s),
+      strategy_(config.strategy),
+      grasp_(config.grasp),
+      freshness_(config.freshness),
+      rate_(config.rate) {
+  if (n_ > kMaxJoints) {
+    throw common::ConfigError(cfg_.source + ": the robot has " + std::to_string(n_) +
+                              " actuated joints, more than the messages carry (16)");
+  }
+  const auto& lim = robot.joint_limits();
+  weights_ = JointVec::Zero(n_);
+  speed_.resize(n_);
+  accel_.resize(n_);
+  rest_ = JointVec::Zero(n_);
+  limits_.lower.resize(n_);
+  limits_.upper.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    const auto& l = lim[static_cast<std::size_t>(i)];
+    speed_(i) = l.velocity * cfg_.speed_fraction;
+    accel_(i) = speed_(i) / cfg_.accel_time_s;
+    limits_.lower(i) = l.lower;
+    limits_.upper(i) = l.upper;
+    if (!(speed_(i) > 0.0)) {
+      config_fail(cfg_.task_joints_where, "joint '" + l.name + "' has no velocity limit");
+    }
+  }
+  limits_.speed = speed_;
+  for (const std::string& name : cfg_.task_joints) {
+    const auto index = robot.find_actuated(name);
+    if (!index) config_fail(cfg_.task_joints_where, "'" + name + "' is not an actuated joint");
+    weights_(*index) = speed_(*index);
+  }
+  for (const JointValue& p : cfg_.posture) {
+    const auto index = robot.find_actuated(p.joint);
+    if (!index || weights_(*index) == 0.0) {
+      config_fail(cfg_.posture_where, "'" + p.joint + "' is not one of task_joints");
+    }
+    if (p.value < limits_.lower(*index) || p.value > limits_.upper(*index)) {
+      config_fail(cfg_.posture_where, "posture of '" + p.joint + "' is outside its limits");
+    }
+    rest_(*index) = p.value;
+  }
+  q_ = Eigen::VectorXd::Zero(n_);
+  j2_ = Eigen::Matrix2Xd::Zero(2, n_);
+  j_ = TaskMat::Zero(2, n_);
+  null_ = JointVec::Zero(n_);
+  qdot_ = JointVec::Zero(n_);
+  prev_ = JointVec::Zero(n_);
+  pinv_ws_.a = TaskMat::Zero(2, n_);
+  pinv_ws_.a_pinv = JointTaskMat::Zero(n_, 2);
+  reset(0);
+}
+
+void Controller::reset(std::uint64_t trial_id) noexcept {
+  trial_id_ = trial_id;
+  strategy_.reset();
+  grasp_.reset();
+  freshness_.reset();
+  rate_.reset();
+  have_ref_passive_ = false;
+  have_v_lock_ = false;
+  have_down_gain_ = false;
+  prev_.setZero();
+  contact_ = Contact::kSoftFinger;
+  error_u_ = error_v_ = 0.0;
+  gain_ = cfg_.gain;
+  pinv_report_ = {};
+}
+
+double Controller::phase_grip_force() const noexcept {
+  if (grasp_.closing()) return forces_.close;
+  if (strategy_.strategy() == Strategy::kPlane) return forces_.plane;
+  return forces_.air;
+}
+
+void Controller::fill_status(StatusOut& s) const noexcept {
+  s.strategy = strategy_.strategy();
+  s.phase = strategy_.phase();
+  s.contact = contact_;
+  s.grasp = grasp_.state();
+  s.error_u = error_u_;
+  s.error_v = error_v_;
+  s.gain = gain_;
+  s.damping = pinv_report_.damping;
+  s.min_singular_value = pinv_report_.min_singular_value;
+  s.grip_force = phase_grip_force();
+  s.stale_features = stale_;
+  s.saturated = saturated_;
+  s.reason = grasp_.reason();
+}
+
+void Controller::hold(CommandOut& c, StatusOut& s) noexcept {
+  c.mode = CommandMode::kHold;
+  c.count = n_;
+  c.qdot_d.fill(0.0);
+  c.grip_force = phase_grip_force();
+  c.close = grasp_.closing();
+  prev_.setZero();
+  fill_status(s);
+}
+
+void Controller::missed_deadline(CommandOut& command, StatusOut& status) noexcept {
+  ++stale_;
+  hold(command, status);
+}
+
+StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::uint64_t now_ns,
+                            CommandOut& cmd, StatusOut& status) noexcept {
+  if (js.count != n_ || !finite_state(js, n_) || !finite_point(f.target) || !finite_point(f.tip)) {
+    hold(cmd, status);
+    return StepResult::kBadInput;
+  }
+  const StepResult fresh = freshness_.check(f, js, now_ns);
+  if (fresh != StepResult::kOk) {
+    ++stale_;
+    hold(cmd, status);
+    return fresh;
+  }
+
+  for (int i = 0; i < n_; ++i) q_(i) = js.q[static_cast<std::size_t>(i)];
+  if (!have_ref_passive_) {
+    have_ref_passive_ = true;
+    ref_passive_ = js.passive_angle;
+  }
+  // The passive joint turning away from where the grip held it means the tweezers
+  // pivot at the fingers: point contact (Table I). Sliding is not told apart here.
+  contact_ = std::abs(js.passive_angle - ref_passive_) > cfg_.contact_angle_tol
+                 ? Contact::kPoint
+                 : Contact::kSoftFinger;
+
+  const model::PassiveState passive{js.passive_angle, js.grip_opening};
+  Eigen::Vector2d uv_model;
+  if (!model::image_jacobian(camera_, robot_, ws_, q_, passive, tip_, j2_, &uv_model)) {
+    hold(cmd, status);
+    return StepResult::kBadInput;
+  }
+  const double xi_u = f.tip.valid ? f.tip.u : uv_model.x();
+  const double xi_v = f.tip.valid ? f.tip.v : uv_model.y();
+  // Tip image velocity: the tracker's, else predicted from the measured joint speeds.
+  double tip_du = f.tip.du, tip_dv = f.tip.dv;
+  if (!f.tip.valid) {
+    tip_du = tip_dv = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      tip_du += j2_(0, i) * js.qdot[static_cast<std::size_t>(i)];
+      tip_dv += j2_(1, i) * js.qdot[static_cast<std::size_t>(i)];
+    }
+  }
+
+  strategy_.update(f.target);
+  const Strategy strategy = strategy_.strategy();
+
+  double e_u = f.target.u - xi_u;
+  double e_v = f.target.v - xi_v;
+  double ff_u = cfg_.feedforward ? f.target.du : 0.0;
+  double ff_v = cfg_.feedforward ? f.target.dv : 0.0;
+  // Upward phase I servoes u only: v's desired value is where the tip already is, held
+  // (the paper's "substituting only the u component"), so the tip moves in u alone.
+  if (!strategy_.servo_v()) {
+    if (!have_v_lock_) {
+      have_v_lock_ = true;
+      v_lock_ = xi_v;
+    }
+    e_v = v_lock_ - xi_v;
+    ff_v = 0.0;
+  }
+
+  const double err = std::hypot(f.target.u - xi_u, f.target.v - xi_v);
+  error_u_ = f.target.u - xi_u;
+  error_v_ = f.target.v - xi_v;
+  const double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
+  const GraspState g = grasp_.update({.now_ns = now_ns,
+                                      .target_valid = f.target.valid,
+                                      .error_px = err,
+                                      .relative_speed = rel_speed,
+                                      .may_close = strategy_.may_close(),
+                                      .grip_opening = js.grip_opening});
+  if (!f.target.valid || strategy == Strategy::kNone || g == GraspState::kWait ||
+      g == GraspState::kDone || g == GraspState::kFailed) {
+    hold(cmd, status);
+    return StepResult::kNoTarget;
+  }
+
+  double k = cfg_.gain;
+  if (strategy == Strategy::kPlane) {
+    // Eq. 10 with |dxi/dx| against the rigid-grip kinematics (passive angle frozen where
+    // the grip held it): after touchdown the tip moves less in the image than the hand's
+    // motion says, and the gain rises.
+    const Eigen::Vector3d x = model::link_position(
+        robot_, ws_, q_, model::PassiveState{ref_passive_, js.grip_opening}, tip_);
+    const double rate = rate_.update(xi_u, xi_v, x.x(), x.y(), x.z());
+    k = eq10_gain(cfg_.gain, rate_.has_rate() ? rate : cfg_.plane.b, cfg_.plane);
+  } else if (strategy == Strategy::kDownward) {
+    if (!have_down_gain_) {
+      have_down_gain_ = true;
+      const double left =
+          std::max(cfg_.grasp.timeout_s - grasp_.since_seen(now_ns) - cfg_.downward_closing_s,
+                   cfg_.frame_period_s);
+      down_gain_ = downward_gain(err, {.tolerance = cfg_.grasp.on_target_px,
+                                       .time_left = left,
+                                       .k_min = cfg_.downward_k_min,
+                                       .k_max = cfg_.downward_k_max});
+    }
+    k = down_gain_;
+  }
+  gain_ = k;
+
+  j_ = j2_;
+  TaskVec xidot(2);
+  xidot << k * e_u + ff_u, k * e_v + ff_v;
+  pinv_report_ = weighted_damped_pinv(j_, weights_, cfg_.pinv, pinv_ws_);
+  null_space_motion(q_, rest_, limits_, weights_, cfg_.null_space, null_);
+  resolve(pinv_ws_, weights_, xidot, null_, qdot_);
+  const SaturationReport sat = saturate(qdot_, prev_, speed_, accel_, dt_);
+  if (sat.saturated()) ++saturated_;
+  prev_ = qdot_;
+
+  cmd.mode = CommandMode::kVelocity;
+  cmd.count = n_;
+  cmd.qdot_d.fill(0.0);
+  for (int i = 0; i < n_; ++i) cmd.qdot_d[static_cast<std::size_t>(i)] = qdot_(i);
+  cmd.grip_force = phase_grip_force();
+  cmd.close = grasp_.closing();
+  fill_status(status);
+  return StepResult::kOk;
+}
+
+}  // namespace tweezers::servo
