@@ -180,9 +180,13 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   EXPECT_DOUBLE_EQ(number(features, "deadline_ms"), 4.0);
   // A 200 ms pause is 50 deadline periods of 4 ms: DDS and the arrival gaps see them
   // (more only if this loaded machine stalls the publisher as well).
-  EXPECT_GE(number(features, "deadline_missed"), 45.0) << features;
+  // Fast DDS re-arms its deadline timer from when the timer thread ran, so on a loaded
+  // machine it under-counts a long silence (37 of 50 seen here while others built); the
+  // monitor's own count from arrival times is the exact one.
+  EXPECT_GE(number(features, "deadline_missed"), 25.0) << features;
   EXPECT_LE(number(features, "deadline_missed"), 400.0) << features;
-  EXPECT_GE(number(features, "gap_missed"), 45.0) << features;
+  EXPECT_GE(number(features, "gap_missed"), 48.0) << features;
+  EXPECT_LE(number(features, "gap_missed"), 400.0) << features;
   EXPECT_GE(number(features, "max_gap_ms"), 195.0) << features;
   // The writer came alive and still is.
   EXPECT_GE(number(features, "liveliness_changes"), 1.0) << features;
@@ -190,7 +194,8 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   EXPECT_LT(number(features, "max_gap_ms"), 1000.0) << features;
   EXPECT_EQ(number(features, "malformed"), 0.0) << features;
   const std::string state = object_with(summary, "\"topic\":\"hand/joint_state\"");
-  EXPECT_GE(number(state, "deadline_missed"), 45.0) << state;
+  EXPECT_GE(number(state, "deadline_missed"), 25.0) << state;
+  EXPECT_GE(number(state, "gap_missed"), 48.0) << state;
 
   // Stage latencies are those the publisher wrote into the stamps (1/64 resolution).
   const auto total_p50 = [&](const std::string& stage) {
