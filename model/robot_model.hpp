@@ -106,6 +106,9 @@ class RobotModel {
   // FNV-1a 32 of actuated_joint_names() joined by ','.
   std::uint32_t model_hash() const { return hash_; }
   const std::vector<PassiveJointSpec>& passive_joints() const { return passive_; }
+  // The URDF limits of each passive joint, in passive_joints() order (joint values, so a
+  // jaw's upper limit is half the largest tip gap when its scale is 0.5).
+  const std::vector<JointLimit>& passive_joint_limits() const { return passive_limits_; }
 
   int num_links() const { return static_cast<int>(links_.size()); }
   const std::vector<Link>& links() const { return links_; }
@@ -127,6 +130,7 @@ class RobotModel {
   std::vector<std::string> actuated_names_;
   std::vector<JointLimit> limits_;
   std::vector<PassiveJointSpec> passive_;
+  std::vector<JointLimit> passive_limits_;
   std::uint32_t hash_ = 0;
 };
 

@@ -297,6 +297,16 @@ class UrdfLoader {
     for (const auto& p : options_.passive) {
       if (!passive_found.count(p.joint)) fail("passive joint '" + p.joint + "' is not in the URDF");
       if (!finite(p.scale)) fail("passive joint '" + p.joint + "': scale is not finite");
+      const auto uj = urdf.getJoint(p.joint);
+      JointLimit limit;
+      limit.name = p.joint;
+      limit.type =
+          uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+      limit.lower = uj->limits->lower;
+      limit.upper = uj->limits->upper;
+      limit.velocity = uj->limits->velocity;
+      limit.effort = uj->limits->effort;
+      model.passive_limits_.push_back(limit);
     }
 
     // Depth-first from the root, children in document order: parents precede children.

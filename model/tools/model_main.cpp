@@ -70,11 +70,14 @@ int joints(const model::RobotModel& robot, bool json) {
       j.key("velocity").value(l.velocity).key("effort").value(l.effort).end_object();
     }
     j.end_array().key("passive").begin_array();
-    for (const auto& p : robot.passive_joints()) {
+    for (std::size_t i = 0; i < robot.passive_joints().size(); ++i) {
+      const auto& p = robot.passive_joints()[i];
+      const auto& l = robot.passive_joint_limits()[i];
       j.begin_object().key("name").value(p.joint);
       j.key("source").value(p.source == model::PassiveSource::kGripAngle ? "grip_angle"
                                                                          : "jaw_opening");
-      j.key("scale").value(p.scale).end_object();
+      j.key("scale").value(p.scale).key("lower").value(l.lower).key("upper").value(l.upper);
+      j.end_object();
     }
     j.end_array().end_object();
     std::puts(j.str().c_str());
@@ -89,9 +92,12 @@ int joints(const model::RobotModel& robot, bool json) {
     std::printf("%3zu %-20s %-9s %10.4f %10.4f %10.4f %8.3f\n", i, l.name.c_str(),
                 type_name(l.type), l.lower, l.upper, l.velocity, l.effort);
   }
-  for (const auto& p : robot.passive_joints()) {
-    std::printf("passive %-20s = %g * %s\n", p.joint.c_str(), p.scale,
-                p.source == model::PassiveSource::kGripAngle ? "grip_angle" : "jaw_opening");
+  for (std::size_t i = 0; i < robot.passive_joints().size(); ++i) {
+    const auto& p = robot.passive_joints()[i];
+    const auto& l = robot.passive_joint_limits()[i];
+    std::printf("passive %-20s = %g * %-11s in [%g, %g]\n", p.joint.c_str(), p.scale,
+                p.source == model::PassiveSource::kGripAngle ? "grip_angle" : "jaw_opening",
+                l.lower, l.upper);
   }
   return 0;
 }

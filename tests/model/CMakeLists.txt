@@ -10,3 +10,8 @@ tweezers_add_test(NAME test_model_no_allocation
   SOURCES test_no_allocation.cpp
   DEPS tweezers::model
   LABELS unit)
+# The tools, run as processes from TWEEZERS_BIN_DIR.
+tweezers_add_test(NAME test_model_tools
+  SOURCES test_tools.cpp
+  LABELS integration)
+add_dependencies(test_model_tools tweezers-model tweezers-finger)

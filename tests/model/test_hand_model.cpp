@@ -48,6 +48,18 @@ TEST_F(HandModel, ElevenActuatedJointsInDocumentOrder) {
   }
 }
 
+TEST_F(HandModel, PassiveJointsAndTheirLimits) {
+  ASSERT_EQ(robot.passive_joints().size(), 3u);
+  ASSERT_EQ(robot.passive_joint_limits().size(), 3u);
+  EXPECT_EQ(robot.passive_joint_limits()[0].name, "tweezers_grip");
+  EXPECT_EQ(robot.passive_joint_limits()[0].type, JointType::kRevolute);
+  EXPECT_LT(robot.passive_joint_limits()[0].lower, 0.0);
+  EXPECT_GT(robot.passive_joint_limits()[0].upper, 0.0);
+  // Each jaw opens half of the 15 mm gap.
+  EXPECT_NEAR(robot.passive_joint_limits()[1].upper / robot.passive_joints()[1].scale, 0.015,
+              1e-12);
+}
+
 TEST_F(HandModel, ParentsPrecedeChildren) {
   for (int i = 1; i < robot.num_links(); ++i) EXPECT_LT(robot.link(i).parent, i);
   EXPECT_EQ(robot.link(0).name, "world");
