@@ -79,14 +79,14 @@ int main(int argc, char** argv) {
         hw::link::Endpoint::resolve(config.controller_host, config.controller_port));
 
     runtime::Node node(runtime::node_options(cli), log);
-    const auto deadline = std::chrono::nanoseconds(config.safety.command_deadline_ns);
-    auto commands = node.make_reader<msgs::JointCommandPubSubType>(
-        runtime::topics::kJointCommand, runtime::Role::kCommand, {.deadline = deadline});
+    // DDS deadlines come from the runtime's policy (--camera-rate), the same on both
+    // sides of each topic; the supervisor enforces its own command deadline on top.
+    auto commands = node.make_reader<msgs::JointCommandPubSubType>(runtime::topics::kJointCommand,
+                                                                   runtime::Role::kCommand);
     auto estops =
         node.make_reader<msgs::EStopPubSubType>(runtime::topics::kEStop, runtime::Role::kEvents);
-    auto states = node.make_writer<msgs::JointStatePubSubType>(
-        runtime::topics::kJointState, runtime::Role::kState,
-        {.deadline = std::chrono::nanoseconds(config.safety.reply_timeout_ns)});
+    auto states = node.make_writer<msgs::JointStatePubSubType>(runtime::topics::kJointState,
+                                                               runtime::Role::kState);
     hw::bridge::BridgeCounters counters(node);
     runtime::PeriodicLoop loop(std::chrono::nanoseconds(config.safety.period_ns));
     node.start_diagnostics(&loop.stats());
