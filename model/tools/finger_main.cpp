@@ -12,6 +12,7 @@
 #include "common/json.hpp"
 #include "model/finger_skin.hpp"
 #include "model/grip.hpp"
+#include "model/kinematics.hpp"
 #include "model/model_error.hpp"
 #include "model/tool_params.hpp"
 
@@ -21,6 +22,20 @@ using tweezers::common::Cli;
 using tweezers::common::CliError;
 using tweezers::common::JsonWriter;
 namespace model = tweezers::model;
+
+// The load of the tool's own weight with the hand still at home (q = 0, grip angle 0).
+model::ToolLoad weight_at_home(const std::string& urdf) {
+  const model::RobotModel robot = model::RobotModel::from_urdf_file(urdf);
+  const model::ToolInertia tool = model::tool_inertia(robot);
+  const model::LinkIndex tool_link = robot.link_index("tweezers");
+  model::KinematicsWorkspace ws(robot);
+  const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
+  const Eigen::Isometry3d pose = model::link_pose(robot, ws, home, {}, tool_link);
+  const Eigen::Vector3d axis = pose.linear() * robot.link(tool_link).axis;
+  return model::passive_joint_load(tool, pose, axis, Eigen::Vector3d::Zero(), 0.0,
+                                   Eigen::Vector3d(0.0, 0.0, -9.81), Eigen::Vector3d::Zero(),
+                                   pose.translation());
+}
 
 struct Inputs {
   model::GripModel grip;
@@ -54,12 +69,19 @@ Inputs read_inputs(const Cli& cli) {
     in.force = cli.get_double("force");
     in.grip.skin.deformation(in.force);  // refuses a force beyond Eq. 6 with the reason
   }
-  in.load.tangential_force = cli.get_double("tangential-force");
-  in.load.normal_moment = cli.get_double("moment");
-  if (in.load.tangential_force < 0.0 || in.load.normal_moment < 0.0) {
-    throw CliError("--tangential-force and --moment are magnitudes (>= 0)");
+  if (cli.has("tangential-force") != cli.has("moment")) {
+    throw CliError("give both --tangential-force and --moment, or neither (the tool's weight)");
   }
-  in.load.signed_moment = in.load.normal_moment;
+  if (cli.has("tangential-force")) {
+    in.load.tangential_force = cli.get_double("tangential-force");
+    in.load.normal_moment = cli.get_double("moment");
+    if (in.load.tangential_force < 0.0 || in.load.normal_moment < 0.0) {
+      throw CliError("--tangential-force and --moment are magnitudes (>= 0)");
+    }
+    in.load.signed_moment = in.load.normal_moment;
+  } else {
+    in.load = weight_at_home(cli.get("urdf"));
+  }
   return in;
 }
 
@@ -201,12 +223,13 @@ int main(int argc, char** argv) {
       .option("mu-td", "MU", "dynamic friction coefficient")
       .option("force", "N", "grip (normal) force", "3.0")
       .option("deformation", "M", "skin deformation d instead of --force")
-      .option("tangential-force", "N", "tool load: tangential force at the grip", "0.12")
-      .option("moment", "NM", "tool load: moment about the grip normal", "0.003")
+      .option("urdf", "FILE", "robot description (for the default load)", "config/robot/hand.urdf")
+      .option("tangential-force", "N", "tool load: tangential force at the grip (with --moment)")
+      .option("moment", "NM", "tool load: moment about the grip normal (with --tangential-force)")
       .flag("sweep", "vary E (Shore A 20..70), a and b one at a time at --force")
       .flag("json", "print JSON")
       .epilog(
-          "Defaults: the tool load of the 12 g tweezers held 30 mm from their centre of mass.\n"
+          "Default load: the tweezers' weight at the home pose, from the URDF's inertial.\n"
           "Examples:\n"
           "  tweezers-finger --shore-a 30 --radius 0.008 --thickness 0.003 --force 2\n"
           "  tweezers-finger --sweep --force 1 --json\n"

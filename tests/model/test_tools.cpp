@@ -86,8 +86,11 @@ TEST(FingerTool, ReportsTheStateForTheLoad) {
                        "--tangential-force 0.12 --moment 0.003 --json");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(contains(r.out, "\"contact_state\":\"soft_finger\"")) << r.out;
-  const Result point = run("tweezers-finger", "--force 1 --moment 0.003 --json");
+  // The default load is the tweezers' weight (about 3 N mm): 1 N holds it against slip
+  // but lets it turn.
+  const Result point = run("tweezers-finger", "--force 1 --json");
   EXPECT_TRUE(contains(point.out, "\"contact_state\":\"point\"")) << point.out;
+  EXPECT_EQ(run("tweezers-finger", "--force 1 --moment 0.003").status, 2);
 }
 
 TEST(FingerTool, SweepShowsThePaperTrends) {
