@@ -3,3 +3,9 @@
 tweezers_add_library(NAME sim_render
   SOURCES coverage.cpp noise_table.cpp renderer.cpp image_io.cpp
   PRIVATE_DEPS opencv_core opencv_imgcodecs)
+
+# World state -> Scene through model::Camera, for the sim; separate so that linking the
+# renderer alone does not pull in model/.
+tweezers_add_library(NAME sim_render_camera
+  SOURCES from_camera.cpp
+  PUBLIC_DEPS tweezers::sim_render tweezers::model)
