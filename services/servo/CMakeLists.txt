@@ -3,3 +3,12 @@ tweezers_add_library(NAME servo
   SOURCES names.cpp pseudo_inverse.cpp null_space.cpp saturation.cpp gain.cpp strategy.cpp
           freshness.cpp grasp.cpp config.cpp grip_forces.cpp controller.cpp
   PUBLIC_DEPS tweezers::model tweezers::common Eigen3::Eigen)
+
+# Message conversions: the only servo code that sees DDS types (no participant).
+tweezers_add_library(NAME servo_messages
+  SOURCES messages.cpp
+  PUBLIC_DEPS tweezers::servo tweezers::msgs)
+
+tweezers_add_executable(NAME tweezers-servo
+  SOURCES main.cpp
+  DEPS tweezers::servo_messages tweezers::runtime)

@@ -86,8 +86,11 @@ GripForces grip_forces(const model::GripModel& grip, const ToolGeometry& tool,
                  std::max(before.lower, touch.lower),
                  std::min({before.upper, touch.upper, preload}), p.margin);
 
+  // Just past the force that shuts the tips: squeezing harder only adds impact on the
+  // grain (flipping it was the paper's main failure) and load on the fingers.
   const double closed = grip.spring.closed_force();
-  f.close = pick("closing the tips", f.loads.air, closed, grip.skin.max_force(), p.margin);
+  pick("closing the tips", f.loads.air, closed, grip.skin.max_force(), p.margin);
+  f.close = closed * (1.0 + p.margin);
   return f;
 }
 

@@ -6,9 +6,10 @@
 //   plane  soft-finger before touchdown (weight and the approach acceleration) but point
 //          contact once the table pushes on the tip (the passive joint turns, absorbing
 //          the impact; the tip then slides), below the preload;
-//   close  past the force that closes the tips, within what the skin can take (Eq. 6).
-// Each force sits in the middle of its window after a relative margin is taken off both
-// ends; an empty window is a start-up error naming the loads, not a guess.
+//   close  just past the force that closes the tips (by the margin), within what the
+//          skin can take (Eq. 6).
+// air and plane sit in the middle of their windows after a relative margin is taken off
+// both ends; an empty window is a start-up error naming the loads, not a guess.
 #include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>

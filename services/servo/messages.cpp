@@ -10,29 +10,42 @@ ImagePoint point(const msgs::ImagePoint& p) noexcept {
 }
 msgs::Strategy to_msg(Strategy s) noexcept {
   switch (s) {
-    case Strategy::kPlane: return msgs::STRATEGY_PLANE;
-    case Strategy::kUpward: return msgs::STRATEGY_UPWARD;
-    case Strategy::kDownward: return msgs::STRATEGY_DOWNWARD;
-    case Strategy::kNone: break;
+    case Strategy::kPlane:
+      return msgs::STRATEGY_PLANE;
+    case Strategy::kUpward:
+      return msgs::STRATEGY_UPWARD;
+    case Strategy::kDownward:
+      return msgs::STRATEGY_DOWNWARD;
+    case Strategy::kNone:
+      break;
   }
   return msgs::STRATEGY_NONE;
 }
 msgs::ContactState to_msg(Contact c) noexcept {
   switch (c) {
-    case Contact::kPoint: return msgs::CONTACT_POINT;
-    case Contact::kSliding: return msgs::CONTACT_SLIDING;
-    case Contact::kSoftFinger: break;
+    case Contact::kPoint:
+      return msgs::CONTACT_POINT;
+    case Contact::kSliding:
+      return msgs::CONTACT_SLIDING;
+    case Contact::kSoftFinger:
+      break;
   }
   return msgs::CONTACT_SOFT_FINGER;
 }
 msgs::GraspState to_msg(GraspState g) noexcept {
   switch (g) {
-    case GraspState::kApproach: return msgs::GRASP_APPROACH;
-    case GraspState::kClose: return msgs::GRASP_CLOSE;
-    case GraspState::kVerify: return msgs::GRASP_VERIFY;
-    case GraspState::kDone: return msgs::GRASP_DONE;
-    case GraspState::kFailed: return msgs::GRASP_FAILED;
-    case GraspState::kWait: break;
+    case GraspState::kApproach:
+      return msgs::GRASP_APPROACH;
+    case GraspState::kClose:
+      return msgs::GRASP_CLOSE;
+    case GraspState::kVerify:
+      return msgs::GRASP_VERIFY;
+    case GraspState::kDone:
+      return msgs::GRASP_DONE;
+    case GraspState::kFailed:
+      return msgs::GRASP_FAILED;
+    case GraspState::kWait:
+      break;
   }
   return msgs::GRASP_WAIT;
 }

@@ -1,0 +1,202 @@
+// tweezers-servo: binds the servo's control step to its topics. Per features message:
+// one hand/joint_command (the features' trace, command_pub_ns filled) and one
+// servo/status. No features within the freshness age: a hold command, counted.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "common/cli.hpp"
+#include "common/clock.hpp"
+#include "common/json.hpp"
+#include "common/log.hpp"
+#include "model/camera.hpp"
+#include "model/robot_model.hpp"
+#include "model/tool_params.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/node.hpp"
+#include "services/runtime/options.hpp"
+#include "services/runtime/role.hpp"
+#include "services/runtime/shutdown.hpp"
+#include "services/servo/config.hpp"
+#include "services/servo/controller.hpp"
+#include "services/servo/messages.hpp"
+
+namespace {
+
+using namespace tweezers;
+namespace rt = tweezers::runtime;
+
+// What --check prints: the derived quantities a deployment should look at once.
+void print_check(const servo::Controller& ctl, const model::RobotModel& robot, bool json) {
+  const servo::GripForces& f = ctl.grip_forces();
+  if (json) {
+    common::JsonWriter j;
+    j.begin_object();
+    j.key("grip_force_air").value(f.air);
+    j.key("grip_force_plane").value(f.plane);
+    j.key("grip_force_close").value(f.close);
+    j.key("task_joints").begin_array();
+    for (int i = 0; i < robot.num_actuated(); ++i) {
+      if (ctl.task_weights()(i) > 0.0)
+        j.value(robot.actuated_joint_names()[static_cast<std::size_t>(i)]);
+    }
+    j.end_array();
+    j.key("model_hash").value(static_cast<std::uint64_t>(robot.model_hash()));
+    j.end_object();
+    std::puts(j.str().c_str());
+    return;
+  }
+  std::printf("grip force [N]: air %.3f  plane %.3f  close %.3f\n", f.air, f.plane, f.close);
+  std::printf("task joints:");
+  for (int i = 0; i < robot.num_actuated(); ++i) {
+    if (ctl.task_weights()(i) > 0.0) {
+      std::printf(" %s", robot.actuated_joint_names()[static_cast<std::size_t>(i)].c_str());
+    }
+  }
+  std::printf("\nmodel hash: %u\n", robot.model_hash());
+}
+
+int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdown) {
+  const servo::ServoConfig config = servo::load_servo_config_file(cli.get("config"));
+  const model::RobotModel robot = model::RobotModel::from_urdf_file(config.urdf_path);
+  const model::Camera camera = model::Camera::from_yaml_file(config.camera_path);
+  const model::GripModel grip = model::grip_model_from_yaml_file(config.tool_path);
+  servo::Controller ctl(config, robot, camera, grip);
+  if (cli.has("check")) {
+    print_check(ctl, robot, cli.has("json"));
+    return 0;
+  }
+
+  rt::NodeOptions options = rt::node_options(cli);
+  rt::Node node(options, log);
+  auto features =
+      node.make_reader<msgs::FeaturesPubSubType>(rt::topics::kFeatures, rt::Role::kFeatures);
+  auto joints =
+      node.make_reader<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState);
+  auto trials =
+      node.make_reader<msgs::TrialControlPubSubType>(rt::topics::kTrial, rt::Role::kEvents);
+  // The command's deadline is one frame period (issue 6): the bridge holds when it is
+  // missed. With deadlines off (lockstep simulation) it has none either.
+  rt::EntityOverrides command_qos;
+  // The period comes from the node's camera rate, the one rate every node derives its
+  // deadlines from, so the bridge's requested deadline (3 periods) always matches.
+  if (options.deadlines.camera_rate_hz > 0.0) {
+    command_qos.deadline =
+        std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / options.deadlines.camera_rate_hz));
+    if (std::abs(options.deadlines.camera_rate_hz * config.frame_period_s - 1.0) > 1e-6) {
+      log.warn("camera rate %.1f Hz differs from frame_rate_hz in %s (%.1f Hz)",
+               options.deadlines.camera_rate_hz, config.source.c_str(),
+               1.0 / config.frame_period_s);
+    }
+  }
+  auto commands = node.make_writer<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
+                                                                 rt::Role::kCommand, command_qos);
+  auto statuses =
+      node.make_writer<msgs::ServoStatusPubSubType>(rt::topics::kServoStatus, rt::Role::kStatus);
+  rt::NamedCounter& stale = node.counter("stale_features");
+  rt::NamedCounter& missing = node.counter("features_missing");
+  rt::NamedCounter& bad = node.counter("bad_input");
+  rt::NamedCounter& hash_mismatch = node.counter("model_hash_mismatch");
+  rt::NamedCounter& resets = node.counter("trial_resets");
+  node.start_diagnostics();
+  log.info("servo on domain %d: %d joints, grip air %.2f N, plane %.2f N, close %.2f N",
+           options.domain_id, ctl.num_joints(), ctl.grip_forces().air, ctl.grip_forces().plane,
+           ctl.grip_forces().close);
+
+  msgs::Features f_msg;
+  msgs::JointState js_msg;
+  msgs::TrialControl trial;
+  msgs::JointCommand cmd_msg;
+  msgs::ServoStatus status_msg;
+  msgs::Trace last_trace;
+  servo::CommandOut cmd;
+  servo::StatusOut status;
+  bool have_joints = false;
+  bool acting = false;  // last command was a velocity command
+  std::uint64_t seq = 0;
+  const auto wait = std::chrono::nanoseconds(config.freshness.max_feature_age_ns);
+
+  while (!shutdown.requested()) {
+    while (trials.take(trial)) {
+      if (trial.command() == msgs::TRIAL_START || trial.command() == msgs::TRIAL_STOP) {
+        ctl.reset(trial.trial_id());
+        resets.add();
+        acting = false;
+        log.info("trial %llu %s (%s): reset", static_cast<unsigned long long>(trial.trial_id()),
+                 trial.command() == msgs::TRIAL_START ? "start" : "stop", trial.scenario().c_str());
+        // Published at once so the simulator sees the reset before the first frame.
+        ctl.missed_deadline(cmd, status);
+        servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), common::monotonic_ns(), status_msg);
+        statuses.write(status_msg);
+      }
+    }
+    if (joints.take_latest(js_msg)) have_joints = true;
+
+    if (!features.wait(wait)) {
+      // No features within the freshness age: stop rather than keep the last velocity.
+      if (acting) {
+        missing.add();
+        ctl.missed_deadline(cmd, status);
+        const std::uint64_t now = common::monotonic_ns();
+        servo::to_msg(cmd, last_trace, ++seq, robot.model_hash(), now, cmd_msg);
+        commands.write(cmd_msg);
+        servo::to_msg(status, last_trace, ctl.trial_id(), now, status_msg);
+        statuses.write(status_msg);
+        acting = false;
+      }
+      continue;
+    }
+    if (!features.take_latest(f_msg)) continue;
+    if (joints.take_latest(js_msg)) have_joints = true;
+    const std::uint64_t now = common::monotonic_ns();
+    servo::StepResult r = servo::StepResult::kStaleJointState;
+    if (!have_joints) {
+      ctl.missed_deadline(cmd, status);
+    } else if (js_msg.model_hash() != robot.model_hash()) {
+      hash_mismatch.add();
+      ctl.missed_deadline(cmd, status);
+      r = servo::StepResult::kBadInput;
+    } else {
+      r = ctl.step(servo::from_msg(f_msg), servo::from_msg(js_msg), now, cmd, status);
+    }
+    if (r == servo::StepResult::kStaleFeatures || r == servo::StepResult::kStaleJointState) {
+      stale.add();
+    } else if (r == servo::StepResult::kBadInput) {
+      bad.add();
+    }
+    acting = cmd.mode == servo::CommandMode::kVelocity;
+    last_trace = f_msg.trace();
+    const std::uint64_t pub = common::monotonic_ns();
+    servo::to_msg(cmd, f_msg.trace(), ++seq, robot.model_hash(), pub, cmd_msg);
+    commands.write(cmd_msg);
+    servo::to_msg(status, cmd_msg.trace(), ctl.trial_id(), pub, status_msg);
+    statuses.write(status_msg);
+  }
+  node.publish_diagnostics();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rt::ShutdownSignal shutdown;
+  common::Cli cli("tweezers-servo",
+                  "Resolved-rate visual servoing of the tweezers tip onto the grain "
+                  "(vision/features + hand/joint_state -> hand/joint_command, servo/status).");
+  rt::add_node_options(cli, "servo", "config/services/servo.yaml");
+  cli.flag("check",
+           "load the configuration and the model, print the derived grip forces "
+           "and task joints, and exit");
+  cli.flag("json", "with --check: print as JSON");
+  cli.epilog("exit codes: 0 ok, 1 bad configuration or model, 2 usage error");
+  if (auto rc = cli.parse(argc, argv)) return *rc;
+  common::Logger log("servo");
+  try {
+    rt::configure_logger(cli, log);
+    return run(cli, log, shutdown);
+  } catch (const std::exception& e) {
+    log.error("%s", e.what());
+    return 1;
+  }
+}
