@@ -1,0 +1,32 @@
+# bench_servo: one control cycle and its parts, beside ViSP's vpServo (optional).
+add_executable(bench_servo bench_servo.cpp)
+target_link_libraries(bench_servo PRIVATE tweezers::servo benchmark::benchmark tweezers_warnings)
+target_compile_definitions(bench_servo PRIVATE TWEEZERS_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_servo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Debian's libvisp-*-dev ship no VISPConfig.cmake: try the package first, then the
+# libraries and headers directly. Without ViSP the comparison is left out. ViSP 3.5's
+# headers do not compile as C++20, so its benchmark is a C++17 object of its own.
+find_package(VISP QUIET)
+if(VISP_FOUND)
+  set(visp_includes ${VISP_INCLUDE_DIRS})
+  set(visp_libs ${VISP_LIBRARIES})
+else()
+  find_path(TWEEZERS_VISP_INCLUDE visp3/vs/vpServo.h PATH_SUFFIXES x86_64-linux-gnu)
+  find_library(TWEEZERS_VISP_VS visp_vs)
+  find_library(TWEEZERS_VISP_FEATURES visp_visual_features)
+  find_library(TWEEZERS_VISP_CORE visp_core)
+  if(TWEEZERS_VISP_INCLUDE AND TWEEZERS_VISP_VS AND TWEEZERS_VISP_FEATURES AND TWEEZERS_VISP_CORE)
+    set(visp_includes ${TWEEZERS_VISP_INCLUDE})
+    set(visp_libs ${TWEEZERS_VISP_VS} ${TWEEZERS_VISP_FEATURES} ${TWEEZERS_VISP_CORE})
+  endif()
+endif()
+if(visp_libs)
+  add_library(bench_servo_visp OBJECT bench_visp.cpp)
+  set_target_properties(bench_servo_visp PROPERTIES CXX_STANDARD 17)
+  target_include_directories(bench_servo_visp SYSTEM PRIVATE ${visp_includes})
+  target_link_libraries(bench_servo_visp PRIVATE benchmark::benchmark)
+  target_link_libraries(bench_servo PRIVATE bench_servo_visp ${visp_libs})
+else()
+  message(STATUS "bench_servo: ViSP not found, vpServo comparison left out")
+endif()
