@@ -4,6 +4,7 @@
 #   tweezers-launch config/launch/sim.yaml --domain 12 --set sim.arg=--realtime
 domain: 0
 qos: ../qos/tweezers.xml
+camera_rate_hz: 500     # every node's deadlines ($TWEEZERS_CAMERA_RATE_HZ); 0 in lockstep
 grace_period_s: 3
 startup_s: 1
 processes:

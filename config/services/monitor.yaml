@@ -1,20 +1,14 @@
 # tweezers-monitor (services/monitor/README.md).
-# Deadlines derive from the nominal rates: deadline = deadline_factor / rate. A writer
-# must offer a deadline no longer than the monitor's, or DDS will not match them (the
-# monitor warns).
-camera_rate_hz: 500
+# Deadlines derive from the nominal rates as in every node (services/runtime/deadlines.hpp):
+# deadline = deadline_factor / rate on camera/frame, vision/features, hand/joint_command
+# (camera rate) and hand/joint_state (state rate). DDS matches a writer only if it offers
+# a deadline no longer than the monitor requests, so these must be the deployment's:
+# --camera-rate or $TWEEZERS_CAMERA_RATE_HZ (set by tweezers-launch) override camera_rate_hz.
+camera_rate_hz: 1000  # 0: no deadlines (lockstep simulation)
 state_rate_hz: 1000
-deadline_factor: 2
+deadline_factor: 3
 report_period_s: 1.0
 reader_depth: 32      # samples queued per topic for the monitor, so bursts are not lost to it
-deadlines:            # which rate each topic's deadline derives from: camera, state or none
-  camera/frame: camera
-  vision/features: camera
-  hand/joint_command: camera
-  hand/joint_state: state
-  servo/status: camera
-  sim/ground_truth: camera
-  system/diagnostics: none
 outputs:
   json_out: ""        # JSON lines file (--json-out); "" = none
   metrics_port: 0     # Prometheus /metrics port (--metrics-port); 0 = off

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -97,6 +98,7 @@ LaunchSpec parse_launch(const common::ConfigMap& root) {
   if (!spec.qos.empty() && !fs::is_regular_file(spec.qos)) {
     root.fail("qos", "no such file '" + spec.qos + "'");
   }
+  spec.camera_rate_hz = root.number_or("camera_rate_hz", -1.0, {.min = 0.0, .max = 100000.0});
   spec.grace_period_s = root.number_or("grace_period_s", 3.0, {.min = 0.0, .max = 600.0});
   spec.startup_s = root.number_or("startup_s", 1.0, {.min = 0.0, .max = 600.0});
   spec.max_backoff_s =
@@ -120,6 +122,14 @@ void set_domain(LaunchSpec& spec, long long domain) {
     throw std::invalid_argument("domain " + std::to_string(domain) + " is out of range [0, 232]");
   }
   spec.domain = static_cast<int>(domain);
+}
+
+void set_camera_rate(LaunchSpec& spec, double hz) {
+  if (!(hz >= 0.0 && hz <= 100000.0)) {
+    throw std::invalid_argument("camera rate " + std::to_string(hz) +
+                                " Hz is out of range [0, 100000] (0: no deadlines)");
+  }
+  spec.camera_rate_hz = hz;
 }
 
 void apply_override(LaunchSpec& spec, const std::string& assignment) {
@@ -255,6 +265,11 @@ std::vector<std::pair<std::string, std::string>> child_environment(const LaunchS
   std::vector<std::pair<std::string, std::string>> env{
       {"TWEEZERS_DOMAIN", std::to_string(spec.domain)}, {"TWEEZERS_NODE_NAME", p.name}};
   if (!spec.qos.empty()) env.emplace_back("FASTRTPS_DEFAULT_PROFILES_FILE", spec.qos);
+  if (spec.camera_rate_hz >= 0.0) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", spec.camera_rate_hz);
+    env.emplace_back("TWEEZERS_CAMERA_RATE_HZ", rate);
+  }
   env.insert(env.end(), p.env.begin(), p.env.end());
   return env;
 }

@@ -35,9 +35,10 @@ struct ProcessSpec {
 struct LaunchSpec {
   std::string file;
   int domain = 0;
-  std::string qos;              // XML profiles file, "" = leave the environment's
-  double grace_period_s = 3.0;  // SIGTERM to SIGKILL
-  double startup_s = 1.0;       // a process failing sooner than this failed to start
+  std::string qos;               // XML profiles file, "" = leave the environment's
+  double camera_rate_hz = -1.0;  // deadlines' rate for every node; < 0 = leave the environment's
+  double grace_period_s = 3.0;   // SIGTERM to SIGKILL
+  double startup_s = 1.0;        // a process failing sooner than this failed to start
   double max_backoff_s = 10.0;
   std::vector<ProcessSpec> processes;
 };
@@ -52,6 +53,8 @@ LaunchSpec parse_launch(const common::ConfigMap& root);
 void apply_override(LaunchSpec& spec, const std::string& assignment);
 // Checks a domain id (0..232) and sets it; throws std::invalid_argument.
 void set_domain(LaunchSpec& spec, long long domain);
+// Checks a camera rate (0 = no deadlines, up to 100 kHz) and sets it.
+void set_camera_rate(LaunchSpec& spec, double hz);
 
 // Config files of enabled processes that do not exist, each "WHERE: process 'x': ...".
 // Checked after overrides, so --set NAME.config=... or NAME.enabled=false can fix them.
@@ -71,7 +74,9 @@ std::vector<std::string> command_line(const LaunchSpec& spec, const ProcessSpec&
                                       const std::string& resolved_executable);
 
 // The environment additions of every child: TWEEZERS_DOMAIN, FASTRTPS_DEFAULT_PROFILES_FILE
-// (when a QoS file is set), TWEEZERS_NODE_NAME, then the process's own env.
+// (when a QoS file is set), TWEEZERS_CAMERA_RATE_HZ (when a rate is set: every node then
+// derives the same deadlines, which DDS needs to match them), TWEEZERS_NODE_NAME, then
+// the process's own env.
 std::vector<std::pair<std::string, std::string>> child_environment(const LaunchSpec& spec,
                                                                    const ProcessSpec& p);
 

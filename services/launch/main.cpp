@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   cli.positional("LAUNCH_FILE", "the launch file (YAML)");
   cli.option("domain", "ID", "DDS domain id for every process (overrides the file's)");
   cli.option("qos", "FILE", "Fast DDS XML profiles for every process (overrides the file's)");
+  cli.option("camera-rate", "HZ",
+             "camera rate every node derives its deadlines from, as $TWEEZERS_CAMERA_RATE_HZ; "
+             "0 = no deadlines (overrides the file's camera_rate_hz)");
   cli.multi("set", "NAME.KEY=VALUE",
             "override a process's setting, e.g. servo.arg=--lockstep, tracker.enabled=false, "
             "sim.config=my.yaml (give the launch file before --set)");
@@ -96,6 +99,7 @@ int main(int argc, char** argv) {
     }
     spec = launch::load_launch_file(cli.positionals()[0]);
     if (cli.has("domain")) launch::set_domain(spec, cli.get_int("domain"));
+    if (cli.has("camera-rate")) launch::set_camera_rate(spec, cli.get_double("camera-rate"));
     if (cli.has("qos")) {
       spec.qos = cli.get("qos");
       if (!std::filesystem::is_regular_file(spec.qos)) {

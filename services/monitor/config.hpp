@@ -8,24 +8,23 @@
 
 namespace tweezers::monitor {
 
-// Which nominal rate a topic's deadline derives from.
-enum class RateSource { kCamera, kState, kNone };
-
 struct TopicDeadline {
   std::string topic;
-  RateSource source = RateSource::kNone;
   std::uint64_t deadline_ns = 0;  // 0: no deadline
 };
 
 enum class LiveMode { kAuto, kOn, kOff };
 
+// The rates and factor are those every node derives its deadlines from (runtime
+// deadlines.hpp): DDS matches a writer and a reader only when the writer offers a
+// deadline no longer than the reader requests, so the monitor must derive the same.
 struct MonitorConfig {
-  double camera_rate_hz = 500.0;
+  double camera_rate_hz = 1000.0;  // 0: no deadlines (lockstep simulation)
   double state_rate_hz = 1000.0;
-  double deadline_factor = 2.0;
+  double deadline_factor = 3.0;  // a miss is this many nominal periods without a sample
   double report_period_s = 1.0;
   int reader_depth = 32;  // the monitor's history per topic, so bursts are not lost to it
-  std::vector<TopicDeadline> topics;  // every topic the monitor reads, in a fixed order
+  std::vector<TopicDeadline> topics;  // every topic the monitor reads, in report order
   std::string json_out;               // JSON lines file; "" = none
   int metrics_port = 0;               // 0 = no HTTP endpoint
   std::string metrics_bind = "127.0.0.1";
@@ -35,8 +34,8 @@ struct MonitorConfig {
   static MonitorConfig load(const std::string& path);
   static MonitorConfig parse(const common::ConfigMap& root);
 
-  // Recomputes every deadline from the rates (after a command-line rate override).
-  void derive_deadlines();
+  // The node fills the deadlines from the runtime's policy, so they match the writers'.
+  void set_deadline(const std::string& topic, std::uint64_t deadline_ns);
   const TopicDeadline* find(const std::string& topic) const;
 };
 

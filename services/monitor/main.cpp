@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
-#include <set>
 
 #include "common/cli.hpp"
 #include "common/clock.hpp"
@@ -18,6 +18,7 @@
 #include "services/monitor/prometheus.hpp"
 #include "services/monitor/report.hpp"
 #include "services/monitor/topics.hpp"
+#include "services/runtime/deadlines.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
@@ -39,8 +40,6 @@ int main(int argc, char** argv) {
              "serve GET /metrics (Prometheus text) on this TCP port; 0 = off (overrides "
              "outputs.metrics_port)");
   cli.option("metrics-bind", "ADDR", "address of the metrics endpoint (default 127.0.0.1)");
-  cli.option("camera-rate", "HZ",
-             "camera rate the deadlines derive from (overrides camera_rate_hz)");
   cli.option("duration", "S", "stop after S seconds (default: until SIGINT/SIGTERM)");
   cli.flag("live", "show the live table even when stdout is not a terminal");
   cli.flag("json", "print the final summary as JSON on stdout at exit");
@@ -49,11 +48,18 @@ int main(int argc, char** argv) {
   try {
     runtime::configure_logger(cli, log);
     monitor::MonitorConfig config = monitor::MonitorConfig::load(cli.get("config"));
-    if (cli.has("camera-rate")) {
-      const double hz = cli.get_double("camera-rate");
-      if (hz <= 0.0) throw common::CliError("--camera-rate must be more than 0");
-      config.camera_rate_hz = hz;
-      config.derive_deadlines();
+    // The deployment's camera rate (--camera-rate or $TWEEZERS_CAMERA_RATE_HZ, which the
+    // launcher sets for every process) wins over the file's, so the monitor requests
+    // exactly the deadlines the writers offer.
+    runtime::NodeOptions node_options = runtime::node_options(cli);
+    const char* env_rate = std::getenv("TWEEZERS_CAMERA_RATE_HZ");
+    if (cli.has("camera-rate") || (env_rate != nullptr && *env_rate != '\0')) {
+      config.camera_rate_hz = node_options.deadlines.camera_rate_hz;
+    }
+    node_options.deadlines = {config.camera_rate_hz, config.state_rate_hz, config.deadline_factor};
+    for (const auto& topic : monitor::monitored_topics()) {
+      const auto d = runtime::deadline_for(topic, node_options.deadlines);
+      config.set_deadline(topic, d ? static_cast<std::uint64_t>(d->count()) : 0);
     }
     if (cli.has("json-out")) config.json_out = cli.get("json-out");
     if (cli.has("metrics-port")) {
@@ -82,12 +88,11 @@ int main(int argc, char** argv) {
       log.info("metrics at http://%s:%d/metrics", config.metrics_bind.c_str(), metrics->port());
     }
 
-    runtime::Node node(runtime::node_options(cli), log);
+    runtime::Node node(node_options, log);
     monitor::TopicWatchers watchers(node, config);
     node.start_diagnostics();
     const std::uint64_t start_ns = common::monotonic_ns();
     monitor::ReportBuilder builder(config, start_ns);
-    std::set<std::string> warned;
     const auto period =
         std::chrono::nanoseconds(static_cast<std::int64_t>(config.report_period_s * 1e9));
     for (std::uint64_t seq = 1;; ++seq) {
@@ -101,14 +106,6 @@ int main(int argc, char** argv) {
       const std::uint64_t now = common::monotonic_ns();
       if (duration_s > 0.0 && static_cast<double>(now - start_ns) / 1e9 >= duration_s) stop = true;
 
-      for (const auto& [topic, count] : watchers.incompatible_qos()) {
-        if (warned.insert(topic).second) {
-          log.warn(
-              "'%s': a writer's QoS is incompatible with the monitor's reader (%u times): "
-              "does it offer a deadline of at most the monitor's?",
-              topic.c_str(), count);
-        }
-      }
       monitor::Report report;
       const auto topics = watchers.topics();
       auto nodes = watchers.nodes();

@@ -115,6 +115,9 @@ std::string format_prometheus(const Report& r) {
       {"tweezers_topic_malformed_total", "counter",
        "Samples that failed to deserialize or broke their bounds.",
        [](const TopicReport& t) { return static_cast<double>(t.total.malformed); }},
+      {"tweezers_topic_incompatible_qos_total", "counter",
+       "Writers the monitor's reader refused for their QoS (a longer offered deadline).",
+       [](const TopicReport& t) { return static_cast<double>(t.total.incompatible_qos); }},
   };
   for (const auto& m : kTopic) {
     w.family(m.name, m.type, m.help);

@@ -98,6 +98,7 @@ std::string to_json(const Report& r) {
     j.key("liveliness_lost").value(t.total.liveliness_lost);
     j.key("alive_writers").value(t.total.alive_writers).key("matched").value(t.total.matched);
     j.key("samples_lost").value(t.total.samples_lost).key("malformed").value(t.total.malformed);
+    j.key("incompatible_qos").value(t.total.incompatible_qos);
     j.end_object();
   }
   j.end_array().key("stages").begin_array();

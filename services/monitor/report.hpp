@@ -23,6 +23,7 @@ struct TopicCounters {
   std::uint64_t liveliness_changes = 0;
   std::uint64_t samples_lost = 0;
   std::uint64_t malformed = 0;
+  std::uint64_t incompatible_qos = 0;  // writers refused for their QoS (e.g. a longer deadline)
   std::int32_t alive_writers = 0;
   std::int32_t matched = 0;
 };

@@ -1,7 +1,5 @@
 #include "services/monitor/topics.hpp"
 
-#include <fastdds/dds/core/status/IncompatibleQosStatus.hpp>
-
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 
@@ -48,8 +46,9 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
                           std::optional<int> depth, OnSample on_sample) {
   using Sample = typename PST::type;
   const TopicDeadline* d = config_.find(topic);
+  // The same deadline the writers offer (a zero duration: none), or DDS would refuse them.
   runtime::EntityOverrides o;
-  if (d != nullptr && d->deadline_ns > 0) o.deadline = std::chrono::nanoseconds(d->deadline_ns);
+  o.deadline = std::chrono::nanoseconds(d != nullptr ? d->deadline_ns : 0);
   o.depth = depth;
   auto reader = std::make_shared<runtime::Reader<PST>>(node.make_reader<PST>(topic, role, o));
   readers_.push_back(reader);
@@ -68,11 +67,6 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
         },
         batch);
     return true;
-  };
-  w->incompatible = [reader]() -> std::uint32_t {
-    eprosima::fastdds::dds::RequestedIncompatibleQosStatus status;
-    reader->native()->get_requested_incompatible_qos_status(status);
-    return status.total_count;
   };
   watches_.push_back(std::move(w));
 }
@@ -146,6 +140,7 @@ std::vector<TopicInput> TopicWatchers::topics() {
     in.counters.liveliness_changes = h.liveliness_changes.load();
     in.counters.samples_lost = h.samples_lost.load();
     in.counters.malformed = h.malformed.load();
+    in.counters.incompatible_qos = h.incompatible_qos.load();
     in.counters.alive_writers = h.alive_writers.load();
     in.counters.matched = h.matched.load();
     {
@@ -166,14 +161,6 @@ std::vector<NodeReport> TopicWatchers::nodes() {
   std::lock_guard lock(nodes_mutex_);
   std::vector<NodeReport> out;
   for (const auto& [name, n] : nodes_) out.push_back(n);
-  return out;
-}
-
-std::map<std::string, std::uint32_t> TopicWatchers::incompatible_qos() {
-  std::map<std::string, std::uint32_t> out;
-  for (auto& w : watches_) {
-    if (const std::uint32_t n = w->incompatible(); n > 0) out[w->topic] = n;
-  }
   return out;
 }
 

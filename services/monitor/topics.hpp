@@ -32,9 +32,6 @@ class TopicWatchers {
   // Calls fn(StageLatencies&) under the stages' lock (build a report, clear the period).
   void with_stages(const std::function<void(StageLatencies&)>& fn);
   std::vector<NodeReport> nodes();
-  // Topics whose writers and our reader disagree on QoS (a writer offering no deadline,
-  // or a longer one than ours, never matches): topic -> incompatible count.
-  std::map<std::string, std::uint32_t> incompatible_qos();
 
  private:
   struct Watch {
@@ -43,7 +40,6 @@ class TopicWatchers {
     std::mutex mutex;
     GapTracker gaps;
     std::function<bool()> pump;  // waits briefly, takes what arrived; false when idle
-    std::function<std::uint32_t()> incompatible;
     std::thread thread;
   };
   template <class PST, class OnSample>

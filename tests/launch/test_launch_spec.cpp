@@ -34,6 +34,7 @@ std::string parse_error(const std::string& text) {
 }
 
 const char* kGood = R"(domain: 5
+camera_rate_hz: 500
 grace_period_s: 2
 processes:
   - name: sim
@@ -181,6 +182,19 @@ TEST(LaunchSpec, CommandLineAndEnvironment) {
   EXPECT_EQ(value_of("TWEEZERS_DOMAIN"), "5");
   EXPECT_EQ(value_of("FASTRTPS_DEFAULT_PROFILES_FILE"), "/q.xml");
   EXPECT_EQ(value_of("OMP_NUM_THREADS"), "1");
+  EXPECT_EQ(value_of("TWEEZERS_CAMERA_RATE_HZ"), "500");
+  launch::set_camera_rate(spec, 0.0);                     // lockstep: no deadlines anywhere
+  EXPECT_EQ(value_of("TWEEZERS_CAMERA_RATE_HZ"), "500");  // env was computed before
+  const auto lockstep = launch::child_environment(spec, spec.processes[1]);
+  bool found = false;
+  for (const auto& [k, v] : lockstep) found = found || (k == "TWEEZERS_CAMERA_RATE_HZ" && v == "0");
+  EXPECT_TRUE(found);
+  EXPECT_THROW(launch::set_camera_rate(spec, -1.0), std::invalid_argument);
+  // Without a rate in the file, the environment's is left alone.
+  const auto plain = parse("processes:\n  - name: a\n    executable: x\n");
+  for (const auto& [k, v] : launch::child_environment(plain, plain.processes[0])) {
+    EXPECT_NE(k, "TWEEZERS_CAMERA_RATE_HZ");
+  }
 }
 
 TEST(LaunchSpec, RestartDelayDoublesUpToTheCap) {

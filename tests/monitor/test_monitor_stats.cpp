@@ -172,8 +172,6 @@ const char* kConfig = R"(camera_rate_hz: 500
 state_rate_hz: 1000
 deadline_factor: 2
 report_period_s: 0.5
-deadlines:
-  sim/ground_truth: none
 outputs:
   json_out: /tmp/x.jsonl
   metrics_port: 9464
@@ -189,18 +187,24 @@ std::string config_error(const std::string& text) {
 }
 }  // namespace
 
-TEST(MonitorConfig, DeadlinesDeriveFromTheRates) {
+TEST(MonitorConfig, ParsesAndTakesDeadlinesPerTopic) {
   auto c = m::MonitorConfig::parse(ConfigMap::load_string(kConfig, "monitor.yaml"));
-  EXPECT_EQ(c.find("camera/frame")->deadline_ns, 4'000'000u);
-  EXPECT_EQ(c.find("hand/joint_state")->deadline_ns, 2'000'000u);
-  EXPECT_EQ(c.find("sim/ground_truth")->deadline_ns, 0u);
-  EXPECT_EQ(c.find("system/diagnostics")->deadline_ns, 0u);
+  EXPECT_DOUBLE_EQ(c.camera_rate_hz, 500.0);
+  EXPECT_DOUBLE_EQ(c.deadline_factor, 2.0);
+  EXPECT_DOUBLE_EQ(c.report_period_s, 0.5);
   EXPECT_EQ(c.metrics_port, 9464);
+  EXPECT_EQ(c.json_out, "/tmp/x.jsonl");
   EXPECT_EQ(c.live, m::LiveMode::kOff);
-  c.camera_rate_hz = 1000;
-  c.derive_deadlines();
-  EXPECT_EQ(c.find("vision/features")->deadline_ns, 2'000'000u);
   EXPECT_EQ(c.topics.size(), m::monitored_topics().size());
+  EXPECT_EQ(c.find("camera/frame")->deadline_ns, 0u);  // until the node sets them
+  c.set_deadline("camera/frame", m::deadline_period_ns(c.camera_rate_hz, c.deadline_factor));
+  EXPECT_EQ(c.find("camera/frame")->deadline_ns, 4'000'000u);
+  EXPECT_THROW(c.set_deadline("camera/frames", 1), std::invalid_argument);
+  EXPECT_EQ(c.find("nope"), nullptr);
+  // 0 Hz is allowed: no deadlines (lockstep).
+  EXPECT_DOUBLE_EQ(m::MonitorConfig::parse(ConfigMap::load_string("camera_rate_hz: 0\n", "m.yaml"))
+                       .camera_rate_hz,
+                   0.0);
 }
 
 TEST(MonitorConfig, BadFilesNameFileLineAndKey) {
@@ -209,11 +213,10 @@ TEST(MonitorConfig, BadFilesNameFileLineAndKey) {
   EXPECT_NE(config_error("camera_rate_hz: 500\ndeadline_factor: 0.5\n")
                 .find("monitor.yaml:2: key 'deadline_factor'"),
             std::string::npos);
-  EXPECT_NE(config_error("camera_rate_hz: 500\ndeadlines:\n  camera/frames: camera\n")
-                .find("monitor.yaml:3: key 'deadlines.camera/frames': not a monitored topic"),
+  EXPECT_NE(config_error("camera_rate_hz: -5\n").find("monitor.yaml:1: key 'camera_rate_hz'"),
             std::string::npos);
-  EXPECT_NE(config_error("camera_rate_hz: 500\ndeadlines:\n  camera/frame: fast\n")
-                .find("deadlines.camera/frame"),
+  EXPECT_NE(config_error("camera_rate_hz: 500\noutputs:\n  live: sometimes\n")
+                .find("monitor.yaml:3: key 'outputs.live'"),
             std::string::npos);
   EXPECT_NE(config_error("camera_rate_hz: 500\noutputs:\n  metrics_prt: 1\n")
                 .find("monitor.yaml:3: key 'outputs.metrics_prt': unknown key"),
@@ -221,7 +224,8 @@ TEST(MonitorConfig, BadFilesNameFileLineAndKey) {
 }
 
 TEST(ReportBuilder, PeriodFiguresFromRunningCounters) {
-  const auto c = m::MonitorConfig::parse(ConfigMap::load_string(kConfig, "monitor.yaml"));
+  auto c = m::MonitorConfig::parse(ConfigMap::load_string(kConfig, "monitor.yaml"));
+  c.set_deadline("vision/features", 4'000'000);
   m::ReportBuilder builder(c, 0);
   m::StageLatencies stages;
   m::TopicInput features{"vision/features", {}, m::GapTracker(4'000'000)};

@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     };
     burst(run_s);
     std::this_thread::sleep_for(pause);
-    std::printf("resumed\n");
+    std::printf("resumed after %llu\n", static_cast<unsigned long long>(seq));
     std::fflush(stdout);
     burst(max_s);
     node.publish_diagnostics();
