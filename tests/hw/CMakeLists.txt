@@ -13,3 +13,15 @@ if(TARGET tweezers-hw-bridge)
     DEPS tweezers::runtime tweezers::model tweezers::common LABELS integration TIMEOUT 120)
   add_dependencies(test_hw_bridge_node tweezers-hw-bridge tweezers-hw-emulator)
 endif()
+if(TARGET tweezers::hw_emulator)
+  tweezers_add_test(NAME test_hw_no_alloc SOURCES test_no_alloc.cpp
+    DEPS tweezers::hw_emulator tweezers::hw_bridge_config LABELS unit)
+endif()
+if(TARGET tweezers::hw_emulator)
+  tweezers_add_test(NAME test_hw_config SOURCES test_config.cpp
+    DEPS tweezers::hw_emulator tweezers::hw_bridge_config LABELS unit)
+endif()
+if(TARGET tweezers::hw_bridge)
+  tweezers_add_test(NAME test_hw_messages SOURCES test_messages.cpp DEPS tweezers::hw_bridge
+    LABELS unit)
+endif()
