@@ -1,0 +1,26 @@
+#pragma once
+// config/services/sim.yaml, validated once: where the robot, camera, tweezers and
+// scenario files are (relative paths are relative to the YAML file), how the node runs,
+// and the world's physical constants.
+#include <cstdint>
+#include <string>
+
+#include "sim/world/world_params.hpp"
+
+namespace tweezers::sim {
+
+struct SimConfig {
+  std::string robot_urdf;
+  std::string camera_yaml;
+  std::string tweezers_yaml;
+  std::string scenario_dir;
+  bool lockstep = true;
+  std::uint64_t lockstep_timeout_ns = 50'000'000;
+  std::uint64_t servo_ready_timeout_ns = 500'000'000;
+  WorldParams world;
+};
+
+// Errors are common::ConfigError naming file, line and key.
+SimConfig load_sim_config(const std::string& path);
+
+}  // namespace tweezers::sim
