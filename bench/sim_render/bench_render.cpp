@@ -20,20 +20,23 @@ Scene catching_scene(int flags) {
   sc.roi = {0, 0, kMaxWidth, kMaxHeight};
   if (flags & kSmallRoi) sc.roi = {448, 384, 384, 256};
   sc.frame_seed = 1234;
-  // A 5 mm grain about 25 px across, near the tweezers' tip, as in the plane case.
-  sc.disc = {true, 655.3, 520.8, 12.5, 0.0, 0.0};
+  // Sizes from config/camera/camera.yaml (fx = 2370 px at 0.5 m): the 5 mm grain is 24 px
+  // in radius; the 120 mm tweezers, 8 mm wide at the grip and 1.2 mm at the point, about
+  // 570 px long, tilted down toward the table, the grain just beyond the tip.
+  sc.disc = {true, 665.3, 520.8, 24.0, 0.0, 0.0};
   sc.tweezers.enabled = true;
   sc.tweezers.tip_u = 630.4;
   sc.tweezers.tip_v = 515.2;
-  sc.tweezers.grip_u = 180.0;
-  sc.tweezers.grip_v = 300.0;
-  sc.tweezers.grip_half_width = 18.0;
-  sc.tweezers.tip_half_width = 4.0;
-  sc.tweezers.point_length = 8.0;
+  sc.tweezers.grip_u = 110.0;
+  sc.tweezers.grip_v = 280.0;
+  sc.tweezers.grip_half_width = 19.0;
+  sc.tweezers.tip_half_width = 2.8;
+  sc.tweezers.point_length = 7.0;
   if (flags & kBlur) {
-    // 1.1 m/s at ~5 px/mm toward the hand and a 2 m/s slider: 5.5 px and 4 px in 1 ms.
+    // The grain at 1.1 m/s toward the hand (5.2 px in 1 ms), the tweezers at 0.85 m/s
+    // (4 px): a 1 ms exposure at 1000 fps.
     sc.exposure_s = 0.001;
-    sc.disc.du = -5500.0;
+    sc.disc.du = -5214.0;
     sc.tweezers.tip_du = 4000.0;
     sc.tweezers.grip_du = 4000.0;
     sc.tweezers.tip_dv = 500.0;

@@ -9,3 +9,7 @@ tweezers_add_library(NAME sim_render
 tweezers_add_library(NAME sim_render_camera
   SOURCES from_camera.cpp
   PUBLIC_DEPS tweezers::sim_render tweezers::model)
+
+# Nothing here reads errno after a math call; without this, each sqrt keeps an errno
+# branch that stops the per-row shading loops from vectorising.
+target_compile_options(tweezers_sim_render PRIVATE -fno-math-errno)

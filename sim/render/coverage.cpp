@@ -108,9 +108,10 @@ double disc_row_area_left_of(const DiscRow& row, double x) noexcept {
   for (int i = 0; i < row.lines; ++i) {
     const double s = row.half[i];
     if (x <= -s) continue;
-    // Right of the chord the cap is whole: its area is the integral up to +half.
-    const double end = x >= s ? s : x;
-    area += row.weight[i] * (chord_integral(end, row.h[i], row.r) - row.start[i]);
+    // Right of the chord the cap is whole; the antiderivative is odd in x, so the whole
+    // cap is -2 * start and needs no arcsine.
+    area += row.weight[i] *
+            (x >= s ? -2.0 * row.start[i] : chord_integral(x, row.h[i], row.r) - row.start[i]);
   }
   return area;
 }

@@ -298,7 +298,40 @@ void Renderer::shade_disc(int k, int y, Span span) noexcept {
     if (boundary == known_boundary) return known_area;
     return disc_row_area_left_of(row, boundary + 0.5 - c.u);
   };
+  // Pixels wholly inside need only the shading: a branch-free float loop the compiler
+  // vectorises. The rim runs either side take the exact-area path below.
+  int inside_lo = span.hi;
+  int inside_hi = span.hi;
+  if (inner2 > dy * dy) {
+    const double w = std::sqrt(inner2 - dy * dy);
+    const auto lo_d = static_cast<double>(span.lo);
+    const auto hi_d = static_cast<double>(span.hi);
+    inside_lo = static_cast<int>(std::clamp(std::ceil(c.u - w), lo_d, hi_d));
+    inside_hi = static_cast<int>(std::clamp(std::floor(c.u + w) + 1.0, lo_d, hi_d));
+    inside_hi = std::max(inside_hi, inside_lo);
+  }
+  {
+    float* __restrict sum = disc_sum_.data();
+    const float* __restrict base = base_.data();
+    const auto cu = static_cast<float>(c.u);
+    const auto inv_r2 = static_cast<float>(inv_r * inv_r);
+    const auto dy2 = static_cast<float>(dy * dy * inv_r * inv_r);
+    const auto lx = static_cast<float>(light_[0] * inv_r);
+    const auto ly = static_cast<float>(dy * light_[1] * inv_r);
+    const auto lz = static_cast<float>(light_[2]);
+    const auto shadow_f = static_cast<float>(shadow);
+    const auto gain_f = static_cast<float>(gain);
+    for (int x = inside_lo; x < inside_hi; ++x) {
+      const float dx = static_cast<float>(x) - cu;
+      const float nz = std::sqrt(std::max(0.0f, 1.0f - dx * dx * inv_r2 - dy2));
+      const float cosine = dx * lx + ly + nz * lz;
+      const auto i = static_cast<std::size_t>(x);
+      sum[i] += shadow_f + gain_f * std::max(0.0f, cosine) - base[i];
+    }
+  }
   for (int x = span.lo; x < span.hi; ++x) {
+    if (x == inside_lo) x = inside_hi;
+    if (x >= span.hi) break;
     const double dx = x - c.u;
     const double d2 = dx * dx + dy * dy;
     if (d2 >= outer2) continue;
