@@ -173,7 +173,12 @@ void BM_RoundTripLoopback(benchmark::State& state) {
   state.counters["max_us"] = s.max;
   state.counters["lost"] = static_cast<double>(lost);
 }
-BENCHMARK(BM_RoundTripLoopback)->Arg(0)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RoundTripLoopback)
+    ->Arg(0)
+    ->Arg(1000)
+    ->UseRealTime()
+    ->MinTime(5.0)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
