@@ -3,3 +3,8 @@ tweezers_add_test(NAME test_sim_world
           test_rng.cpp test_world.cpp
   DEPS tweezers::sim_world
   LABELS unit)
+
+tweezers_add_test(NAME test_sim_frame
+  SOURCES test_sim_frame.cpp
+  DEPS tweezers::sim_frame tweezers::sim_render
+  LABELS unit)

@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "model/tool_params.hpp"
+#include "sim/node/frame_scene.hpp"
+#include "sim/node/sim_config.hpp"
+#include "sim/render/renderer.hpp"
+#include "world_fixture.hpp"
+
+namespace tweezers::sim {
+namespace {
+
+// The shipped configuration end to end: world -> scene -> pixels; the grain's intensity
+// centroid (foreground minus background, in a window clear of the tweezers) must sit on
+// the camera's projection of its centre.
+TEST(SimFrame, RenderedDiscCentroidIsTheTrueProjection) {
+  const SimConfig config = load_sim_config(testing::source_dir() + "/config/services/sim.yaml");
+  const auto robot = model::RobotModel::from_urdf_file(config.robot_urdf);
+  const auto camera = model::Camera::from_yaml_file(config.camera_yaml);
+  const auto grip = model::grip_model_from_yaml_file(config.tweezers_yaml);
+  Scenario s = load_named_scenario(config.scenario_dir, "upward");
+  s.noise_sigma = {0.0, 0.0};
+  s.motion_blur = false;
+  World world(robot, camera, grip, config.world);
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    world.reset(s, seed);
+    world.run_until(0.12 + 0.01 * static_cast<double>(seed));
+    const Truth& t = world.truth();
+    ASSERT_TRUE(t.target_visible);
+    sim_render::Renderer renderer(make_sensor(world));
+    sim_render::Scene scene = make_scene(world, seed);
+    scene.tweezers.enabled = false;  // measure the grain alone
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(scene.roi.width * scene.roi.height));
+    renderer.render(scene, px);
+    const double r = scene.disc.radius + 3.0;
+    double sw = 0, su = 0, sv = 0;
+    for (int v = static_cast<int>(t.target_uv.y() - r); v <= static_cast<int>(t.target_uv.y() + r);
+         ++v) {
+      for (int u = static_cast<int>(t.target_uv.x() - r);
+           u <= static_cast<int>(t.target_uv.x() + r); ++u) {
+        const double w = px[static_cast<std::size_t>(v * scene.roi.width + u)] -
+                         make_sensor(world).background_grey;
+        sw += w;
+        su += w * u;
+        sv += w * v;
+      }
+    }
+    EXPECT_NEAR(su / sw, t.target_uv.x(), 0.05) << "seed " << seed;
+    EXPECT_NEAR(sv / sw, t.target_uv.y(), 0.05) << "seed " << seed;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+TEST(SimConfig, BadWorldKeyIsRefusedWithFileAndKey) {
+  // A copy of the shipped file with one typo'd key must be refused, naming it.
+  const std::string dir = ::testing::TempDir();
+  const std::string src = testing::source_dir() + "/config/services/sim.yaml";
+  std::FILE* in = std::fopen(src.c_str(), "r");
+  ASSERT_NE(in, nullptr);
+  std::string text;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, in)) > 0) text.append(buf, n);
+  std::fclose(in);
+  const std::string abs = testing::source_dir() + "/config/";
+  for (auto pos = text.find("../"); pos != std::string::npos; pos = text.find("../")) {
+    text.replace(pos, 3, abs);
+  }
+  text.replace(text.find("flip_speed:"), 11, "flip_sped:");
+  const std::string path = dir + "/sim_bad.yaml";
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  std::fwrite(text.data(), 1, text.size(), out);
+  std::fclose(out);
+  try {
+    load_sim_config(path);
+    FAIL() << "accepted a bad key";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sim_bad.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("flip_spe"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace tweezers::sim
