@@ -27,10 +27,13 @@ bool valid_name(const std::string& name) {
   return true;
 }
 
-// Paths in a launch file are relative to the file, so it works from any directory.
+// Paths in a launch file are relative to the file, so it works from any directory; made
+// absolute, so a child that changes directory still finds its config.
 std::string relative_to(const std::string& dir, const std::string& path) {
-  if (path.empty() || fs::path(path).is_absolute()) return path;
-  return (fs::path(dir) / path).lexically_normal().string();
+  if (path.empty() || fs::path(path).is_absolute() || dir.empty()) return path;
+  std::error_code ec;
+  const fs::path joined = fs::absolute(fs::path(dir) / path, ec);
+  return (ec ? fs::path(dir) / path : joined).lexically_normal().string();
 }
 
 RestartPolicy parse_policy(const std::string& text) {

@@ -52,8 +52,11 @@ Report ReportBuilder::build(std::uint64_t now_ns, const std::vector<TopicInput>&
         in.counters.deadline_missed - std::min(before.deadline_missed, in.counters.deadline_missed);
     t.rate_hz = rate_hz(before.samples, in.counters.samples, last_ns_, now_ns);
     t.mean_rate_hz = rate_hz(0, in.counters.samples, start_ns_, now_ns);
-    t.gap_missed = in.gaps.missed(now_ns);
-    t.max_gap_ms = static_cast<double>(in.gaps.max_gap_ns(now_ns)) / 1e6;
+    // A silence still going on counts only while a writer is alive: after the last one
+    // has gone it is a liveliness event, not a run of missed deadlines.
+    const std::uint64_t silence_until = in.counters.alive_writers > 0 ? now_ns : 0;
+    t.gap_missed = in.gaps.missed(silence_until);
+    t.max_gap_ms = static_cast<double>(in.gaps.max_gap_ns(silence_until)) / 1e6;
     last_[in.topic] = in.counters;
     r.topics.push_back(std::move(t));
   }

@@ -251,6 +251,14 @@ TEST(ReportBuilder, PeriodFiguresFromRunningCounters) {
   EXPECT_EQ(r2.topics[0].samples_period, 250u);
   EXPECT_EQ(r2.topics[0].deadline_missed_period, 7u);
   EXPECT_EQ(r2.topics[0].total.deadline_missed, 10u);
+  // 502 ms since the last sample with the writer alive: 125 periods of 4 ms missed.
+  EXPECT_EQ(r2.topics[0].gap_missed, 125u);
+  EXPECT_NEAR(r2.topics[0].max_gap_ms, 502.0, 1e-9);
+  // Once the writer has gone, the silence is not a run of deadline misses.
+  features.counters.alive_writers = 0;
+  const auto r3 = builder.build(3'000'000'000, {features}, stages, {}, false);
+  EXPECT_EQ(r3.topics[0].gap_missed, 0u);
+  EXPECT_NEAR(r3.topics[0].max_gap_ms, 2.0, 1e-9);
   ASSERT_EQ(r2.nodes.size(), 1u);
   EXPECT_NEAR(r2.nodes[0].age_s, 0.3, 1e-9);
   EXPECT_TRUE(r2.final);
