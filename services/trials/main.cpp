@@ -352,6 +352,11 @@ int main(int argc, char** argv) {
       if (o.realtime) {
         args.push_back("--set");
         args.push_back("sim.arg=--realtime");
+      } else {
+        // Lockstep runs at whatever pace the slowest process allows: wall-clock deadlines
+        // mean nothing there; the sim counts commands that miss its lockstep timeout.
+        args.push_back("--camera-rate");
+        args.push_back("0");
       }
       pipeline.emplace(args, o.out_dir + "/pipeline.log");
     }
