@@ -21,3 +21,7 @@ safety:
   velocity_reject_factor: 2.0  # |qdot_d| above this times the limit is rejected, not clamped
   position_reject_margin: 0.1  # q_d beyond a limit by more than this is rejected
   auto_activate: true        # configured -> active once the controller answers
+realtime:                    # the control loop's thread (warns and carries on if not permitted)
+  fifo_priority: 0           # SCHED_FIFO 1..99 on a real cell; 0 = normal scheduling
+  cpu: -1                    # pin to this CPU; -1 = no pinning
+  lock_memory: false         # mlockall

@@ -60,6 +60,11 @@ BridgeConfig BridgeConfig::load(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     root.fail("safety", e.what());
   }
+  if (const auto rt = root.map_if("realtime")) {
+    c.fifo_priority = static_cast<int>(rt->integer_or("fifo_priority", 0, {.min = 0, .max = 99}));
+    c.cpu = static_cast<int>(rt->integer_or("cpu", -1, {.min = -1, .max = 1023}));
+    c.lock_memory = rt->boolean_or("lock_memory", false);
+  }
   root.finish();
   return c;
 }

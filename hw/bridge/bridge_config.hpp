@@ -20,6 +20,11 @@ struct BridgeConfig {
   double default_acceleration = 0.0;
   std::map<std::string, double> acceleration;  // per joint name, overrides the default
   safety::SafetyConfig safety;
+  // Real-time scheduling of the control loop (runtime::apply_realtime); 0 / -1 / false
+  // leave the thread as it is.
+  int fifo_priority = 0;
+  int cpu = -1;
+  bool lock_memory = false;
 
   // Throws common::ConfigError naming file, line and key.
   static BridgeConfig load(const std::string& path);

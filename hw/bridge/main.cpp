@@ -107,6 +107,10 @@ int main(int argc, char** argv) {
     std::uint64_t state_seq = 0;
     hw::safety::Lifecycle reported = sup.lifecycle();
 
+    runtime::apply_realtime({.fifo_priority = config.fifo_priority,
+                             .cpu = config.cpu,
+                             .lock_memory = config.lock_memory},
+                            log);
     loop.run([&] { return !shutdown.requested(); },
              [&](std::uint64_t now) {
                const int fresh = link.receive(now);
