@@ -268,6 +268,21 @@ class UrdfLoader {
     }
   }
 
+  void check_link_data(const Link& link) const {
+    const auto fail_link = [&](const std::string& what) {
+      fail("link '" + link.name + "': " + what);
+    };
+    const Inertial& in = link.inertial;
+    if (!std::isfinite(in.mass) || in.mass < 0.0) fail_link("mass must be finite and >= 0");
+    if (!in.com.allFinite() || !in.inertia.allFinite()) fail_link("<inertial> is not finite");
+    if (in.inertia.diagonal().minCoeff() < 0.0) fail_link("negative moment of inertia");
+    for (const auto& v : link.visuals) {
+      if (!v.origin.matrix().allFinite() || !v.size.allFinite() || v.size.minCoeff() < 0.0) {
+        fail_link("a <visual> has a negative or non-finite size or origin");
+      }
+    }
+  }
+
   void build_links(const urdf::ModelInterface& urdf, RobotModel& model) const {
     // Actuated order = document order of the movable, non-passive joints.
     std::map<std::string, int> actuated_index;
@@ -322,11 +337,13 @@ class UrdfLoader {
       const auto ul = urdf.getLink(link_name);
       if (!ul) fail("link '" + link_name + "' not found by urdfdom");
       read_link_data(*ul, link);
+      check_link_data(link);
       if (xj != nullptr) {
         const auto uj = urdf.getJoint(xj->name);
         link.parent = index.at(xj->parent);
         link.joint = xj->name;
         link.origin = to_isometry(uj->parent_to_joint_origin_transform);
+        if (!link.origin.matrix().allFinite()) fail_joint(*xj, "<origin> is not finite");
         if (uj->type != urdf::Joint::FIXED) {
           link.joint_type =
               uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;

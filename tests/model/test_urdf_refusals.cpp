@@ -182,6 +182,22 @@ TEST(UrdfRefusals, PassiveJointFixed) {
   EXPECT_NE(msg.find("listed as passive but it is fixed"), std::string::npos) << msg;
 }
 
+TEST(UrdfRefusals, NonFiniteOrigin) {
+  const auto msg = refusal(robot("",
+                                 "<joint name=\"j\" type=\"fixed\"><parent link=\"base\"/>"
+                                 "<child link=\"arm\"/><origin xyz=\"nan 0 0\"/></joint>"));
+  EXPECT_NE(msg.find("joint 'j'"), std::string::npos) << msg;
+}
+
+TEST(UrdfRefusals, NegativeMass) {
+  const auto msg = refusal(
+      "<robot name=\"r\"><link name=\"base\"/><link name=\"arm\"><inertial><mass value=\"-1\"/>"
+      "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>" +
+      revolute("j", "base", "arm") + "</robot>");
+  EXPECT_NE(msg.find("arm"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("mass"), std::string::npos) << msg;
+}
+
 TEST(UrdfRefusals, UnreadableFile) {
   try {
     RobotModel::from_urdf_file("/nonexistent/robot.urdf");
