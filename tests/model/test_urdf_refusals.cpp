@@ -186,7 +186,9 @@ TEST(UrdfRefusals, NonFiniteOrigin) {
   const auto msg = refusal(robot("",
                                  "<joint name=\"j\" type=\"fixed\"><parent link=\"base\"/>"
                                  "<child link=\"arm\"/><origin xyz=\"nan 0 0\"/></joint>"));
-  EXPECT_NE(msg.find("joint 'j'"), std::string::npos) << msg;
+  // urdfdom's own wording names the joint as [j].
+  EXPECT_NE(msg.find("[j]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("origin"), std::string::npos) << msg;
 }
 
 TEST(UrdfRefusals, NegativeMass) {
