@@ -228,6 +228,47 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   EXPECT_NE(summary.find("\"node\":\"test-publisher\""), std::string::npos) << summary;
 }
 
+// The two processes under tweezers-launch: the launch file's domain (overridden on the
+// command line) and camera rate reach both, their lines come out prefixed, and when the
+// required publisher ends the launcher stops the monitor, which prints its summary.
+TEST_F(MonitorPipeline, RunsUnderTheLauncher) {
+  const std::string domain = std::to_string(std::atoi(domain_.c_str()) + 1);
+  std::ofstream(dir_ / "monitor.yaml") << "camera_rate_hz: 1000\nstate_rate_hz: 1000\n"
+                                          "deadline_factor: 3\nreport_period_s: 0.5\n";
+  std::ofstream(dir_ / "l.yaml") << "domain: 0\ncamera_rate_hz: 333.3333333\nstartup_s: 0.5\n"
+                                    "processes:\n"
+                                    "  - name: monitor\n"
+                                    "    executable: tweezers-monitor\n"
+                                    "    config: monitor.yaml\n"
+                                    "    args: [\"--json\"]\n"
+                                    "  - name: publisher\n"
+                                    "    executable: " MONITOR_TEST_PUBLISHER
+                                    "\n"
+                                    "    required: true\n"
+                                    "    args: [\"--rate\", \"500\", \"--run-s\", \"1\", "
+                                    "\"--pause-ms\", \"0\", \"--max-s\", \"0.5\", "
+                                    "\"--deadline-ms\", \"9\", \"--state-deadline-ms\", \"3\"]\n";
+  const std::string launcher = (fs::path(monitor_).parent_path() / "tweezers-launch").string();
+  monitor_pid_ = spawn({launcher, (dir_ / "l.yaml").string(), "--domain", domain},
+                       dir_ / "launch.out", dir_ / "launch.err");
+  ASSERT_GT(monitor_pid_, 0);
+  ASSERT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(40)), 0) << read_file(dir_ / "launch.err");
+  monitor_pid_ = -1;
+  const std::string out = read_file(dir_ / "launch.out");
+  const std::string err = read_file(dir_ / "launch.err");
+  EXPECT_NE(out.find("publisher | resumed after"), std::string::npos) << out << err;
+  EXPECT_NE(err.find("required process 'publisher' exited with status 0"), std::string::npos)
+      << err;
+  const auto at = out.find("monitor   | {");
+  ASSERT_NE(at, std::string::npos) << out << err;
+  const std::string summary = out.substr(at + 12, out.find('\n', at) - at - 12);
+  const std::string features = object_with(summary, "\"topic\":\"vision/features\"");
+  // 3 periods at 333.33 Hz: the camera rate the launch file gave every process.
+  EXPECT_NEAR(number(features, "deadline_ms"), 9.0, 1e-3) << features;
+  EXPECT_GE(number(features, "samples"), 400.0) << features;  // same domain: they met
+  EXPECT_EQ(number(features, "incompatible_qos"), 0.0) << features;
+}
+
 TEST_F(MonitorPipeline, BadConfigurationIsRefusedWithFileAndKey) {
   std::ofstream(dir_ / "bad.yaml") << "camera_rate_hz: 500\nreport_period: 1\n";
   monitor_pid_ = spawn({monitor_, "--config", (dir_ / "bad.yaml").string(), "--domain", domain_},

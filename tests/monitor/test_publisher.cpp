@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
   cli.option("run-s", "S", "seconds of samples before the pause", "1");
   cli.option("max-s", "S", "stop after this many seconds of samples after the pause", "60");
   cli.option("pause-ms", "MS", "the pause", "200");
-  cli.option("deadline-ms", "MS", "offered deadline of the writers", "4");
+  cli.option("deadline-ms", "MS", "offered deadline of the features writer", "4");
+  cli.option("state-deadline-ms", "MS",
+             "offered deadline of the joint-state writer (default: --deadline-ms)");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   tweezers::common::Logger log("test-publisher");
   try {
@@ -37,12 +39,16 @@ int main(int argc, char** argv) {
     const auto pause = std::chrono::milliseconds(cli.get_int("pause-ms"));
     const auto deadline =
         std::chrono::microseconds(static_cast<long long>(cli.get_double("deadline-ms") * 1e3));
+    const auto state_deadline = cli.has("state-deadline-ms")
+                                    ? std::chrono::microseconds(static_cast<long long>(
+                                          cli.get_double("state-deadline-ms") * 1e3))
+                                    : deadline;
     if (rate <= 0.0 || run_s <= 0.0) throw tweezers::common::CliError("--rate and --run-s > 0");
     runtime::Node node(runtime::node_options(cli), log);
     auto features = node.make_writer<msgs::FeaturesPubSubType>(
         runtime::topics::kFeatures, runtime::Role::kFeatures, {.deadline = deadline});
     auto state = node.make_writer<msgs::JointStatePubSubType>(
-        runtime::topics::kJointState, runtime::Role::kState, {.deadline = deadline});
+        runtime::topics::kJointState, runtime::Role::kState, {.deadline = state_deadline});
     node.start_diagnostics();
     if (!features.wait_for_matched(1, std::chrono::seconds(10)) ||
         !state.wait_for_matched(1, std::chrono::seconds(10))) {
