@@ -237,6 +237,39 @@ TEST(Renderer, MotionBlurConservesIntensityAndCentresOnMidExposure) {
   EXPECT_GT(blurred[108 * 320 + 143], 90);
 }
 
+TEST(Renderer, BlurredTweezersKeepTheirDarknessAndCentreOnMidExposure) {
+  const SensorConfig sensor = small_sensor();
+  Renderer renderer(sensor);
+  Scene sc = full_frame(sensor);
+  sc.tweezers = typical_tweezers();
+  const auto darkness_moments = [&](const std::vector<std::uint8_t>& img) {
+    Moments m;
+    double su = 0.0;
+    double sv = 0.0;
+    for (int y = 0; y < sensor.height; ++y) {
+      for (int x = 0; x < sensor.width; ++x) {
+        const double w = 90.0 - img[static_cast<std::size_t>(y * sensor.width + x)];
+        m.mass += w;
+        su += w * x;
+        sv += w * y;
+      }
+    }
+    m.u = su / m.mass;
+    m.v = sv / m.mass;
+    return m;
+  };
+  const Moments still = darkness_moments(render(renderer, sc));
+  // A pure translation of 8 px right and 3 px up during a 2 ms exposure.
+  sc.tweezers.tip_du = sc.tweezers.grip_du = 4000.0;
+  sc.tweezers.tip_dv = sc.tweezers.grip_dv = -1500.0;
+  sc.exposure_s = 0.002;
+  const Moments moving = darkness_moments(render(renderer, sc));
+  EXPECT_GE(renderer.last_sample_count(), 8);
+  EXPECT_NEAR(moving.mass, still.mass, 0.002 * still.mass);
+  EXPECT_NEAR(moving.u, still.u + 4.0, 0.05);
+  EXPECT_NEAR(moving.v, still.v - 1.5, 0.05);
+}
+
 TEST(Renderer, NoiseHasTheRequestedSigma) {
   for (const double sigma : {1.5, 4.0, 10.0}) {
     const SensorConfig sensor = small_sensor(sigma);
