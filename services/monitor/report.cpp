@@ -151,8 +151,10 @@ std::string format_table(const Report& r) {
                 "dl ms", "missed", "gap-miss", "max gap", "alive", "lost", "bad");
   out += line;
   for (const auto& t : r.topics) {
-    std::snprintf(line, sizeof line, "%-20s %9.1f %8.2f %9llu %9llu %8.1f %6d %6llu %6llu\n",
-                  t.topic.c_str(), t.rate_hz, t.deadline_ms,
+    char deadline[16] = "-";
+    if (t.deadline_ms > 0.0) std::snprintf(deadline, sizeof deadline, "%.2f", t.deadline_ms);
+    std::snprintf(line, sizeof line, "%-20s %9.1f %8s %9llu %9llu %8.1f %6d %6llu %6llu\n",
+                  t.topic.c_str(), t.rate_hz, deadline,
                   static_cast<unsigned long long>(t.total.deadline_missed),
                   static_cast<unsigned long long>(t.gap_missed), t.max_gap_ms,
                   t.total.alive_writers, static_cast<unsigned long long>(t.total.samples_lost),
