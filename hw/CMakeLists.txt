@@ -16,8 +16,6 @@ if(TARGET tweezers::model)
     PUBLIC_DEPS tweezers::hw_link tweezers::model tweezers::common)
   tweezers_add_executable(NAME tweezers-hw-emulator SOURCES emulator/main.cpp
     DEPS tweezers::hw_emulator)
-endif()
-if(TARGET tweezers::model)
   tweezers_add_library(NAME hw_bridge_config SOURCES bridge/bridge_config.cpp
     PUBLIC_DEPS tweezers::hw_safety PRIVATE_DEPS tweezers::model tweezers::common)
 endif()
