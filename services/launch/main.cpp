@@ -2,6 +2,7 @@
 // one domain id and QoS profiles file for all, prefixes their output with their names,
 // restarts crashed ones per policy and stops them all on SIGINT/SIGTERM.
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/signalfd.h>
 #include <unistd.h>
 
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
             "override a process's setting, e.g. servo.arg=--lockstep, tracker.enabled=false, "
             "sim.config=my.yaml (give the launch file before --set)");
   cli.flag("check", "validate the file, print the command lines and exit");
+  cli.flag("exit-with-parent",
+           "stop everything (as on SIGTERM) when the process that started the launcher dies, "
+           "e.g. a trial runner that crashed");
   cli.flag("json", "with --check: the command lines as JSON; else a JSON summary at exit");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
   cli.epilog(
@@ -80,6 +84,11 @@ int main(int argc, char** argv) {
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGCHLD}) sigaddset(&signals, s);
   sigprocmask(SIG_BLOCK, &signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  if (cli.has("exit-with-parent")) {
+    const pid_t parent = getppid();
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) raise(SIGTERM);  // it died before the request took effect
+  }
   const int signal_fd = signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
   if (signal_fd < 0) {
     log.error("cannot create a signalfd");

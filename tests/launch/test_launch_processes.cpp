@@ -338,6 +338,32 @@ TEST_F(LaunchProcesses, ChildrenDieWithAKilledLauncher) {
   EXPECT_TRUE(wait_until([&] { return !alive(child); }, std::chrono::seconds(5)));
 }
 
+TEST_F(LaunchProcesses, ExitWithParentStopsEverythingWhenTheParentDies) {
+  const auto file = write("l.yaml",
+                          "processes:\n  - name: child\n    executable: /bin/sh\n"
+                          "    dds: false\n    args: [\"-c\", \"echo $$ > " +
+                              (dir_ / "c").string() + "; exec sleep 60\"]\n");
+  // The launcher's parent is a shell that waits, standing in for a trial runner.
+  const std::string script = "'" + launcher_ + "' '" + file.string() + "' --exit-with-parent 2> '" +
+                             (dir_ / "launch.err").string() + "' & echo $! > '" +
+                             (dir_ / "l").string() + "'; wait";
+  std::vector<std::string> args{"/bin/sh", "-c", script};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t parent = -1;
+  ASSERT_EQ(posix_spawn(&parent, "/bin/sh", nullptr, nullptr, argv.data(), environ), 0);
+  ASSERT_TRUE(wait_until([&] { return read_pid(dir_ / "c") > 0 && read_pid(dir_ / "l") > 0; },
+                         std::chrono::seconds(10)));
+  const pid_t child = read_pid(dir_ / "c"), launcher = read_pid(dir_ / "l");
+  kill(parent, SIGKILL);
+  waitpid(parent, nullptr, 0);
+  EXPECT_TRUE(
+      wait_until([&] { return !alive(launcher) && !alive(child); }, std::chrono::seconds(10)));
+  EXPECT_NE(read_file(dir_ / "launch.err").find("stopping: received Terminated"), std::string::npos)
+      << read_file(dir_ / "launch.err");
+}
+
 TEST_F(LaunchProcesses, CheckPrintsTheCommandLines) {
   const auto cfg = write("svc.yaml", "k: 1\n");
   const auto file = write("l.yaml",
