@@ -113,4 +113,18 @@ double FingerSkin::max_moment(double force, double mu) const noexcept {
   return rotational_friction(force, mu) * force;
 }
 
+double FingerSkin::max_moment_radial_springs(double force, double mu) const noexcept {
+  const double d = deformation_or_nan(force);
+  const double c = contact_radius_or_nan(d);
+  if (std::isnan(c)) return kNaN;
+  if (c == 0.0) return 0.0;
+  // dF = (2 pi E / b) (a - s) h / s r dr with s = sqrt(r^2 + h^2), h = a - d (Eq. 3-4), so
+  // integral_0^c r dF = (2 pi E / b) h [a (c a / 2 - h^2 / 2 ln((c + a) / h)) - c^3 / 3],
+  // using s(c) = a and integral r^2 / s dr = r s / 2 - h^2 / 2 ln(r + s).
+  const double h = a_ - d;
+  const double integral =
+      a_ * (0.5 * c * a_ - 0.5 * h * h * std::log((c + a_) / h)) - c * c * c / 3.0;
+  return mu * 2.0 * M_PI * e_ / b_ * h * integral;
+}
+
 }  // namespace tweezers::model

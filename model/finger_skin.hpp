@@ -56,6 +56,10 @@ class FingerSkin {
   double rotational_friction(double normal_force, double mu) const noexcept;
   // M_max = mu_r(F) F: the largest moment about the normal held without turning.
   double max_moment(double normal_force, double mu) const noexcept;
+  // Cross-check from the paper's own skin model instead of Hertz: Coulomb friction mu under
+  // the radially distributed springs of Fig. 3 / Eq. 3, M = mu * integral of r dF over the
+  // contact disc (closed form). NaN when F is out of range. Not used by the grip analysis.
+  double max_moment_radial_springs(double normal_force, double mu) const noexcept;
 
  private:
   double e_;

@@ -104,6 +104,8 @@ int report(const Inputs& in, bool json) {
     j.key("grip_force").value(g.normal_force).key("deformation").value(g.deformation);
     j.key("contact_radius").value(g.contact_radius).key("mu_rs").value(g.mu_rs);
     j.key("mu_rd").value(g.mu_rd).key("max_moment").value(g.max_moment);
+    j.key("max_moment_radial_springs")
+        .value(skin.max_moment_radial_springs(in.force, in.grip.friction.mu_ts));
     j.key("max_tangential_force").value(g.max_tangential);
     j.key("skin_max_force").value(skin.max_force());
     j.key("tip_opening").value(g.tip_opening);
@@ -126,6 +128,8 @@ int report(const Inputs& in, bool json) {
   std::printf("mu_rs (3pi/16 mu c)%10.4f mm   mu_rd %.4f mm\n", g.mu_rs * 1e3, g.mu_rd * 1e3);
   std::printf("held moment        %10.4f N mm (mu_rs F_n: soft-finger up to this)\n",
               g.max_moment * 1e3);
+  std::printf("  cross-check      %10.4f N mm (mu under the radial springs of Eq. 3)\n",
+              skin.max_moment_radial_springs(in.force, in.grip.friction.mu_ts) * 1e3);
   std::printf("held tangential    %10.4f N    (mu_ts F_n)\n", g.max_tangential);
   std::printf("tip opening        %10.4f mm   (tweezers spring)\n", g.tip_opening * 1e3);
   std::printf("load F_t %.4g N, M_n %.4g N mm -> contact state: %s\n", in.load.tangential_force,

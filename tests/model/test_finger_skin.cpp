@@ -102,6 +102,31 @@ TEST(Torsion, HertzianLimitMoment) {
   EXPECT_NEAR(skin.max_moment(f, 0.8), skin.rotational_friction(f, 0.8) * f, 1e-15);
 }
 
+TEST(Torsion, RadialSpringMomentMatchesItsIntegral) {
+  const FingerSkin skin(1.14e6, 0.008, 0.003);
+  const double mu = 0.8;
+  for (const double f : {0.1, 1.0, 3.0, 20.0}) {
+    const double d = skin.deformation(f);
+    const double h = 0.008 - d;
+    const double c = skin.contact_radius(d);
+    const int n = 4000;
+    const auto r_df = [&](double r) {  // r * dF/dr of Eqs. 3-4
+      const double s = std::sqrt(r * r + h * h);
+      return r * (1.14e6 * 2.0 * M_PI * r / 0.003) * (0.008 - s) * h / s;
+    };
+    double sum = r_df(0.0) + r_df(c);
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * r_df(c * i / n);
+    const double numeric = mu * sum * c / (3.0 * n);
+    EXPECT_NEAR(skin.max_moment_radial_springs(f, mu) / numeric, 1.0, 1e-8) << f;
+    // Same order as the Hertzian limit (both are mu F times a fraction of c).
+    const double ratio = skin.max_moment_radial_springs(f, mu) / skin.max_moment(f, mu);
+    EXPECT_GT(ratio, 0.5) << f;
+    EXPECT_LT(ratio, 2.0) << f;
+  }
+  EXPECT_EQ(skin.max_moment_radial_springs(0.0, mu), 0.0);
+  EXPECT_TRUE(std::isnan(skin.max_moment_radial_springs(1e6, mu)));
+}
+
 // The paper's trends (Sec. II-B): softer, larger, thicker-skinned fingers deform more,
 // touch over a larger area and so have more rotational friction at the same grip force.
 TEST(Trends, SofterLargerThickerGiveMoreRotationalFriction) {
