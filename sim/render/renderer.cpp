@@ -192,33 +192,41 @@ Renderer::Renderer(const SensorConfig& sensor)
 
 void Renderer::prepare(const Scene& sc) {
   const double t_exp = sc.exposure_s;
-  double motion = 0.0;
-  if (sc.disc.enabled) motion = std::hypot(sc.disc.du, sc.disc.dv);
-  if (sc.tweezers.enabled) {
-    motion = std::max({motion, std::hypot(sc.tweezers.tip_du, sc.tweezers.tip_dv),
-                       std::hypot(sc.tweezers.grip_du, sc.tweezers.grip_dv)});
-  }
-  motion *= t_exp;
-  samples_ =
-      std::clamp(static_cast<int>(std::ceil(motion / sensor_.blur_step_px)), 1, kMaxBlurSamples);
+  // Each layer gets as many samples as its own travel needs: a still hand costs one
+  // tweezers sample however fast the grain is, and the other way round.
+  const auto samples_for = [&](double speed) {
+    return std::clamp(static_cast<int>(std::ceil(speed * t_exp / sensor_.blur_step_px)), 1,
+                      kMaxBlurSamples);
+  };
+  disc_samples_ = sc.disc.enabled ? samples_for(std::hypot(sc.disc.du, sc.disc.dv)) : 1;
+  tweezers_samples_ =
+      sc.tweezers.enabled
+          ? samples_for(std::max(std::hypot(sc.tweezers.tip_du, sc.tweezers.tip_dv),
+                                 std::hypot(sc.tweezers.grip_du, sc.tweezers.grip_dv)))
+          : 1;
   roi_lo_ = sc.roi.x;
   roi_hi_ = sc.roi.x + sc.roi.width;
 
-  for (int k = 0; k < samples_; ++k) {
-    // Midpoints of equal sub-intervals: for linear motion the average position is the
-    // mid-exposure one, so the blurred centroid is not biased.
-    const double t = t_exp * (k + 0.5) / samples_;
-    const auto i = static_cast<std::size_t>(k);
-    if (sc.disc.enabled) disc_[i] = {sc.disc.u + sc.disc.du * t, sc.disc.v + sc.disc.dv * t};
-    if (sc.tweezers.enabled) {
-      const Tweezers& tw = sc.tweezers;
+  // Midpoints of equal sub-intervals: for linear motion the average position is the
+  // mid-exposure one, so the blurred centroid is not biased.
+  if (sc.disc.enabled) {
+    for (int k = 0; k < disc_samples_; ++k) {
+      const double t = t_exp * (k + 0.5) / disc_samples_;
+      disc_[static_cast<std::size_t>(k)] = {sc.disc.u + sc.disc.du * t, sc.disc.v + sc.disc.dv * t};
+    }
+  }
+  if (sc.tweezers.enabled) {
+    const Tweezers& tw = sc.tweezers;
+    for (int k = 0; k < tweezers_samples_; ++k) {
+      const double t = t_exp * (k + 0.5) / tweezers_samples_;
+      const auto i = static_cast<std::size_t>(k);
       const Point tip{tw.tip_u + tw.tip_du * t, tw.tip_v + tw.tip_dv * t};
       const Point grip{tw.grip_u + tw.grip_du * t, tw.grip_v + tw.grip_dv * t};
       if (!tweezers_outline(tw, tip, grip, tweezers_[i])) {
         throw RenderError(
             "scene.tweezers: the outline is not convex (or shorter than "
             "point_length) at blur sample " +
-            std::to_string(k) + " of " + std::to_string(samples_) +
+            std::to_string(k) + " of " + std::to_string(tweezers_samples_) +
             ": the tip and grip velocities fold it during the exposure");
       }
       const ConvexPolygon& poly = tweezers_[i];
@@ -231,8 +239,8 @@ void Renderer::prepare(const Scene& sc) {
       }
     }
   }
-  tweezers_top_all_ = *std::min_element(tweezers_top_, tweezers_top_ + samples_);
-  tweezers_bottom_all_ = *std::max_element(tweezers_bottom_, tweezers_bottom_ + samples_);
+  tweezers_top_all_ = *std::min_element(tweezers_top_, tweezers_top_ + tweezers_samples_);
+  tweezers_bottom_all_ = *std::max_element(tweezers_bottom_, tweezers_bottom_ + tweezers_samples_);
   if (sc.disc.enabled) {
     disc_radius_ = sc.disc.radius;
     const double v_end = sc.disc.v + sc.disc.dv * t_exp;
@@ -429,11 +437,14 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
   const bool disc_row = sc.disc.enabled && y + 0.5 > disc_top_ && y - 0.5 < disc_bottom_;
   const bool tweezers_row =
       sc.tweezers.enabled && y + 0.5 >= tweezers_top_all_ && y - 0.5 <= tweezers_bottom_all_;
-  for (int k = 0; k < samples_; ++k) {
+  for (int k = 0; k < disc_samples_; ++k) {
     const auto i = static_cast<std::size_t>(k);
     disc_spans_[i] = disc_row ? disc_span(k, y) : Span{};
-    tweezers_spans_[i] = tweezers_row ? tweezers_span(k, y) : Span{};
     add(disc_spans_[i]);
+  }
+  for (int k = 0; k < tweezers_samples_; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    tweezers_spans_[i] = tweezers_row ? tweezers_span(k, y) : Span{};
     add(tweezers_spans_[i]);
   }
   // The table edge: s = nx * u + (ny * y - c) is the signed distance from the edge (> 0
@@ -489,12 +500,16 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
   // and spares copying the whole row for every sample.
   std::fill(disc_sum_.begin() + dirty_lo, disc_sum_.begin() + dirty_hi, 0.0f);
   std::fill(cover_sum_.begin() + dirty_lo, cover_sum_.begin() + dirty_hi, 0.0f);
-  for (int k = 0; k < samples_; ++k) {
+  for (int k = 0; k < disc_samples_; ++k) {
     const auto i = static_cast<std::size_t>(k);
     if (disc_spans_[i].lo < disc_spans_[i].hi) shade_disc(k, y, disc_spans_[i]);
+  }
+  for (int k = 0; k < tweezers_samples_; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     if (tweezers_spans_[i].lo < tweezers_spans_[i].hi) shade_tweezers(k, y, tweezers_spans_[i]);
   }
-  const float scale = 1.0f / static_cast<float>(samples_);
+  const float disc_scale = 1.0f / static_cast<float>(disc_samples_);
+  const float cover_scale = 1.0f / static_cast<float>(tweezers_samples_);
   const float tweezers = tweezers_grey_;
   // Restrict-qualified: the byte stores could otherwise alias the float rows, which
   // keeps the compiler from vectorising the loop.
@@ -504,8 +519,8 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
   const std::int16_t* __restrict noise = noise_.samples() + offset;
   std::uint8_t* __restrict pixels = out;
   for (std::size_t x = lo; x < hi; ++x) {
-    const float under = base[x] + disc[x] * scale;
-    const float signal = under + cover[x] * scale * (tweezers - under);
+    const float under = base[x] + disc[x] * disc_scale;
+    const float signal = under + cover[x] * cover_scale * (tweezers - under);
     const int grey = static_cast<int>(signal + 0.5f) + noise[x];
     pixels[x] = static_cast<std::uint8_t>(std::clamp(grey, 0, 255));
   }

@@ -7,6 +7,7 @@
 // Cost is a copy per background row plus shading work only inside each primitive's
 // per-row extent, so a full 1280x1024 frame stays far below a 1 ms frame period.
 // A Renderer owns scratch rows: use one per thread.
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -37,8 +38,11 @@ class Renderer {
   // smaller than roi.width * roi.height; writes exactly that many bytes otherwise.
   void render(const Scene& scene, std::span<std::uint8_t> out);
 
-  // Blur samples the last render() used (1 without motion).
-  int last_sample_count() const noexcept { return samples_; }
+  // Blur samples the last render() used (1 without motion): the grain's and the
+  // tweezers' (each layer is sampled by its own travel), and the larger of the two.
+  int last_disc_samples() const noexcept { return disc_samples_; }
+  int last_tweezers_samples() const noexcept { return tweezers_samples_; }
+  int last_sample_count() const noexcept { return std::max(disc_samples_, tweezers_samples_); }
   const SensorConfig& sensor() const noexcept { return sensor_; }
 
  private:
@@ -64,7 +68,8 @@ class Renderer {
   std::vector<std::uint8_t> table_row_;       // clamp(table grey + noise)
 
   // Per-frame state, sized at construction.
-  int samples_ = 1;
+  int disc_samples_ = 1;
+  int tweezers_samples_ = 1;
   int roi_lo_ = 0;
   int roi_hi_ = 0;
   DiscSample disc_[kMaxBlurSamples];

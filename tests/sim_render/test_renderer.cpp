@@ -270,6 +270,29 @@ TEST(Renderer, BlurredTweezersKeepTheirDarknessAndCentreOnMidExposure) {
   EXPECT_NEAR(moving.v, still.v - 1.5, 0.05);
 }
 
+TEST(Renderer, EachLayerIsSampledByItsOwnTravel) {
+  const SensorConfig sensor = small_sensor(2.0);
+  Renderer renderer(sensor);
+  Scene sc = full_frame(sensor);
+  sc.tweezers = typical_tweezers();
+  sc.disc = {true, 250.0, 60.0, 10.0, 0.0, 0.0};
+  const auto sharp = render(renderer, sc);
+  sc.disc.du = 6000.0;  // 6 px in 1 ms; the tweezers stand still
+  sc.exposure_s = 0.001;
+  const auto blurred = render(renderer, sc);
+  EXPECT_EQ(renderer.last_disc_samples(), 6);
+  EXPECT_EQ(renderer.last_tweezers_samples(), 1);
+  EXPECT_EQ(renderer.last_sample_count(), 6);
+  // Away from the grain the frame is byte for byte the sharp one.
+  for (int y = 0; y < sensor.height; ++y) {
+    for (int x = 0; x < 220; ++x) {
+      const auto i = static_cast<std::size_t>(y * sensor.width + x);
+      ASSERT_EQ(blurred[i], sharp[i]) << x << ", " << y;
+    }
+  }
+  EXPECT_NE(blurred, sharp);
+}
+
 TEST(Renderer, NoiseHasTheRequestedSigma) {
   for (const double sigma : {1.5, 4.0, 10.0}) {
     const SensorConfig sensor = small_sensor(sigma);
