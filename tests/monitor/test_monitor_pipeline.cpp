@@ -130,7 +130,7 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
       dir_ / "monitor.out", dir_ / "monitor.err");
   ASSERT_GT(monitor_pid_, 0);
   publisher_pid_ = spawn({MONITOR_TEST_PUBLISHER, "--domain", domain_, "--rate", "500", "--run-s",
-                          "1", "--pause-ms", "200", "--deadline-ms", "4"},
+                          "1", "--pause-ms", "200", "--deadline-ms", "4", "--frames"},
                          dir_ / "pub.out", dir_ / "pub.err");
   ASSERT_GT(publisher_pid_, 0);
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -221,8 +221,14 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   EXPECT_GE(e2e_n, first_burst);
   const auto [c2a, c2a_n] = total_p50("command_to_applied");
   EXPECT_NEAR(c2a, 100.0, 100.0 / 64 + 0.01);
-  // Nothing published frames: that stage stays empty rather than invented.
-  EXPECT_EQ(total_p50("exposure_to_frame").second, 0.0);
+  // Frames came by loan (1.3 MB each, never copied by the monitor).
+  const auto [e2f, e2f_n] = total_p50("exposure_to_frame");
+  EXPECT_NEAR(e2f, 100.0, 100.0 / 64 + 0.01);
+  EXPECT_GE(e2f_n, first_burst * 0.9);
+  const std::string frame = object_with(summary, "\"topic\":\"camera/frame\"");
+  EXPECT_GE(number(frame, "gap_missed"), 48.0) << frame;
+  // Nothing published commands: that stage stays empty rather than invented.
+  EXPECT_EQ(total_p50("features_to_command").second, 0.0);
 
   // The publisher's own diagnostics reached the monitor.
   EXPECT_NE(summary.find("\"node\":\"test-publisher\""), std::string::npos) << summary;

@@ -4,6 +4,7 @@
 // be stopped while the writers are still alive).
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include "common/cli.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   cli.option("run-s", "S", "seconds of samples before the pause", "1");
   cli.option("max-s", "S", "stop after this many seconds of samples after the pause", "60");
   cli.option("pause-ms", "MS", "the pause", "200");
+  cli.flag("frames", "also publish camera/frame (1280x1024, by loan) with the same deadline");
   cli.option("deadline-ms", "MS", "offered deadline of the features writer", "4");
   cli.option("state-deadline-ms", "MS",
              "offered deadline of the joint-state writer (default: --deadline-ms)");
@@ -47,6 +49,11 @@ int main(int argc, char** argv) {
     runtime::Node node(runtime::node_options(cli), log);
     auto features = node.make_writer<msgs::FeaturesPubSubType>(
         runtime::topics::kFeatures, runtime::Role::kFeatures, {.deadline = deadline});
+    std::optional<runtime::Writer<msgs::FramePubSubType>> frames;
+    if (cli.has("frames")) {
+      frames.emplace(node.make_writer<msgs::FramePubSubType>(
+          runtime::topics::kFrame, runtime::Role::kFrames, {.deadline = deadline}));
+    }
     auto state = node.make_writer<msgs::JointStatePubSubType>(
         runtime::topics::kJointState, runtime::Role::kState, {.deadline = state_deadline});
     node.start_diagnostics();
@@ -69,6 +76,17 @@ int main(int argc, char** argv) {
                  f.trace().frame_pub_ns(now - 200'000);
                  f.trace().features_pub_ns(now);
                  features.write(f);
+                 if (frames) {
+                   // Only the header matters to the monitor; the pixels stay as loaned.
+                   if (msgs::Frame* frame = frames->loan()) {
+                     frame->trace().frame_seq(seq);
+                     frame->trace().exposure_ns(now - 300'000);
+                     frame->trace().frame_pub_ns(now - 200'000);
+                     frame->width(1280);
+                     frame->height(1024);
+                     frames->publish_loan(frame);
+                   }
+                 }
                  msgs::JointState s;
                  s.seq(seq);
                  s.stamp_ns(now);
