@@ -13,7 +13,15 @@
 namespace tweezers::sim_render {
 namespace {
 
-enum Flags { kNoise = 1, kBlur = 2, kTable = 4, kSmallRoi = 8, kNoDisc = 16, kNoTweezers = 32 };
+enum Flags {
+  kNoise = 1,
+  kBlur = 2,
+  kTable = 4,
+  kSmallRoi = 8,
+  kNoDisc = 16,
+  kNoTweezers = 32,
+  kStillHand = 64
+};
 
 Scene catching_scene(int flags) {
   Scene sc;
@@ -42,6 +50,7 @@ Scene catching_scene(int flags) {
     sc.tweezers.tip_dv = 500.0;
   }
   if (flags & kTable) sc.table = {true, 0.0, 540.0, 1280.0, 548.0};
+  if (flags & kStillHand) sc.tweezers.tip_du = sc.tweezers.grip_du = sc.tweezers.tip_dv = 0.0;
   if (flags & kNoDisc) sc.disc.enabled = false;
   if (flags & kNoTweezers) sc.tweezers.enabled = false;
   return sc;
@@ -78,6 +87,7 @@ BENCHMARK(BM_RenderFrame)
     ->Arg(kNoise | kBlur)
     ->Arg(kNoise | kBlur | kTable)
     ->Arg(kNoise | kBlur | kTable | kSmallRoi)
+    ->Arg(kNoise | kBlur | kStillHand)
     ->Arg(kNoise | kBlur | kNoDisc)
     ->Arg(kNoise | kBlur | kNoTweezers)
     ->Arg(kNoise | kNoDisc | kNoTweezers)
