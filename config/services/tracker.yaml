@@ -6,16 +6,16 @@ max_height: 1024
 lost_after: 1            # frames a feature may fail in its ROI before whole-frame re-acquisition
 
 acquisition:
-  subsample: 4           # scan every 4th pixel of every 4th row (must stay <= 1.5 * min radius)
+  subsample: 8           # scan every 8th pixel of every 8th row (must stay <= 1.5 * min radius)
   bright_delta: 40       # target pixels are this much above the background mode
   dark_delta: 30         # tweezers pixels are this much below it
-  min_target_samples: 4
+  min_target_samples: 2
   min_tip_samples: 8
 
 target:
-  min_radius_px: 4
+  min_radius_px: 6
   max_radius_px: 60
-  rays: 48               # radial edge searches per circle fit
+  rays: 32               # radial edge searches per circle fit
   search_px: 8           # edge search half-range around the predicted radius
   min_inlier_fraction: 0.5
   min_quality: 0.3
@@ -26,7 +26,7 @@ tip:
   section_start_px: 3
   section_spacing_px: 2
   half_width_px: 24      # cross-section half-length: must exceed the silhouette's half-width
-  search_px: 12          # how far past the predicted tip its end is searched
+  search_px: 24          # how far past the predicted tip its end is searched (covers the scan step)
   min_quality: 0.3
 
 filter:

@@ -10,6 +10,9 @@ namespace {
 constexpr std::uint8_t kNone = 0;
 constexpr std::uint8_t kBright = 1;
 constexpr std::uint8_t kDark = 2;
+// The full-resolution walk from the scanned extreme toward the tip.
+constexpr int kMaxTipWalk = 400;
+constexpr int kTipWalkHalfWidth = 3;
 
 // Unit vector pointing away from the border the tweezers enter from.
 void away_from(Side side, double& x, double& y) {
@@ -42,8 +45,11 @@ Acquirer::Acquirer(const AcquisitionConfig& acq, const TargetConfig& target, con
   grid_w_ = (max_width - 1) / s + 1;
   grid_h_ = (max_height - 1) / s + 1;
   const auto cells = static_cast<std::size_t>(grid_w_) * static_cast<std::size_t>(grid_h_);
-  cls_.assign(cells, kNone);
-  parent_.assign(cells, -1);
+  // A run needs at least one sample and a gap before the next of its class: half the
+  // cells, plus one per row.
+  const std::size_t max_runs = cells / 2 + static_cast<std::size_t>(grid_h_) + 1;
+  runs_.resize(max_runs);
+  parent_.assign(max_runs, -1);
   blobs_.resize(kMaxBlobs);
   histogram_.assign(256, 0);
 }
@@ -103,6 +109,57 @@ void Acquirer::unite(int a, int b) noexcept {
   }
 }
 
+int Acquirer::label_runs(const ImageView& img, double bright_thr, double dark_thr,
+                         AcquisitionResult& out) noexcept {
+  const int s = acq_.subsample;
+  const int gw = (img.width - 1) / s + 1;
+  const int gh = (img.height - 1) / s + 1;
+  const int max_runs = static_cast<int>(runs_.size());
+  int runs = 0;
+  int prev_begin = 0, prev_end = 0;
+  for (int gy = 0; gy < gh; ++gy) {
+    const std::uint8_t* row = img.data + static_cast<std::ptrdiff_t>(gy * s) * img.stride;
+    const int row_begin = runs;
+    std::uint8_t open = kNone;
+    for (int gx = 0; gx < gw; ++gx) {
+      const double v = row[gx * s];
+      const std::uint8_t c = v > bright_thr ? kBright : (v < dark_thr ? kDark : kNone);
+      if (c != open) {
+        open = c;
+        if (c == kNone) continue;
+        if (runs >= max_runs) {
+          out.overflow = true;
+          return runs;
+        }
+        Run& r = runs_[static_cast<std::size_t>(runs)];
+        r.y = gy;
+        r.x0 = r.x1 = gx;
+        r.cls = c;
+        r.sgrey = v;
+        parent_[static_cast<std::size_t>(runs)] = -1;
+        ++runs;
+      } else if (c != kNone) {
+        Run& r = runs_[static_cast<std::size_t>(runs - 1)];
+        r.x1 = gx;
+        r.sgrey += v;
+      }
+    }
+    // Join each run to the same-class runs of the row above that it touches (4-connected);
+    // both lists are sorted by x, so one merge pass does it.
+    int j = prev_begin;
+    for (int i = row_begin; i < runs; ++i) {
+      const Run& r = runs_[static_cast<std::size_t>(i)];
+      while (j < prev_end && runs_[static_cast<std::size_t>(j)].x1 < r.x0) ++j;
+      for (int k = j; k < prev_end && runs_[static_cast<std::size_t>(k)].x0 <= r.x1; ++k) {
+        if (runs_[static_cast<std::size_t>(k)].cls == r.cls) unite(i, k);
+      }
+    }
+    prev_begin = row_begin;
+    prev_end = runs;
+  }
+  return runs;
+}
+
 void Acquirer::run(const ImageView& img, AcquisitionResult& out) noexcept {
   out = AcquisitionResult{};
   const int s = acq_.subsample;
@@ -112,72 +169,54 @@ void Acquirer::run(const ImageView& img, AcquisitionResult& out) noexcept {
     return;
   const double bg = estimate_background(img);
   out.background = bg;
-  const double bright_thr = bg + acq_.bright_delta;
-  const double dark_thr = bg - acq_.dark_delta;
+  const int runs = label_runs(img, bg + acq_.bright_delta, bg - acq_.dark_delta, out);
 
-  // Pass 1: classify each scan sample and join it to same-class neighbours left and above.
-  for (int gy = 0; gy < gh; ++gy) {
-    const std::uint8_t* row = img.data + static_cast<std::ptrdiff_t>(gy * s) * img.stride;
-    const int base = gy * gw;
-    for (int gx = 0; gx < gw; ++gx) {
-      const double v = row[gx * s];
-      const std::uint8_t c = v > bright_thr ? kBright : (v < dark_thr ? kDark : kNone);
-      const int i = base + gx;
-      cls_[static_cast<std::size_t>(i)] = c;
-      parent_[static_cast<std::size_t>(i)] = -1;
-      if (c == kNone) continue;
-      if (gx > 0 && cls_[static_cast<std::size_t>(i - 1)] == c) unite(i, i - 1);
-      if (gy > 0 && cls_[static_cast<std::size_t>(i - gw)] == c) unite(i, i - gw);
-    }
-  }
-
-  // Pass 2: number the roots and accumulate each blob's moments.
+  // Number the roots and accumulate each blob's moments from its runs in closed form.
   int blobs = 0;
-  for (int gy = 0; gy < gh; ++gy) {
-    const std::uint8_t* row = img.data + static_cast<std::ptrdiff_t>(gy * s) * img.stride;
-    for (int gx = 0; gx < gw; ++gx) {
-      const int i = gy * gw + gx;
-      const std::uint8_t c = cls_[static_cast<std::size_t>(i)];
-      if (c == kNone) continue;
-      const int r = find(i);
-      int id = parent_[static_cast<std::size_t>(r)];
-      if (id == -1) {
-        if (static_cast<std::size_t>(blobs) >= kMaxBlobs) {
-          out.overflow = true;
-          continue;
-        }
-        id = -(blobs + 2);
-        parent_[static_cast<std::size_t>(r)] = id;
-        Blob& b = blobs_[static_cast<std::size_t>(blobs)];
-        b = Blob{};
-        b.cls = c;
-        b.root = r;
-        b.min_x = b.max_x = gx;
-        b.min_y = b.max_y = gy;
-        ++blobs;
+  for (int i = 0; i < runs; ++i) {
+    const Run& run = runs_[static_cast<std::size_t>(i)];
+    const int root = find(i);
+    int id = parent_[static_cast<std::size_t>(root)];
+    if (id == -1) {
+      if (static_cast<std::size_t>(blobs) >= kMaxBlobs) {
+        out.overflow = true;
+        continue;
       }
-      Blob& b = blobs_[static_cast<std::size_t>(-id - 2)];
-      const double x = gx * s;
-      const double y = gy * s;
-      ++b.n;
-      b.sx += x;
-      b.sy += y;
-      b.sxx += x * x;
-      b.sxy += x * y;
-      b.syy += y * y;
-      b.sgrey += row[gx * s];
-      b.min_x = std::min(b.min_x, gx);
-      b.max_x = std::max(b.max_x, gx);
-      b.min_y = std::min(b.min_y, gy);
-      b.max_y = std::max(b.max_y, gy);
+      id = -(blobs + 2);
+      parent_[static_cast<std::size_t>(root)] = id;
+      Blob& b = blobs_[static_cast<std::size_t>(blobs)];
+      b = Blob{};
+      b.cls = run.cls;
+      b.root = root;
+      b.min_x = run.x0;
+      b.max_x = run.x1;
+      b.min_y = b.max_y = run.y;
+      ++blobs;
     }
+    Blob& b = blobs_[static_cast<std::size_t>(-id - 2)];
+    const double len = run.x1 - run.x0 + 1;
+    const double a = run.x0, e = run.x1;
+    // Sums over gx = x0..x1 of gx and gx^2, scaled to pixels.
+    const double sum_x = s * len * (a + e) / 2.0;
+    const double sum_xx = s * s * (e * (e + 1) * (2 * e + 1) - (a - 1) * a * (2 * a - 1)) / 6.0;
+    const double y = run.y * s;
+    b.n += static_cast<int>(len);
+    b.sx += sum_x;
+    b.sy += y * len;
+    b.sxx += sum_xx;
+    b.sxy += y * sum_x;
+    b.syy += y * y * len;
+    b.sgrey += run.sgrey;
+    b.min_x = std::min(b.min_x, run.x0);
+    b.max_x = std::max(b.max_x, run.x1);
+    b.min_y = std::min(b.min_y, run.y);
+    b.max_y = std::max(b.max_y, run.y);
   }
-  pick_target(img, blobs, out);
-  pick_tweezers(img, blobs, out);
+  pick_target(blobs, out);
+  pick_tweezers(img, runs, blobs, out);
 }
 
-void Acquirer::pick_target(const ImageView& /*img*/, int blobs,
-                           AcquisitionResult& out) const noexcept {
+void Acquirer::pick_target(int blobs, AcquisitionResult& out) const noexcept {
   const double s = acq_.subsample;
   int best = -1;
   for (int k = 0; k < blobs; ++k) {
@@ -204,7 +243,8 @@ void Acquirer::pick_target(const ImageView& /*img*/, int blobs,
   out.target.level = b.sgrey / b.n;
 }
 
-void Acquirer::pick_tweezers(const ImageView& img, int blobs, AcquisitionResult& out) noexcept {
+void Acquirer::pick_tweezers(const ImageView& img, int runs, int blobs,
+                             AcquisitionResult& out) noexcept {
   int best = -1;
   for (int k = 0; k < blobs; ++k) {
     const Blob& b = blobs_[static_cast<std::size_t>(k)];
@@ -229,24 +269,51 @@ void Acquirer::pick_tweezers(const ImageView& img, int blobs, AcquisitionResult&
     ax = -ax;
     ay = -ay;
   }
-  // Pass 3, over the blob's bounding box only: the member sample farthest along the axis.
+  // The member sample farthest along the axis is an end of one of the blob's runs.
   const int s = acq_.subsample;
-  const int gw = (img.width - 1) / s + 1;
   const int root_id = -(best + 2);
   double best_proj = -1e300;
-  for (int gy = b.min_y; gy <= b.max_y; ++gy) {
-    for (int gx = b.min_x; gx <= b.max_x; ++gx) {
-      const int i = gy * gw + gx;
-      if (cls_[static_cast<std::size_t>(i)] != kDark) continue;
-      if (parent_[static_cast<std::size_t>(find(i))] != root_id) continue;
-      const double proj = (gx * s - mx) * ax + (gy * s - my) * ay;
+  for (int i = 0; i < runs; ++i) {
+    if (parent_[static_cast<std::size_t>(find(i))] != root_id) continue;
+    const Run& r = runs_[static_cast<std::size_t>(i)];
+    for (const int gx : {r.x0, r.x1}) {
+      const double proj = (gx * s - mx) * ax + (r.y * s - my) * ay;
       if (proj > best_proj) {
         best_proj = proj;
         out.tweezers.tip_x = gx * s;
-        out.tweezers.tip_y = gy * s;
+        out.tweezers.tip_y = r.y * s;
       }
     }
   }
+  // A tapered tip narrower than the scan step slips between the scanned pixels, so the
+  // scan's extreme can lie far behind the real tip: follow the axis at full resolution
+  // while the silhouette stays dark across a few pixels of the midline.
+  const double dark_thr = out.background - acq_.dark_delta;
+  const double nx = -ay, ny = ax;
+  // Start on the axis line through the centroid, level with the scanned extreme.
+  double px = mx + ax * best_proj;
+  double py = my + ay * best_proj;
+  double last_x = out.tweezers.tip_x, last_y = out.tweezers.tip_y;
+  for (int step = 0, misses = 0; step < kMaxTipWalk && misses < 3; ++step) {
+    px += ax;
+    py += ay;
+    bool dark = false;
+    for (int off = -kTipWalkHalfWidth; off <= kTipWalkHalfWidth && !dark; ++off) {
+      const int x = static_cast<int>(std::lround(px + nx * off));
+      const int y = static_cast<int>(std::lround(py + ny * off));
+      if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
+      dark = img.at(x, y) < dark_thr;
+    }
+    if (dark) {
+      misses = 0;
+      last_x = px;
+      last_y = py;
+    } else {
+      ++misses;
+    }
+  }
+  out.tweezers.tip_x = last_x;
+  out.tweezers.tip_y = last_y;
   out.tweezers.found = true;
   out.tweezers.axis_x = ax;
   out.tweezers.axis_y = ay;

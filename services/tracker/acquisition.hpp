@@ -1,8 +1,8 @@
 #pragma once
-// Whole-frame acquisition: a subsampled scan that labels bright and dark blobs (union-find
-// on the scan grid), picks the target disc and the tweezers silhouette, and returns coarse
-// positions for the full-resolution refinement. Workspace is sized once for the largest
-// frame, so run() allocates nothing.
+// Whole-frame acquisition: a subsampled scan that labels bright and dark blobs (runs of
+// scan samples joined by union-find), picks the target disc and the tweezers silhouette,
+// and returns coarse positions for the full-resolution refinement. Workspace is sized once for the
+// largest frame, so run() allocates nothing.
 #include <cstdint>
 #include <vector>
 
@@ -53,19 +53,31 @@ class Acquirer {
   };
   static constexpr std::size_t kMaxBlobs = 4096;
 
+  // Consecutive same-class samples of one scan row (grid coordinates, x1 inclusive).
+  struct Run {
+    int y = 0;
+    int x0 = 0;
+    int x1 = 0;
+    std::uint8_t cls = 0;
+    double sgrey = 0;
+  };
+
   double estimate_background(const ImageView& img) noexcept;
+  // Labels the scan rows into runs_ and parent_; returns the number of runs.
+  int label_runs(const ImageView& img, double bright_thr, double dark_thr,
+                 AcquisitionResult& out) noexcept;
   int find(int i) noexcept;
   void unite(int a, int b) noexcept;
-  void pick_target(const ImageView& img, int blobs, AcquisitionResult& out) const noexcept;
-  void pick_tweezers(const ImageView& img, int blobs, AcquisitionResult& out) noexcept;
+  void pick_target(int blobs, AcquisitionResult& out) const noexcept;
+  void pick_tweezers(const ImageView& img, int runs, int blobs, AcquisitionResult& out) noexcept;
 
   AcquisitionConfig acq_;
   TargetConfig target_;
   TipConfig tip_;
   int grid_w_ = 0;
   int grid_h_ = 0;
-  std::vector<std::uint8_t> cls_;     // 0 none, 1 bright, 2 dark, per scan sample
-  std::vector<std::int32_t> parent_;  // union-find; a root holds -1, or -(blob + 2) once numbered
+  std::vector<Run> runs_;
+  std::vector<std::int32_t> parent_;  // per run; a root holds -1, or -(blob + 2) once numbered
   std::vector<Blob> blobs_;
   std::vector<std::uint32_t> histogram_;
 };

@@ -13,17 +13,17 @@ namespace tweezers::tracker {
 enum class Side { kLeft, kRight, kTop, kBottom };
 
 struct AcquisitionConfig {
-  int subsample = 4;           // scan every n-th pixel of every n-th row
+  int subsample = 8;           // scan every n-th pixel of every n-th row
   double bright_delta = 40.0;  // grey levels above the background for the target
   double dark_delta = 30.0;    // grey levels below the background for the tweezers
-  int min_target_samples = 4;  // subsampled pixels a target candidate needs
+  int min_target_samples = 2;  // subsampled pixels a target candidate needs
   int min_tip_samples = 8;     // subsampled pixels a silhouette candidate needs
 };
 
 struct TargetConfig {
-  double min_radius_px = 4.0;
+  double min_radius_px = 6.0;
   double max_radius_px = 60.0;
-  int rays = 48;           // radial edge searches for the circle fit
+  int rays = 32;           // radial edge searches for the circle fit
   double search_px = 8.0;  // edge search half-range around the predicted radius
   double min_inlier_fraction = 0.5;
   double min_quality = 0.3;  // below this the target counts as lost
@@ -35,7 +35,7 @@ struct TipConfig {
   double section_start_px = 3.0;  // first cross-section's distance behind the tip
   double section_spacing_px = 2.0;
   double half_width_px = 24.0;  // cross-section search half-length
-  double search_px = 12.0;      // axial search beyond the predicted tip
+  double search_px = 24.0;      // axial search beyond the predicted tip
   double min_quality = 0.3;
 };
 

@@ -43,4 +43,18 @@ inline bool sample_bilinear(const ImageView& img, double x, double y, double& ou
   return true;
 }
 
+// As sample_bilinear, for callers that checked (x, y) is inside (contains()).
+inline double bilinear_inside(const ImageView& img, double x, double y) noexcept {
+  int x0 = static_cast<int>(x);
+  int y0 = static_cast<int>(y);
+  x0 = x0 < img.width - 1 ? x0 : img.width - 2;
+  y0 = y0 < img.height - 1 ? y0 : img.height - 2;
+  const double fx = x - x0;
+  const double fy = y - y0;
+  const std::uint8_t* p = img.data + static_cast<std::ptrdiff_t>(y0) * img.stride + x0;
+  const double top = p[0] + fx * (p[1] - p[0]);
+  const double bottom = p[img.stride] + fx * (p[img.stride + 1] - p[img.stride]);
+  return top + fy * (bottom - top);
+}
+
 }  // namespace tweezers::tracker

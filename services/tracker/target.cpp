@@ -16,6 +16,9 @@ constexpr double kInsideFar = 1.6;
 constexpr double kOutsideNear = 1.5;
 constexpr double kOutsideFar = 3.0;
 constexpr int kMaxSamples = 512;
+constexpr double kFineRange = 2.0;  // edge search half-range of a fine round [px]
+constexpr double kFineStep = 0.5;
+constexpr double kCoarseStep = 1.0;
 }  // namespace
 
 TargetRefiner::TargetRefiner(const TargetConfig& config, double bright_delta)
@@ -38,41 +41,47 @@ TargetRefiner::TargetRefiner(const TargetConfig& config, double bright_delta)
 
 int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, double range,
                           double step, double background, bool local_threshold) noexcept {
-  const double reach = std::max(range, kOutsideFar);
-  const double t0 = std::max(0.5, r - reach);
-  const double t1 = r + reach;
+  const double t0 = std::max(0.5, r - range - kInsideFar);
+  const double t1 = r + range + kOutsideFar;
   const int n = std::min(kMaxSamples, static_cast<int>((t1 - t0) / step) + 1);
+  const double tn = t0 + (n - 1) * step;
+  const double fixed_thr = background + 0.5 * bright_delta_;
   double* p = profile_.data();
+  auto index_of = [&](double t) { return static_cast<int>(std::lround((t - t0) / step)); };
   int found = 0;
   for (std::size_t k = 0; k < cos_.size(); ++k) {
     use_[k] = false;
-    bool inside_image = true;
-    for (int j = 0; j < n && inside_image; ++j) {
-      const double t = t0 + j * step;
-      inside_image = sample_bilinear(img, cx + cos_[k] * t, cy + sin_[k] * t, p[j]);
-    }
-    if (!inside_image) continue;
-    auto index_of = [&](double t) { return static_cast<int>(std::lround((t - t0) / step)); };
-    double inside = 0, outside = 0;
-    if (!mean_range(p, n, index_of(r - kInsideFar), index_of(r - kInsideNear), inside) ||
-        !mean_range(p, n, index_of(r + kOutsideNear), index_of(r + kOutsideFar), outside))
+    const double c = cos_[k], s = sin_[k];
+    // The image is convex: both ends inside means every sample is.
+    if (!img.contains(cx + c * t0, cy + s * t0) || !img.contains(cx + c * tn, cy + s * tn))
       continue;
-    double thr = background + 0.5 * bright_delta_;
+    for (int j = 0; j < n; ++j) {
+      const double t = t0 + j * step;
+      p[j] = bilinear_inside(img, cx + c * t, cy + s * t);
+    }
+    // Walk in from the outside: the disc's interior shading cannot fake an edge there.
+    if (p[n - 1] >= fixed_thr) continue;
+    double pos = 0;
+    if (!find_crossing(p, n, n - 1, -1, fixed_thr, pos)) continue;
+    double outside = background;
     if (local_threshold) {
+      // Levels read relative to the edge just found, not to the predicted radius, so an
+      // off-centre prediction does not put them on the edge's ramp.
+      const double te = t0 + pos * step;
+      double inside = 0;
+      if (!mean_range(p, n, index_of(te - kInsideFar), index_of(te - kInsideNear), inside) ||
+          !mean_range(p, n, index_of(te + kOutsideNear), index_of(te + kOutsideFar), outside))
+        continue;
       // Occluded (the tweezers outside the edge) or not the disc's edge at all.
       if (std::abs(outside - background) > 0.5 * bright_delta_) continue;
       if (inside - outside < 0.5 * bright_delta_) continue;
-      thr = 0.5 * (inside + outside);
+      const int from = std::min(n - 1, index_of(te + kOutsideNear));
+      if (!find_crossing(p, n, from, -1, 0.5 * (inside + outside), pos)) continue;
     }
-    // Walk in from the outside: the disc's interior shading cannot fake an edge there.
-    const int start = std::min(n - 1, index_of(r + range));
-    if (p[start] >= thr) continue;
-    double pos = 0;
-    if (!find_crossing(p, n, start, -1, thr, pos)) continue;
     const double t = t0 + pos * step;
-    if (t < r - range) continue;
-    ex_[k] = cx + cos_[k] * t;
-    ey_[k] = cy + sin_[k] * t;
+    if (t < r - range || t > r + range) continue;
+    ex_[k] = cx + c * t;
+    ey_[k] = cy + s * t;
     outside_[k] = outside;
     use_[k] = true;
     ++found;
@@ -81,25 +90,34 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
 }
 
 void TargetRefiner::measure(const ImageView& img, double x0, double y0, double r0,
-                            double background, TargetMeasurement& out) noexcept {
+                            double background, bool predicted, TargetMeasurement& out) noexcept {
   out = TargetMeasurement{};
   const int rays = config_.rays;
   const int min_points = std::max(5, static_cast<int>(config_.min_inlier_fraction * rays));
   double cx = x0, cy = y0, r = std::clamp(r0, config_.min_radius_px, config_.max_radius_px);
-  // A coarse round with a fixed threshold brings the centre within a pixel or so; the
-  // fine rounds use each ray's own half-way level around the fitted edge.
-  const double ranges[3] = {config_.search_px, 2.0, 1.5};
-  const double steps[3] = {0.5, 0.25, 0.25};
   CircleFit fit;
-  for (int round = 0; round < 3; ++round) {
-    const int found = search(img, cx, cy, r, ranges[round], steps[round], background, round > 0);
-    if (found < min_points) return;
+  // One round of searches with each ray's own half-way level around the fitted edge.
+  auto round = [&](double range, double step, bool local_threshold) {
+    const int found = search(img, cx, cy, r, range, step, background, local_threshold);
+    if (found < min_points) return false;
     fit = fit_circle(ex_.data(), ey_.data(), use_.get(), residual_.data(), rays, 0.3);
-    if (!fit.ok || fit.used < min_points) return;
+    if (!fit.ok || fit.used < min_points) return false;
+    if (fit.r < 0.5 * config_.min_radius_px || fit.r > 1.5 * config_.max_radius_px) return false;
     cx = fit.cx;
     cy = fit.cy;
     r = fit.r;
-    if (r < 0.5 * config_.min_radius_px || r > 1.5 * config_.max_radius_px) return;
+    return true;
+  };
+  // Tracking: a prediction within a pixel or so needs one fine round. Otherwise (or when
+  // that fails) a coarse round with a fixed threshold first brings the centre there.
+  const bool tracked = predicted && round(kFineRange, kFineStep, true);
+  if (!tracked) {
+    cx = x0;
+    cy = y0;
+    r = std::clamp(r0, config_.min_radius_px, config_.max_radius_px);
+    if (!round(config_.search_px, kCoarseStep, false)) return;
+    if (!round(kFineRange, kFineStep, true)) return;
+    if (!round(kFineRange, kFineStep, true)) return;
   }
   out.x = cx;
   out.y = cy;

@@ -29,9 +29,10 @@ class TargetRefiner {
   TargetRefiner(const TargetConfig& config, double bright_delta);
 
   // (x0, y0, r0): predicted centre and radius in local pixels; background: grey level
-  // around the disc.
+  // around the disc. predicted: (x0, y0, r0) come from tracking (good to a pixel or so),
+  // not from the coarse acquisition scan.
   void measure(const ImageView& img, double x0, double y0, double r0, double background,
-               TargetMeasurement& out) noexcept;
+               bool predicted, TargetMeasurement& out) noexcept;
 
  private:
   // One round of radial edge searches; returns the number of edge points found.

@@ -35,8 +35,9 @@ void Tracker::miss(Track& t) noexcept {
   if (++t.misses >= config_.lost_after) t.tracking = false;
 }
 
-void Tracker::measure_target(const ImageView& img, double x, double y, double r) noexcept {
-  target_refiner_.measure(img, x, y, r, background_, target_m_);
+void Tracker::measure_target(const ImageView& img, double x, double y, double r,
+                             bool predicted) noexcept {
+  target_refiner_.measure(img, x, y, r, background_, predicted, target_m_);
 }
 
 void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, double ay) noexcept {
@@ -59,7 +60,7 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
   if (target_track_.tracking) {
     double u = 0, v = 0;
     target_filter_.predict(stamp_ns, u, v);
-    measure_target(img, u - ox, v - oy, radius_);
+    measure_target(img, u - ox, v - oy, radius_, true);
     if (!target_m_.valid) miss(target_track_);
   }
   if (tip_track_.tracking) {
@@ -75,7 +76,7 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
     out.acquisition_ran = true;
     background_ = acq_.background;
     if (!target_track_.tracking && acq_.target.found) {
-      measure_target(img, acq_.target.x, acq_.target.y, acq_.target.radius);
+      measure_target(img, acq_.target.x, acq_.target.y, acq_.target.radius, false);
       if (target_m_.valid) {
         target_track_ = Track{.tracking = true, .misses = 0};
         target_filter_.reset();

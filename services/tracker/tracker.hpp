@@ -58,7 +58,7 @@ class Tracker {
     bool tracking = false;
     int misses = 0;
   };
-  void measure_target(const ImageView& img, double x, double y, double r) noexcept;
+  void measure_target(const ImageView& img, double x, double y, double r, bool predicted) noexcept;
   void measure_tip(const ImageView& img, double x, double y, double ax, double ay) noexcept;
   void miss(Track& t) noexcept;
 
