@@ -5,7 +5,10 @@
 #   tweezers-launch config/launch/cell.yaml --domain 3
 domain: 0
 qos: ../qos/tweezers.xml
-camera_rate_hz: 500     # every node's deadlines ($TWEEZERS_CAMERA_RATE_HZ); 0 in lockstep
+# camera_rate_hz: every node's deadlines ($TWEEZERS_CAMERA_RATE_HZ; 0 = none, as in
+# lockstep). Left unset, every node uses the runtime's default (1000 Hz); set it only
+# once every node derives its deadlines from it (tracker.yaml's frame_deadline_ms is
+# fixed at 5 ms, which a 500 Hz sim's 6 ms offer would not match).
 grace_period_s: 3
 startup_s: 1
 processes:
