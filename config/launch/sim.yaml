@@ -10,6 +10,7 @@ qos: ../qos/tweezers.xml
 # fixed at 5 ms, which a 500 Hz sim's 6 ms offer would not match).
 grace_period_s: 3
 startup_s: 1
+camera_rate_hz: 500  # the scenarios' 500 fps (paper Sec. IV-A); topic deadlines derive from it
 processes:
   # First, so it sees the first samples of every topic.
   - name: monitor

@@ -36,5 +36,6 @@ filter:
   nominal_dt_s: 0.001    # frame period assumed when stamps do not advance
   gate_px: 20            # a larger jump restarts the filter
 
-node:
-  frame_deadline_ms: 5   # camera/frame deadline; misses are counted in system/diagnostics
+# The camera/frame deadline is not set here: every node derives it from --camera-rate
+# (services/runtime/deadlines.hpp), so the tracker requests what the sim or the frame
+# grabber offers.

@@ -75,10 +75,6 @@ TrackerConfig parse_tracker_config(const ConfigMap& root) {
   if (auto m = root.map_if("target")) read_target(*m, c.target);
   if (auto m = root.map_if("tip")) read_tip(*m, c.tip);
   if (auto m = root.map_if("filter")) read_filter(*m, c.filter);
-  if (auto m = root.map_if("node")) {
-    c.node.frame_deadline_ms = m->number_or("frame_deadline_ms", c.node.frame_deadline_ms,
-                                            Bounds{.min = 0.01, .max = 10000.0});
-  }
   if (static_cast<double>(c.acquisition.subsample) > c.target.min_radius_px * 1.5)
     root.fail("acquisition",
               "subsample must not exceed 1.5 * target.min_radius_px, or small "

@@ -47,10 +47,6 @@ struct FilterConfig {
   double gate_px = 20.0;        // a jump larger than this restarts the filter
 };
 
-struct NodeConfig {
-  double frame_deadline_ms = 5.0;  // camera/frame deadline (missed ones are counted)
-};
-
 struct TrackerConfig {
   int max_width = 1280;  // workspace is sized for frames up to this size
   int max_height = 1024;
@@ -59,7 +55,6 @@ struct TrackerConfig {
   TargetConfig target;
   TipConfig tip;
   FilterConfig filter;
-  NodeConfig node;
 };
 
 // Reads and validates; throws common::ConfigError naming file, line and key. Keys left

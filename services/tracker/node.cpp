@@ -29,10 +29,11 @@ void fill_point(const FeatureEstimate& e, msgs::ImagePoint& p) {
 int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger& log,
              runtime::ShutdownSignal& shutdown) {
   runtime::Node node(runtime::node_options(cli), log);
-  const auto deadline =
-      std::chrono::nanoseconds(static_cast<std::int64_t>(config.node.frame_deadline_ms * 1e6));
-  auto frames = node.make_reader<msgs::FramePubSubType>(
-      runtime::topics::kFrame, runtime::Role::kFrames, {.deadline = deadline});
+  // The frame deadline is the runtime's, from --camera-rate: the same value the frame
+  // writer offers, so DDS matches them (a fixed value here would be refused whenever
+  // it is shorter than the writer's).
+  auto frames =
+      node.make_reader<msgs::FramePubSubType>(runtime::topics::kFrame, runtime::Role::kFrames);
   auto features = node.make_writer<msgs::FeaturesPubSubType>(runtime::topics::kFeatures,
                                                              runtime::Role::kFeatures);
   auto& bad_frames = node.counter("tracker.bad_frames");

@@ -5,5 +5,5 @@ tweezers_add_library(NAME sim_frame
   PUBLIC_DEPS tweezers::sim_world tweezers::sim_render_camera)
 
 tweezers_add_executable(NAME tweezers-sim
-  SOURCES render_main.cpp
-  DEPS tweezers::sim_frame tweezers::sim_render)
+  SOURCES render_main.cpp sim_node.cpp
+  DEPS tweezers::sim_frame tweezers::sim_render tweezers::runtime)

@@ -8,8 +8,11 @@
 #include "common/cli.hpp"
 #include "common/json.hpp"
 #include "model/tool_params.hpp"
+#include "services/runtime/options.hpp"
+#include "services/runtime/shutdown.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/node/sim_config.hpp"
+#include "sim/node/sim_node.hpp"
 #include "sim/render/image_io.hpp"
 #include "sim/render/renderer.hpp"
 
@@ -83,9 +86,16 @@ int render(const common::Cli& cli) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  common::Cli cli("tweezers-sim", "The tweezers simulator: world dynamics and rendered frames.");
-  cli.positional("subcommand", "render: draw one frame of a scenario offline")
-      .option("config", "FILE", "simulator configuration", "config/services/sim.yaml")
+  runtime::ShutdownSignal shutdown;
+  common::Cli cli("tweezers-sim",
+                  "The tweezers simulator: stands in for the camera, the frame grabber, the "
+                  "hardware bridge and the hand. Without a subcommand it runs as the sim node "
+                  "(camera/frame, hand/joint_state, sim/ground_truth out; hand/joint_command, "
+                  "system/trial in); 'render' draws one frame offline.");
+  cli.positional("[subcommand]", "render: draw one frame of a scenario offline");
+  runtime::add_node_options(cli, "sim", "config/services/sim.yaml");
+  cli.flag("realtime", "node: wall-clock frame rate, commands applied when they arrive")
+      .flag("lockstep", "node: frame k+1 waits for the command of frame k (overrides the config)")
       .option("scenario", "NAME", "config/scenarios/NAME.yaml (render)", "plane_slide")
       .option("seed", "N", "trial seed (render)", "1")
       .option("time", "T", "sim time of the frame [s] (render)", "0.1")
@@ -96,11 +106,22 @@ int main(int argc, char** argv) {
           "--json\nExit codes: 0 ok, 1 bad configuration or file, 2 usage error.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   const auto& pos = cli.positionals();
-  if (pos.size() != 1 || pos[0] != "render") {
-    std::fprintf(stderr, "tweezers-sim: expected the subcommand 'render'\n%s", cli.usage().c_str());
+  if (pos.size() > 1 || (pos.size() == 1 && pos[0] != "render")) {
+    std::fprintf(stderr, "tweezers-sim: the only subcommand is 'render'\n%s", cli.usage().c_str());
     return 2;
   }
   try {
+    if (pos.empty()) {
+      common::Logger log("sim");
+      runtime::configure_logger(cli, log);
+      sim::SimConfig config = sim::load_sim_config(cli.get("config"));
+      if (cli.has("realtime") && cli.has("lockstep")) {
+        throw common::CliError("--realtime and --lockstep exclude each other");
+      }
+      if (cli.has("realtime")) config.lockstep = false;
+      if (cli.has("lockstep")) config.lockstep = true;
+      return sim::run_sim_node(config, runtime::node_options(cli), log, shutdown);
+    }
     return render(cli);
   } catch (const common::CliError& e) {
     std::fprintf(stderr, "tweezers-sim: %s\n", e.what());

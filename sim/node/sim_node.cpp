@@ -1,0 +1,438 @@
+#include "sim/node/sim_node.hpp"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "common/clock.hpp"
+#include "model/tool_params.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/loop.hpp"
+#include "sim/node/frame_scene.hpp"
+#include "sim/render/renderer.hpp"
+#include "sim/world/lockstep.hpp"
+#include "sim/world/world.hpp"
+
+namespace tweezers::sim {
+
+namespace {
+
+using common::monotonic_ns;
+namespace rt = runtime;
+
+msgs::TrialOutcome to_msg(Outcome o) {
+  switch (o) {
+    case Outcome::kRunning:
+      return msgs::OUTCOME_RUNNING;
+    case Outcome::kGrasped:
+      return msgs::OUTCOME_GRASPED;
+    case Outcome::kFlipped:
+      return msgs::OUTCOME_FLIPPED;
+    case Outcome::kMissed:
+      return msgs::OUTCOME_MISSED;
+    case Outcome::kDropped:
+      return msgs::OUTCOME_DROPPED;
+    case Outcome::kTimeout:
+      return msgs::OUTCOME_TIMEOUT;
+    case Outcome::kLost:
+      return msgs::OUTCOME_LOST;
+  }
+  return msgs::OUTCOME_RUNNING;
+}
+
+msgs::ContactState to_msg(model::ContactState c) {
+  switch (c) {
+    case model::ContactState::kSoftFinger:
+      return msgs::CONTACT_SOFT_FINGER;
+    case model::ContactState::kPoint:
+      return msgs::CONTACT_POINT;
+    case model::ContactState::kSliding:
+      return msgs::CONTACT_SLIDING;
+  }
+  return msgs::CONTACT_SLIDING;
+}
+
+msgs::Vec3 vec(const Eigen::Vector3d& v) {
+  msgs::Vec3 out;
+  out.x(v.x());
+  out.y(v.y());
+  out.z(v.z());
+  return out;
+}
+
+class SimNode {
+ public:
+  SimNode(const SimConfig& config, const rt::NodeOptions& options, common::Logger& log,
+          rt::ShutdownSignal& shutdown)
+      : config_(config),
+        log_(log),
+        shutdown_(shutdown),
+        robot_(model::RobotModel::from_urdf_file(config.robot_urdf)),
+        camera_(model::Camera::from_yaml_file(config.camera_yaml)),
+        grip_(model::grip_model_from_yaml_file(config.tweezers_yaml)),
+        world_(robot_, camera_, grip_, config.world),
+        gate_(config.lockstep_timeout_ns),
+        node_(options, log),
+        frames_(node_.make_writer<msgs::FramePubSubType>(rt::topics::kFrame, rt::Role::kFrames)),
+        states_(node_.make_writer<msgs::JointStatePubSubType>(rt::topics::kJointState,
+                                                              rt::Role::kState)),
+        truth_(node_.make_writer<msgs::GroundTruthPubSubType>(rt::topics::kGroundTruth,
+                                                              rt::Role::kStatus)),
+        commands_(node_.make_reader<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
+                                                                  rt::Role::kCommand)),
+        trials_(
+            node_.make_reader<msgs::TrialControlPubSubType>(rt::topics::kTrial, rt::Role::kEvents)),
+        status_(node_.make_reader<msgs::ServoStatusPubSubType>(rt::topics::kServoStatus,
+                                                               rt::Role::kStatus)),
+        rejected_(node_.counter("sim.commands_rejected")),
+        lockstep_misses_(node_.counter("sim.lockstep_misses")),
+        stale_(node_.counter("sim.commands_stale")),
+        loan_failures_(node_.counter("sim.frame_loan_failures")),
+        trials_run_(node_.counter("sim.trials")),
+        command_(std::make_unique<msgs::JointCommand>()) {
+    const int n = robot_.num_actuated();
+    if (n > static_cast<int>(msgs::MAX_JOINTS)) {
+      throw std::runtime_error("the robot has " + std::to_string(n) +
+                               " actuated joints; messages carry at most 16");
+    }
+    hand_.qdot_d = Eigen::VectorXd::Zero(n);
+    hand_.q_d = Eigen::VectorXd::Zero(n);
+    node_.start_diagnostics();
+    log_.info("ready: %s mode, %d actuated joints, scenarios in %s",
+              config_.lockstep ? "lockstep" : "realtime", n, config_.scenario_dir.c_str());
+  }
+
+  int run() {
+    while (!shutdown_.requested()) {
+      if (!running_) {
+        if (trials_.wait(std::chrono::milliseconds(50))) handle_trial_messages();
+        continue;
+      }
+      if (config_.lockstep) {
+        lockstep_frame();
+      } else {
+        realtime_trial();
+      }
+      handle_trial_messages();
+    }
+    return 0;
+  }
+
+ private:
+  void handle_trial_messages() {
+    msgs::TrialControl t;
+    while (trials_.take(t)) {
+      if (t.command() == msgs::TRIAL_STOP) {
+        if (running_) log_.info("trial %llu stopped", static_cast<unsigned long long>(trial_id_));
+        running_ = false;
+        continue;
+      }
+      start_trial(t);
+    }
+  }
+
+  void start_trial(const msgs::TrialControl& t) {
+    const std::string name = t.scenario().to_string();
+    try {
+      auto it = scenarios_.find(name);
+      if (it == scenarios_.end()) {
+        it = scenarios_.emplace(name, load_named_scenario(config_.scenario_dir, name)).first;
+      }
+      scenario_ = &it->second;
+      world_.reset(*scenario_, t.seed());
+      renderer_ = std::make_unique<sim_render::Renderer>(make_sensor(world_));
+    } catch (const std::exception& e) {
+      log_.error("trial %llu: cannot start scenario '%s': %s",
+                 static_cast<unsigned long long>(t.trial_id()), name.c_str(), e.what());
+      running_ = false;
+      return;
+    }
+    trial_id_ = t.trial_id();
+    seed_ = t.seed();
+    frame_index_ = 0;
+    servo_failed_ = false;
+    gate_.reset();
+    hand_.mode = CommandMode::kHold;
+    hand_.qdot_d.setZero();
+    hand_.grip_force = config_.world.initial_grip_force;
+    hand_.close = false;
+    world_.set_command(hand_);
+    last_applied_ = msgs::Trace{};
+    trials_run_.add();
+    wait_for_servo();
+    running_ = true;
+    log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
+               static_cast<unsigned long long>(seed_));
+  }
+
+  // The servo resets on system/trial and says so on servo/status; frames before that
+  // would be judged by the previous trial's state machine.
+  void wait_for_servo() {
+    const std::uint64_t end = monotonic_ns() + config_.servo_ready_timeout_ns;
+    msgs::ServoStatus s;
+    while (monotonic_ns() < end && !shutdown_.requested()) {
+      status_.wait(std::chrono::milliseconds(5));
+      while (status_.take(s)) {
+        if (s.trial_id() == trial_id_) return;
+      }
+    }
+    log_.warn("trial %llu: no servo/status for it within %.0f ms; starting anyway",
+              static_cast<unsigned long long>(trial_id_),
+              static_cast<double>(config_.servo_ready_timeout_ns) / 1e6);
+  }
+
+  void watch_servo_status() {
+    msgs::ServoStatus s;
+    while (status_.take(s)) {
+      if (s.trial_id() == trial_id_ && s.grasp() == msgs::GRASP_FAILED && !servo_failed_) {
+        servo_failed_ = true;
+        world_.servo_gave_up();
+      }
+    }
+  }
+
+  // Converts and applies a command; false (counted) when it does not fit this robot.
+  bool apply(const msgs::JointCommand& c) {
+    const int n = robot_.num_actuated();
+    if (c.model_hash() != robot_.model_hash() || c.count() != n) {
+      rejected_.add();
+      return false;
+    }
+    for (int i = 0; i < n; ++i) {
+      const double qd = c.qdot_d()[static_cast<std::size_t>(i)];
+      const double pd = c.q_d()[static_cast<std::size_t>(i)];
+      if (!std::isfinite(qd) || !std::isfinite(pd)) {
+        rejected_.add();
+        return false;
+      }
+      hand_.qdot_d[i] = qd;
+      hand_.q_d[i] = pd;
+    }
+    if (!std::isfinite(c.grip_force()) || c.grip_force() < 0.0) {
+      rejected_.add();
+      return false;
+    }
+    hand_.mode = c.mode() == msgs::COMMAND_VELOCITY   ? CommandMode::kVelocity
+                 : c.mode() == msgs::COMMAND_POSITION ? CommandMode::kPosition
+                                                      : CommandMode::kHold;
+    hand_.grip_force = c.grip_force();
+    hand_.close = c.close();
+    world_.set_command(hand_);
+    last_applied_ = c.trace();
+    last_applied_.applied_ns(monotonic_ns());
+    return true;
+  }
+
+  double frame_time(std::uint64_t index) const {
+    return static_cast<double>(index) / scenario_->fps;
+  }
+
+  // Renders and publishes the frame of the world's current state, with its joint state
+  // and ground truth.
+  std::uint64_t publish_frame() {
+    const std::uint64_t seq = ++frame_seq_;
+    const std::uint64_t exposure = monotonic_ns();
+    msgs::Frame* frame = frames_.loan();
+    if (frame == nullptr) {
+      loan_failures_.add();
+    } else {
+      const sim_render::Scene scene = make_scene(world_, seq);
+      renderer_->render(scene, std::span<std::uint8_t>(frame->data().data(), frame->data().size()));
+      frame->width(static_cast<std::uint16_t>(scene.roi.width));
+      frame->height(static_cast<std::uint16_t>(scene.roi.height));
+      frame->roi_x(static_cast<std::uint16_t>(scene.roi.x));
+      frame->roi_y(static_cast<std::uint16_t>(scene.roi.y));
+      frame->sensor_width(static_cast<std::uint16_t>(renderer_->sensor().width));
+      frame->sensor_height(static_cast<std::uint16_t>(renderer_->sensor().height));
+      frame->exposure_us(static_cast<std::uint32_t>(scenario_->exposure_us));
+      frame->trace() = msgs::Trace{};
+      frame->trace().frame_seq(seq);
+      frame->trace().exposure_ns(exposure);
+      frame->trace().frame_pub_ns(monotonic_ns());
+      frames_.publish_loan(frame);
+    }
+    publish_state();
+    publish_truth(seq);
+    return seq;
+  }
+
+  void publish_state() {
+    msgs::JointState s;
+    s.last_applied(last_applied_);
+    s.seq(++state_seq_);
+    s.stamp_ns(monotonic_ns());
+    s.model_hash(robot_.model_hash());
+    const int n = robot_.num_actuated();
+    s.count(static_cast<std::uint16_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      s.q()[k] = world_.q()[i];
+      s.qdot()[k] = world_.qdot()[i];
+      s.effort()[k] = world_.effort()[i];
+    }
+    const Truth& t = world_.truth();
+    s.grip_opening(t.tip_gap);
+    s.grip_force(t.squeeze);
+    s.passive_angle(world_.passive().grip_angle);
+    states_.write(s);
+  }
+
+  void publish_truth(std::uint64_t seq) {
+    const Truth& t = world_.truth();
+    msgs::GroundTruth g;
+    g.trial_id(trial_id_);
+    g.seed(seed_);
+    g.step(t.step);
+    g.frame_seq(seq);
+    g.sim_time(t.t);
+    g.target_pos(vec(t.target_pos));
+    g.target_vel(vec(t.target_vel));
+    g.tip_pos(vec(t.tip_pos));
+    g.tip_vel(vec(t.tip_vel));
+    g.target_visible(t.target_visible);
+    g.target_u(t.target_uv.x());
+    g.target_v(t.target_uv.y());
+    g.tip_u(t.tip_uv.x());
+    g.tip_v(t.tip_uv.y());
+    g.passive_angle(t.passive_angle);
+    g.passive_rate(t.passive_rate);
+    g.contact(to_msg(t.contact));
+    g.tip_on_table(t.tip_on_table);
+    g.grip_force(t.squeeze);
+    g.tip_gap(t.tip_gap);
+    g.outcome(to_msg(t.outcome));
+    g.first_visible_time(t.first_visible_time);
+    g.outcome_time(t.outcome_time);
+    truth_.write(g);
+  }
+
+  // A trial ends when the judge decides, or at the scenario's hard stop.
+  bool trial_over() {
+    if (world_.truth().outcome != Outcome::kRunning) return true;
+    return world_.truth().t >= scenario_->duration_s;
+  }
+
+  void finish_trial() {
+    if (world_.truth().outcome == Outcome::kRunning) {
+      // The hard stop came first: the grain was never grasped in time.
+      log_.warn("trial %llu: undecided at the %.2f s hard stop; reporting timeout",
+                static_cast<unsigned long long>(trial_id_), scenario_->duration_s);
+    }
+    publish_final();
+    running_ = false;
+  }
+
+  void publish_final() {
+    const Truth& t = world_.truth();
+    msgs::GroundTruth g;
+    g.trial_id(trial_id_);
+    g.seed(seed_);
+    g.step(t.step);
+    g.frame_seq(frame_seq_);
+    g.sim_time(t.t);
+    g.target_pos(vec(t.target_pos));
+    g.tip_pos(vec(t.tip_pos));
+    g.target_visible(t.target_visible);
+    g.target_u(t.target_uv.x());
+    g.target_v(t.target_uv.y());
+    g.tip_u(t.tip_uv.x());
+    g.tip_v(t.tip_uv.y());
+    g.contact(to_msg(t.contact));
+    g.outcome(t.outcome == Outcome::kRunning ? msgs::OUTCOME_TIMEOUT : to_msg(t.outcome));
+    g.first_visible_time(t.first_visible_time);
+    g.outcome_time(t.outcome == Outcome::kRunning ? t.t : t.outcome_time);
+    truth_.write(g);
+  }
+
+  void lockstep_frame() {
+    const std::uint64_t seq = publish_frame();
+    gate_.frame_sent(seq, monotonic_ns());
+    msgs::JointCommand& c = *command_;
+    for (;;) {
+      const auto state = gate_.poll(monotonic_ns());
+      if (state == LockstepGate::State::kTimedOut) {
+        lockstep_misses_.add();
+        break;
+      }
+      if (state == LockstepGate::State::kAnswered || shutdown_.requested()) break;
+      commands_.wait(std::chrono::nanoseconds(
+          std::max<std::uint64_t>(gate_.remaining_ns(monotonic_ns()), 100'000)));
+      bool answered = false;
+      while (commands_.take(c)) {
+        if (gate_.command_arrived(c.trace().frame_seq())) {
+          apply(c);
+          answered = true;
+        } else {
+          stale_.add();
+        }
+      }
+      if (answered) break;
+    }
+    watch_servo_status();
+    ++frame_index_;
+    world_.run_until(frame_time(frame_index_));
+    if (trial_over()) finish_trial();
+  }
+
+  void realtime_trial() {
+    rt::PeriodicLoop loop(std::chrono::nanoseconds(static_cast<long long>(1e9 / scenario_->fps)));
+    msgs::JointCommand& c = *command_;
+    loop.run([&] { return running_ && !shutdown_.requested(); },
+             [&](std::uint64_t) {
+               // Commands apply when they arrive: the newest one wins.
+               while (commands_.take(c)) apply(c);
+               watch_servo_status();
+               publish_frame();
+               ++frame_index_;
+               world_.run_until(frame_time(frame_index_));
+               if (trial_over()) finish_trial();
+               handle_trial_messages();
+             });
+  }
+
+  const SimConfig& config_;
+  common::Logger& log_;
+  rt::ShutdownSignal& shutdown_;
+  model::RobotModel robot_;
+  model::Camera camera_;
+  model::GripModel grip_;
+  World world_;
+  LockstepGate gate_;
+  rt::Node node_;
+  rt::Writer<msgs::FramePubSubType> frames_;
+  rt::Writer<msgs::JointStatePubSubType> states_;
+  rt::Writer<msgs::GroundTruthPubSubType> truth_;
+  rt::Reader<msgs::JointCommandPubSubType> commands_;
+  rt::Reader<msgs::TrialControlPubSubType> trials_;
+  rt::Reader<msgs::ServoStatusPubSubType> status_;
+  rt::NamedCounter& rejected_;
+  rt::NamedCounter& lockstep_misses_;
+  rt::NamedCounter& stale_;
+  rt::NamedCounter& loan_failures_;
+  rt::NamedCounter& trials_run_;
+  std::unique_ptr<msgs::JointCommand> command_;
+  std::map<std::string, Scenario> scenarios_;
+  const Scenario* scenario_ = nullptr;
+  std::unique_ptr<sim_render::Renderer> renderer_;
+  HandCommand hand_;
+  msgs::Trace last_applied_;
+  bool running_ = false;
+  bool servo_failed_ = false;
+  std::uint64_t trial_id_ = 0;
+  std::uint64_t seed_ = 0;
+  std::uint64_t frame_index_ = 0;
+  std::uint64_t frame_seq_ = 0;
+  std::uint64_t state_seq_ = 0;
+};
+
+}  // namespace
+
+int run_sim_node(const SimConfig& config, const runtime::NodeOptions& options, common::Logger& log,
+                 runtime::ShutdownSignal& shutdown) {
+  SimNode node(config, options, log, shutdown);
+  return node.run();
+}
+
+}  // namespace tweezers::sim
