@@ -99,6 +99,7 @@ struct Options {
   bool realtime = false;
   bool json = false;
   bool attach = false;
+  bool trace = false;
   std::string launch_file;
   std::string out_dir;
   double trial_timeout_s = 30.0;
@@ -118,7 +119,14 @@ class Runner {
         state_(node.make_reader<msgs::JointStatePubSubType>(tr::topics::kJointState,
                                                             tr::Role::kState)),
         diag_(node.make_reader<msgs::DiagnosticsPubSubType>(
-            tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {}
+            tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {
+    if (o.trace) {
+      features_.emplace(node.make_reader<msgs::FeaturesPubSubType>(
+          tr::topics::kFeatures, tr::Role::kFeatures, {.depth = 4096}));
+      status_.emplace(node.make_reader<msgs::ServoStatusPubSubType>(
+          tr::topics::kServoStatus, tr::Role::kStatus, {.depth = 4096}));
+    }
+  }
 
   // Waits until the sim and the servo listen on system/trial and the sim publishes.
   void wait_ready(PipelineProcess* pipeline) {
@@ -166,18 +174,57 @@ class Runner {
       while (truth_.take(g)) {
         if (g.trial_id() != trial_id) continue;
         if (trajectory) trajectory->add(g);
+        if (o_.trace) truth_rows_.push_back(g);
         if (g.outcome() != msgs::OUTCOME_RUNNING) {
           r.outcome = from_msg(g.outcome());
           if (r.outcome == Outcome::kGrasped && g.first_visible_time() >= 0.0) {
             r.time_to_grasp_s = g.outcome_time() - g.first_visible_time();
           }
           r.wall_s = static_cast<double>(monotonic_ns() - t0) / 1e9;
+          if (o_.trace) write_trace(scenario, trial_id);
           return r;
         }
       }
     }
     r.wall_s = static_cast<double>(monotonic_ns() - t0) / 1e9;
     return r;  // no_result
+  }
+
+  // One CSV row per frame: ground truth beside what the tracker saw and the servo did.
+  void write_trace(const std::string& scenario, std::uint64_t trial_id) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    pump_side_topics();
+    const std::string path =
+        o_.out_dir + "/trace_" + scenario + "_" + std::to_string(trial_id) + ".csv";
+    std::ofstream f(path);
+    f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
+         "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
+         "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip\n";
+    for (const auto& g : truth_rows_) {
+      f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
+        << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
+        << ',' << static_cast<int>(g.contact()) << ',' << g.tip_on_table() << ',' << g.grip_force()
+        << ',' << g.tip_gap();
+      if (auto it = features_by_frame_.find(g.frame_seq()); it != features_by_frame_.end()) {
+        const auto& ft = it->second;
+        f << ',' << ft.target().valid() << ',' << ft.target().u() << ',' << ft.target().v() << ','
+          << ft.target().du() << ',' << ft.target().dv() << ',' << ft.tip().valid() << ','
+          << ft.tip().u() << ',' << ft.tip().v();
+      } else {
+        f << ",,,,,,,,";
+      }
+      if (auto it = status_by_frame_.find(g.frame_seq()); it != status_by_frame_.end()) {
+        const auto& st = it->second;
+        f << ',' << static_cast<int>(st.grasp()) << ',' << st.phase() << ',' << st.error_u() << ','
+          << st.error_v() << ',' << st.gain() << ',' << st.grip_force();
+      } else {
+        f << ",,,,,";
+      }
+      f << '\n';
+    }
+    truth_rows_.clear();
+    features_by_frame_.clear();
+    status_by_frame_.clear();
   }
 
   void stop_trials() {
@@ -200,6 +247,12 @@ class Runner {
 
  private:
   void pump_side_topics() {
+    if (features_) {
+      msgs::Features f;
+      while (features_->take(f)) features_by_frame_[f.trace().frame_seq()] = f;
+      msgs::ServoStatus st;
+      while (status_->take(st)) status_by_frame_[st.trace().frame_seq()] = st;
+    }
     msgs::JointState s;
     while (state_.take(s)) {
       const auto& a = s.last_applied();
@@ -227,7 +280,12 @@ class Runner {
   tr::Reader<msgs::GroundTruthPubSubType> truth_;
   tr::Reader<msgs::JointStatePubSubType> state_;
   tr::Reader<msgs::DiagnosticsPubSubType> diag_;
+  std::optional<tr::Reader<msgs::FeaturesPubSubType>> features_;
+  std::optional<tr::Reader<msgs::ServoStatusPubSubType>> status_;
+  std::map<std::uint64_t, msgs::Features> features_by_frame_;
+  std::map<std::uint64_t, msgs::ServoStatus> status_by_frame_;
   std::uint64_t last_applied_seq_ = 0;
+  std::vector<msgs::GroundTruth> truth_rows_;
   std::vector<double> latency_us_;
   std::map<std::string, std::uint64_t> misses_by_node_;
 };
@@ -305,6 +363,8 @@ int main(int argc, char** argv) {
   cli.option("trial-timeout", "S", "wall-clock limit of one trial", "30");
   cli.option("ready-timeout", "S", "wall-clock limit for the pipeline to come up", "60");
   cli.flag("attach", "use an already running pipeline instead of launching one");
+  cli.flag("trace",
+           "write a CSV per trial (ground truth, features, servo status per frame) to --out");
   cli.option("domain", "ID", "DDS domain id of the pipeline", "0");
   cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
@@ -332,6 +392,7 @@ int main(int argc, char** argv) {
     o.realtime = cli.has("realtime");
     o.json = cli.has("json");
     o.attach = cli.has("attach");
+    o.trace = cli.has("trace");
     o.launch_file = cli.get("launch");
     o.out_dir = cli.get("out");
     o.trial_timeout_s = cli.get_double("trial-timeout");
