@@ -408,8 +408,14 @@ int main(int argc, char** argv) {
       if (!fs::is_regular_file(o.launch_file, ec)) {
         throw std::runtime_error("launch file '" + o.launch_file + "' does not exist");
       }
-      std::vector<std::string> args = {bin_dir() + "/tweezers-launch", o.launch_file, "--domain",
-                                       std::to_string(domain),         "--qos",       qos};
+      // --exit-with-parent: a runner that dies (even by SIGKILL) takes the pipeline along.
+      std::vector<std::string> args = {bin_dir() + "/tweezers-launch",
+                                       o.launch_file,
+                                       "--exit-with-parent",
+                                       "--domain",
+                                       std::to_string(domain),
+                                       "--qos",
+                                       qos};
       if (o.realtime) {
         args.push_back("--set");
         args.push_back("sim.arg=--realtime");
