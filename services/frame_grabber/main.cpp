@@ -1,6 +1,7 @@
 // tweezers-frame-grabber: a camera, a video or an image sequence -> camera/frame, by loan
 // (zero copy), at the configured rate or as fast as the source delivers.
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <span>
@@ -82,10 +83,16 @@ int main(int argc, char** argv) {
     runtime::Node node(runtime::node_options(cli), log);
     const std::uint64_t period_ns =
         config.rate_hz > 0.0 ? static_cast<std::uint64_t>(1e9 / config.rate_hz) : 0;
-    runtime::EntityOverrides overrides;
-    if (period_ns > 0) overrides.deadline = std::chrono::nanoseconds(2 * period_ns);
-    auto writer = node.make_writer<msgs::FramePubSubType>(runtime::topics::kFrame,
-                                                          runtime::Role::kFrames, overrides);
+    // The deadline offered on camera/frame is the runtime's, from --camera-rate, like
+    // every reader's; publishing at another rate only shows up as deadline misses.
+    const double camera_rate = node.options().deadlines.camera_rate_hz;
+    if (config.rate_hz > 0.0 && camera_rate > 0.0 && std::abs(camera_rate - config.rate_hz) > 1e-6)
+      log.warn(
+          "publishing at %.1f Hz but --camera-rate is %.1f Hz: deadlines are derived from "
+          "--camera-rate (give the same to every node)",
+          config.rate_hz, camera_rate);
+    auto writer =
+        node.make_writer<msgs::FramePubSubType>(runtime::topics::kFrame, runtime::Role::kFrames);
     auto& published = node.counter("grabber.published");
     auto& dropped = node.counter("grabber.dropped");
     auto& late = node.counter("grabber.late");
