@@ -25,7 +25,7 @@ tip:
   sections: 10           # cross-sections behind the tip that refine the long axis
   section_start_px: 3
   section_spacing_px: 2
-  half_width_px: 24      # cross-section half-length: must exceed the silhouette's half-width
+  half_width_px: 16      # cross-section half-length: must exceed the silhouette's half-width
   search_px: 24          # how far past the predicted tip its end is searched (covers the scan step)
   min_quality: 0.3
 

@@ -34,7 +34,7 @@ struct TipConfig {
   int sections = 10;              // cross-sections behind the tip that give the axis
   double section_start_px = 3.0;  // first cross-section's distance behind the tip
   double section_spacing_px = 2.0;
-  double half_width_px = 24.0;  // cross-section search half-length
+  double half_width_px = 16.0;  // cross-section search half-length
   double search_px = 24.0;      // axial search beyond the predicted tip
   double min_quality = 0.3;
 };

@@ -117,7 +117,6 @@ void TargetRefiner::measure(const ImageView& img, double x0, double y0, double r
     r = std::clamp(r0, config_.min_radius_px, config_.max_radius_px);
     if (!round(config_.search_px, kCoarseStep, false)) return;
     if (!round(kFineRange, kFineStep, true)) return;
-    if (!round(kFineRange, kFineStep, true)) return;
   }
   out.x = cx;
   out.y = cy;

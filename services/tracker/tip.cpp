@@ -21,6 +21,8 @@ constexpr double kEndMinWidth = 1.8;  // narrower sections underestimate their w
 constexpr double kEndMaxRms = 0.15;
 constexpr double kEndMinTaper = 0.25;  // width lost per px of length to count as a point
 constexpr double kEndMaxShift = 2.5;
+// A point is narrow: its cross-sections need not reach as far as the shaft's.
+constexpr double kEndHalfWidth = 8.0;
 
 // Crossing from `from` in direction dir, refined with the level measured just beyond it,
 // so the threshold is half-way between the dark inside and whatever lies outside.
@@ -50,9 +52,9 @@ TipRefiner::TipRefiner(const TipConfig& config, double dark_delta)
 }
 
 bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, double ny,
-                         double background, double dark, double& mid_x, double& mid_y,
-                         double& width) noexcept {
-  const double h = config_.half_width_px;
+                         double half_width, double background, double dark, double& mid_x,
+                         double& mid_y, double& width) noexcept {
+  const double h = half_width;
   const int n = std::min(kMaxSamples, static_cast<int>(2.0 * h / kSectionStep) + 1);
   double* p = profile_.data();
   for (int j = 0; j < n; ++j) {
@@ -85,7 +87,8 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
   for (int i = 0; i < kEndSections; ++i) {
     const double s = s_cross - kEndFirst - i * kEndSpacing;
     double mx = 0, my = 0, w = 0;
-    if (!section(img, ox + dx * s, oy + dy * s, nx, ny, background, dark, mx, my, w)) continue;
+    if (!section(img, ox + dx * s, oy + dy * s, nx, ny, kEndHalfWidth, background, dark, mx, my, w))
+      continue;
     if (w < kEndMinWidth) continue;
     end_s_[static_cast<std::size_t>(m)] = s;
     end_w_[static_cast<std::size_t>(m)] = w;
@@ -141,8 +144,8 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
     const auto k = static_cast<std::size_t>(j);
     const double d = config_.section_start_px + j * config_.section_spacing_px;
     dist_[k] = d;
-    use_[k] =
-        section(img, x0 - ax * d, y0 - ay * d, nx, ny, background, dark, mx_[k], my_[k], width_[k]);
+    use_[k] = section(img, x0 - ax * d, y0 - ay * d, nx, ny, config_.half_width_px, background,
+                      dark, mx_[k], my_[k], width_[k]);
     if (use_[k]) {
       ++usable;
       if (d < nearest) {

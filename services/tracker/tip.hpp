@@ -31,8 +31,10 @@ class TipRefiner {
                double dark, TipMeasurement& out) noexcept;
 
  private:
-  bool section(const ImageView& img, double cx, double cy, double nx, double ny, double background,
-               double dark, double& mid_x, double& mid_y, double& width) noexcept;
+  // The dark run across (cx, cy) along (nx, ny), searched over +-half_width px.
+  bool section(const ImageView& img, double cx, double cy, double nx, double ny, double half_width,
+               double background, double dark, double& mid_x, double& mid_y,
+               double& width) noexcept;
 
   double pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
                      double s_cross, double background, double dark) noexcept;
