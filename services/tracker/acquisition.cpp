@@ -119,6 +119,12 @@ int Acquirer::label_runs(const ImageView& img, double bright_thr, double dark_th
   int prev_begin = 0, prev_end = 0;
   for (int gy = 0; gy < gh; ++gy) {
     const std::uint8_t* row = img.data + static_cast<std::ptrdiff_t>(gy * s) * img.stride;
+    // Scan rows are far apart, so the hardware prefetcher does not see the next one coming;
+    // asking for it a row ahead hides most of the memory latency of this scan.
+    if (gy + 1 < gh) {
+      const std::uint8_t* next = row + static_cast<std::ptrdiff_t>(s) * img.stride;
+      for (int x = 0; x < img.width; x += 64) __builtin_prefetch(next + x);
+    }
     const int row_begin = runs;
     std::uint8_t open = kNone;
     for (int gx = 0; gx < gw; ++gx) {
