@@ -1,6 +1,17 @@
 #include "services/runtime/health.hpp"
 
+#include <thread>
+
 namespace tweezers::runtime {
+
+bool wait_until_matched(const TopicHealth& health, int n, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (health.matched.load() < n) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 TopicHealth& HealthRegistry::add_topic(const std::string& topic, bool is_writer) {
   std::lock_guard lock(mutex_);

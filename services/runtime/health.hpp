@@ -3,6 +3,7 @@
 // by the take path, read by the diagnostics publisher. Counters are atomics so the
 // listener threads and the node's loop never take a lock on the data path.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <mutex>
@@ -24,6 +25,9 @@ struct TopicHealth {
   std::atomic<std::int32_t> alive_writers{0};      // reader: writers currently alive
   std::atomic<std::int32_t> matched{0};            // matched remote endpoints
 };
+
+// Polls until the entity has at least n matched remote endpoints; false on timeout.
+bool wait_until_matched(const TopicHealth& health, int n, std::chrono::milliseconds timeout);
 
 struct TopicHealthSnapshot {
   std::string topic;

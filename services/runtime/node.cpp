@@ -23,6 +23,20 @@ eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds ns) {
                                         static_cast<uint32_t>((ns - secs).count()));
 }
 
+// The same overrides on writer and reader QoS (both have deadline, data_sharing, history).
+template <class Qos>
+void apply_overrides(Qos& qos, const EntityOverrides& o) {
+  if (o.deadline && o.deadline->count() > 0) qos.deadline().period = to_duration(*o.deadline);
+  if (o.data_sharing) {
+    if (*o.data_sharing) {
+      qos.data_sharing().automatic();
+    } else {
+      qos.data_sharing().off();
+    }
+  }
+  if (o.depth) qos.history().depth = *o.depth;
+}
+
 template <std::size_t N>
 void copy_string(eprosima::fastrtps::fixed_string<N>& out, const std::string& in) {
   out = in.substr(0, N).c_str();
@@ -121,15 +135,7 @@ DataWriterQos Node::writer_qos(Role role, const EntityOverrides& o) {
       ReturnCode_t::RETCODE_OK) {
     throw RuntimeError("QoS profiles have no data_writer profile '" + writer_profile(role) + "'");
   }
-  if (o.deadline && o.deadline->count() > 0) qos.deadline().period = to_duration(*o.deadline);
-  if (o.data_sharing) {
-    if (*o.data_sharing) {
-      qos.data_sharing().automatic();
-    } else {
-      qos.data_sharing().off();
-    }
-  }
-  if (o.depth) qos.history().depth = *o.depth;
+  apply_overrides(qos, o);
   return qos;
 }
 
@@ -139,15 +145,7 @@ DataReaderQos Node::reader_qos(Role role, const EntityOverrides& o) {
       ReturnCode_t::RETCODE_OK) {
     throw RuntimeError("QoS profiles have no data_reader profile '" + reader_profile(role) + "'");
   }
-  if (o.deadline && o.deadline->count() > 0) qos.deadline().period = to_duration(*o.deadline);
-  if (o.data_sharing) {
-    if (*o.data_sharing) {
-      qos.data_sharing().automatic();
-    } else {
-      qos.data_sharing().off();
-    }
-  }
-  if (o.depth) qos.history().depth = *o.depth;
+  apply_overrides(qos, o);
   return qos;
 }
 

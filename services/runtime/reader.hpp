@@ -132,12 +132,7 @@ class Reader {
 
   int matched() const noexcept { return health_->matched.load(); }
   bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (matched() < n) {
-      if (std::chrono::steady_clock::now() > end) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return wait_until_matched(*health_, n, timeout);
   }
   const TopicHealth& health() const noexcept { return *health_; }
   eprosima::fastdds::dds::DataReader* native() noexcept { return reader_; }

@@ -69,12 +69,7 @@ class Writer {
   int matched() const noexcept { return health_->matched.load(); }
   // Waits until at least n readers matched; false on timeout.
   bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (matched() < n) {
-      if (std::chrono::steady_clock::now() > end) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return wait_until_matched(*health_, n, timeout);
   }
   const TopicHealth& health() const noexcept { return *health_; }
   eprosima::fastdds::dds::DataWriter* native() noexcept { return writer_; }

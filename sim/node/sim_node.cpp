@@ -279,7 +279,8 @@ class SimNode {
     states_.write(s);
   }
 
-  void publish_truth(std::uint64_t seq) {
+  void publish_truth(std::uint64_t seq,
+                     std::optional<msgs::TrialOutcome> final_outcome = std::nullopt) {
     const Truth& t = world_.truth();
     msgs::GroundTruth g;
     g.trial_id(trial_id_);
@@ -302,9 +303,9 @@ class SimNode {
     g.tip_on_table(t.tip_on_table);
     g.grip_force(t.squeeze);
     g.tip_gap(t.tip_gap);
-    g.outcome(to_msg(t.outcome));
+    g.outcome(final_outcome ? *final_outcome : to_msg(t.outcome));
     g.first_visible_time(t.first_visible_time);
-    g.outcome_time(t.outcome_time);
+    g.outcome_time(final_outcome ? t.t : t.outcome_time);
     truth_.write(g);
   }
 
@@ -324,26 +325,10 @@ class SimNode {
     running_ = false;
   }
 
+  // The trial's last ground truth: its outcome, or timeout when the hard stop came first.
   void publish_final() {
-    const Truth& t = world_.truth();
-    msgs::GroundTruth g;
-    g.trial_id(trial_id_);
-    g.seed(seed_);
-    g.step(t.step);
-    g.frame_seq(frame_seq_);
-    g.sim_time(t.t);
-    g.target_pos(vec(t.target_pos));
-    g.tip_pos(vec(t.tip_pos));
-    g.target_visible(t.target_visible);
-    g.target_u(t.target_uv.x());
-    g.target_v(t.target_uv.y());
-    g.tip_u(t.tip_uv.x());
-    g.tip_v(t.tip_uv.y());
-    g.contact(to_msg(t.contact));
-    g.outcome(t.outcome == Outcome::kRunning ? msgs::OUTCOME_TIMEOUT : to_msg(t.outcome));
-    g.first_visible_time(t.first_visible_time);
-    g.outcome_time(t.outcome == Outcome::kRunning ? t.t : t.outcome_time);
-    truth_.write(g);
+    const bool undecided = world_.truth().outcome == Outcome::kRunning;
+    publish_truth(frame_seq_, undecided ? std::optional(msgs::OUTCOME_TIMEOUT) : std::nullopt);
   }
 
   void lockstep_frame() {
