@@ -19,6 +19,8 @@ constexpr int kMaxSamples = 512;
 constexpr double kFineRange = 2.0;  // edge search half-range of a fine round [px]
 constexpr double kFineStep = 0.5;
 constexpr double kCoarseStep = 1.0;
+// How far (in bright_delta) the level outside the edge may be from the frame's background.
+constexpr double kOutsideTolerance = 0.75;
 }  // namespace
 
 TargetRefiner::TargetRefiner(const TargetConfig& config, double bright_delta)
@@ -60,9 +62,14 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
       p[j] = bilinear_inside(img, cx + c * t, cy + s * t);
     }
     // Walk in from the outside: the disc's interior shading cannot fake an edge there.
-    if (p[n - 1] >= fixed_thr) continue;
+    // The first threshold sits above this ray's own far outside level, which may be the
+    // table rather than the backdrop.
+    double far = 0;
+    mean_range(p, n, n - 3, n - 1, far);
+    const double first_thr = std::max(fixed_thr, far + 0.5 * bright_delta_);
+    if (p[n - 1] >= first_thr) continue;
     double pos = 0;
-    if (!find_crossing(p, n, n - 1, -1, fixed_thr, pos)) continue;
+    if (!find_crossing(p, n, n - 1, -1, first_thr, pos)) continue;
     double outside = background;
     if (local_threshold) {
       // Levels read relative to the edge just found, not to the predicted radius, so an
@@ -72,8 +79,9 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
       if (!mean_range(p, n, index_of(te - kInsideFar), index_of(te - kInsideNear), inside) ||
           !mean_range(p, n, index_of(te + kOutsideNear), index_of(te + kOutsideFar), outside))
         continue;
-      // Occluded (the tweezers outside the edge) or not the disc's edge at all.
-      if (std::abs(outside - background) > 0.5 * bright_delta_) continue;
+      // Occluded (the tweezers outside the edge) or not the disc's edge at all; the table
+      // (a little darker or brighter than the backdrop) is a valid outside.
+      if (std::abs(outside - background) > kOutsideTolerance * bright_delta_) continue;
       if (inside - outside < 0.5 * bright_delta_) continue;
       const int from = std::min(n - 1, index_of(te + kOutsideNear));
       if (!find_crossing(p, n, from, -1, 0.5 * (inside + outside), pos)) continue;

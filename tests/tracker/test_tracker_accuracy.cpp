@@ -110,6 +110,23 @@ TEST(TrackerAccuracy, OffAxisLightStillGivesTheSilhouettesCentre) {
   EXPECT_LT(e.target_rms(), 0.1);
 }
 
+TEST(TrackerAccuracy, PlaneCaseOnTheTableEdge) {
+  // The grain slides on the table: the table (grey 70) fills the image below a line
+  // through the disc's bottom, and the tweezers' tip is near it too.
+  const Errors e = run(sensor(2.0), 40, 5, [](sim_render::Scene& s) {
+    s.table.enabled = true;
+    const double v = s.disc.v + s.disc.radius;
+    s.table.u0 = 0;
+    s.table.v0 = v;
+    s.table.u1 = 1280;
+    s.table.v1 = v + 10.0;  // slightly tilted
+  });
+  EXPECT_EQ(e.target_found, e.n);
+  EXPECT_EQ(e.tip_found, e.n);
+  EXPECT_LT(e.target_rms(), 0.1);
+  EXPECT_LT(e.tip_rms(), 0.5);
+}
+
 TEST(TrackerAccuracy, MotionBlurKeepsTheMidExposurePosition) {
   // 1 ms exposure at 2000 px/s: 2 px of blur. The truth is the mid-exposure position.
   sim_render::SensorConfig sc = sensor(2.0);
