@@ -2,7 +2,9 @@
 // tweezers-launch, resets the simulator per trial over system/trial, and reports per
 // scenario how often the hand catches the grain and why it fails.
 #include <sys/stat.h>
+
 #include <unistd.h>
+#include <atomic>
 
 #include <cmath>
 #include <cstdio>
@@ -175,6 +177,7 @@ class Runner {
         if (g.trial_id() != trial_id) continue;
         if (trajectory) trajectory->add(g);
         if (o_.trace) truth_rows_.push_back(g);
+        ++r.frames;
         if (g.outcome() != msgs::OUTCOME_RUNNING) {
           r.outcome = from_msg(g.outcome());
           if (r.outcome == Outcome::kGrasped && g.first_visible_time() >= 0.0) {
@@ -432,6 +435,25 @@ int main(int argc, char** argv) {
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
     runner.wait_ready(pipeline ? &*pipeline : nullptr);
 
+    // In real time, a plain 1 kHz sleep loop runs beside the trials: its lateness is the
+    // floor under any deadline figure on this machine.
+    std::vector<double> floor_us;
+    std::atomic<bool> trials_done{false};
+    std::thread floor_thread;
+    if (o.realtime) {
+      floor_us.reserve(1 << 20);
+      floor_thread = std::thread([&] {
+        const std::uint64_t period = 1'000'000;
+        std::uint64_t next = monotonic_ns() + period;
+        while (!trials_done.load() && floor_us.size() < floor_us.capacity()) {
+          tweezers::common::sleep_until_ns(next);
+          const std::uint64_t now = monotonic_ns();
+          floor_us.push_back(static_cast<double>(now - next) / 1e3);
+          next += period;
+          if (now > next) next = now + period;
+        }
+      });
+    }
     const std::size_t total = o.scenarios.size() * static_cast<std::size_t>(o.trials);
     ProgressBar bar(total, false);
     std::vector<ScenarioSummary> summaries;
@@ -466,9 +488,16 @@ int main(int argc, char** argv) {
       shown.emplace_back(name, std::move(first));
     }
     runner.stop_trials();
+    trials_done.store(true);
+    if (floor_thread.joinable()) floor_thread.join();
     const auto plots = write_plots(o.out_dir, shown, all_latency);
-    RunInfo info{o.seed, o.realtime, domain, o.launch_file,
-                 static_cast<double>(monotonic_ns() - run_t0) / 1e9};
+    RunInfo info{o.seed,
+                 o.realtime,
+                 domain,
+                 o.launch_file,
+                 static_cast<double>(monotonic_ns() - run_t0) / 1e9,
+                 o.realtime,
+                 tweezers::common::summarize(floor_us)};
     const std::string json = format_json(info, summaries, all_records, plots);
     {
       std::ofstream f(o.out_dir + "/report.json");
@@ -478,7 +507,7 @@ int main(int argc, char** argv) {
     if (o.json) {
       std::puts(json.c_str());
     } else {
-      std::printf("%s", format_table(summaries).c_str());
+      std::printf("%s%s", format_table(summaries).c_str(), format_timer_floor(info).c_str());
       std::printf("mode: %s, seed %llu; report %s/report.json; plots:",
                   o.realtime ? "realtime" : "lockstep", static_cast<unsigned long long>(o.seed),
                   o.out_dir.c_str());

@@ -23,6 +23,7 @@ ScenarioSummary summarize_trials(const std::string& scenario,
   s.trials = records.size();
   std::vector<double> ttg_ms;
   for (const auto& r : records) {
+    s.frames += r.frames;
     s.outcomes[static_cast<std::size_t>(r.outcome)]++;
     if (r.outcome == Outcome::kGrasped) {
       ++s.grasped;

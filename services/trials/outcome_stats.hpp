@@ -26,6 +26,7 @@ struct TrialRecord {
   Outcome outcome = Outcome::kNoResult;
   double time_to_grasp_s = -1.0;  // from first sight of the target; grasped trials only
   double wall_s = 0.0;            // how long the trial took to run
+  std::uint64_t frames = 0;       // frames the sim published in the trial
 };
 
 struct Interval {
@@ -46,6 +47,7 @@ struct ScenarioSummary {
   common::Summary time_to_grasp_ms;
   std::array<std::size_t, kOutcomeNames.size()> outcomes{};
   std::uint64_t deadline_misses = 0;
+  std::uint64_t frames = 0;
   common::Summary e2e_latency_us;
   double trials_per_second = 0.0;
 };

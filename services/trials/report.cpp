@@ -50,6 +50,15 @@ std::string format_table(const std::vector<ScenarioSummary>& summaries) {
   return out;
 }
 
+std::string format_timer_floor(const RunInfo& info) {
+  if (!info.timer_floor_measured) return "";
+  return line(
+      "timer floor (plain 1 kHz sleep loop in the same run): lateness p50 %.0f us, "
+      "p99 %.0f us, max %.0f us over %zu wake-ups\n",
+      info.timer_floor_us.p50, info.timer_floor_us.p99, info.timer_floor_us.max,
+      info.timer_floor_us.count);
+}
+
 std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>& summaries,
                         const std::vector<std::pair<std::string, std::vector<TrialRecord>>>& trials,
                         const std::vector<std::string>& plots) {
@@ -58,6 +67,10 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
   j.key("seed").value(info.base_seed).key("mode").value(info.realtime ? "realtime" : "lockstep");
   j.key("domain").value(info.domain).key("launch").value(info.launch_file);
   j.key("wall_s").value(info.wall_s);
+  if (info.timer_floor_measured) {
+    j.key("timer_floor_lateness_us");
+    summary_json(j, info.timer_floor_us);
+  }
   j.key("scenarios").begin_array();
   for (const auto& s : summaries) {
     j.begin_object().key("scenario").value(s.scenario).key("trials").value(s.trials);
@@ -73,7 +86,7 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
     for (std::size_t i = 0; i < kOutcomeNames.size(); ++i)
       j.key(kOutcomeNames[i]).value(s.outcomes[i]);
     j.end_object();
-    j.key("deadline_misses").value(s.deadline_misses);
+    j.key("deadline_misses").value(s.deadline_misses).key("frames").value(s.frames);
     j.key("e2e_latency_us");
     summary_json(j, s.e2e_latency_us);
     j.key("trials_per_second").value(s.trials_per_second);

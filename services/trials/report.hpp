@@ -13,9 +13,14 @@ struct RunInfo {
   int domain = 0;
   std::string launch_file;
   double wall_s = 0.0;
+  // Lateness of a plain 1 kHz sleep loop run beside the trials (real time only): the
+  // machine's own timer floor, against which deadline misses are to be read.
+  bool timer_floor_measured = false;
+  common::Summary timer_floor_us;
 };
 
 std::string format_table(const std::vector<ScenarioSummary>& summaries);
+std::string format_timer_floor(const RunInfo& info);
 std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>& summaries,
                         const std::vector<std::pair<std::string, std::vector<TrialRecord>>>& trials,
                         const std::vector<std::string>& plots);
