@@ -28,6 +28,10 @@ tip:
   half_width_px: 16      # cross-section half-length: must exceed the silhouette's half-width
   search_px: 24          # how far past the predicted tip its end is searched (covers the scan step)
   min_quality: 0.3
+  marker:                # a bright round marker at the tip: the tip is then its centre
+    enabled: false
+    min_radius_px: 2
+    max_radius_px: 8
 
 filter:
   alpha: 0.6             # alpha-beta gains (stable for 0 < beta < 4 - 2 alpha)

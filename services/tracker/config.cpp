@@ -50,6 +50,15 @@ void read_tip(const ConfigMap& m, TipConfig& c) {
   c.half_width_px = m.number_or("half_width_px", c.half_width_px, Bounds{.min = 3.0, .max = 200.0});
   c.search_px = m.number_or("search_px", c.search_px, Bounds{.min = 2.0, .max = 100.0});
   c.min_quality = m.number_or("min_quality", c.min_quality, Bounds{.min = 0.0, .max = 1.0});
+  if (auto marker = m.map_if("marker")) {
+    c.marker = marker->boolean("enabled");
+    c.marker_min_radius_px =
+        marker->number_or("min_radius_px", c.marker_min_radius_px, Bounds{.min = 1.0, .max = 50.0});
+    c.marker_max_radius_px =
+        marker->number_or("max_radius_px", c.marker_max_radius_px, Bounds{.min = 1.0, .max = 50.0});
+    if (c.marker_max_radius_px <= c.marker_min_radius_px)
+      marker->fail("max_radius_px", "must be larger than min_radius_px");
+  }
 }
 
 void read_filter(const ConfigMap& m, FilterConfig& c) {

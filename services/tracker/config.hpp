@@ -37,6 +37,11 @@ struct TipConfig {
   double half_width_px = 16.0;  // cross-section search half-length
   double search_px = 24.0;      // axial search beyond the predicted tip
   double min_quality = 0.3;
+  // A bright round marker at the tip: when enabled the tip is the marker's centre, found
+  // near the silhouette's extreme, instead of the extreme itself.
+  bool marker = false;
+  double marker_min_radius_px = 2.0;
+  double marker_max_radius_px = 8.0;
 };
 
 struct FilterConfig {

@@ -1,6 +1,7 @@
 #include "services/tracker/tracker.hpp"
 
 #include "common/clock.hpp"
+#include "services/tracker/marker.hpp"
 
 namespace tweezers::tracker {
 
@@ -16,11 +17,26 @@ const char* to_string(StepStatus s) noexcept {
   return "unknown";
 }
 
+namespace {
+// The marker is measured like the target, with its own radius range.
+TargetConfig marker_config(const TrackerConfig& c) {
+  TargetConfig m;
+  m.min_radius_px = c.tip.marker_min_radius_px;
+  m.max_radius_px = c.tip.marker_max_radius_px;
+  m.rays = 24;
+  m.search_px = 3.0;
+  m.min_inlier_fraction = 0.5;
+  m.min_quality = c.tip.min_quality;
+  return m;
+}
+}  // namespace
+
 Tracker::Tracker(const TrackerConfig& config)
     : config_(config),
       acquirer_(config.acquisition, config.target, config.tip, config.max_width, config.max_height),
       target_refiner_(config.target, config.acquisition.bright_delta),
       tip_refiner_(config.tip, config.acquisition.dark_delta),
+      marker_refiner_(marker_config(config), config.acquisition.bright_delta),
       target_filter_(config.filter),
       tip_filter_(config.filter) {}
 
@@ -40,8 +56,35 @@ void Tracker::measure_target(const ImageView& img, double x, double y, double r,
   target_refiner_.measure(img, x, y, r, background_, predicted, target_m_);
 }
 
-void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, double ay) noexcept {
-  tip_refiner_.measure(img, x, y, ax, ay, background_, dark_, tip_m_);
+void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, double ay,
+                          bool predicted) noexcept {
+  if (!config_.tip.marker) {
+    tip_refiner_.measure(img, x, y, ax, ay, background_, dark_, tip_m_);
+    return;
+  }
+  // Marker mode: (x, y) is the silhouette's extreme (acquisition) or the marker's
+  // predicted centre (tracking).
+  double mx = x, my = y, mr = marker_radius_;
+  if (!predicted) {
+    const Spot spot = find_bright_spot(
+        img, x, y, static_cast<int>(config_.tip.search_px + config_.tip.marker_max_radius_px),
+        background_ + 0.5 * config_.acquisition.bright_delta);
+    if (!spot.found) return;
+    mx = spot.x;
+    my = spot.y;
+    mr = spot.radius;
+  }
+  TargetMeasurement m;
+  marker_refiner_.measure(img, mx, my, mr, background_, predicted, m);
+  if (!m.valid) return;
+  marker_radius_ = m.radius;
+  tip_m_.valid = true;
+  tip_m_.x = m.x;
+  tip_m_.y = m.y;
+  tip_m_.axis_x = ax;
+  tip_m_.axis_y = ay;
+  tip_m_.width = 2.0 * m.radius;
+  tip_m_.quality = m.quality;
 }
 
 StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
@@ -66,7 +109,7 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
   if (tip_track_.tracking) {
     double u = 0, v = 0;
     tip_filter_.predict(stamp_ns, u, v);
-    measure_tip(img, u - ox, v - oy, axis_x_, axis_y_);
+    measure_tip(img, u - ox, v - oy, axis_x_, axis_y_, true);
     if (!tip_m_.valid) miss(tip_track_);
   }
 
@@ -86,7 +129,7 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
     if (!tip_track_.tracking && acq_.tweezers.found) {
       dark_ = acq_.tweezers.level;
       measure_tip(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, acq_.tweezers.axis_x,
-                  acq_.tweezers.axis_y);
+                  acq_.tweezers.axis_y, false);
       if (tip_m_.valid) {
         tip_track_ = Track{.tracking = true, .misses = 0};
         tip_filter_.reset();

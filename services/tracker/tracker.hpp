@@ -59,13 +59,15 @@ class Tracker {
     int misses = 0;
   };
   void measure_target(const ImageView& img, double x, double y, double r, bool predicted) noexcept;
-  void measure_tip(const ImageView& img, double x, double y, double ax, double ay) noexcept;
+  void measure_tip(const ImageView& img, double x, double y, double ax, double ay,
+                   bool predicted) noexcept;
   void miss(Track& t) noexcept;
 
   const TrackerConfig config_;
   Acquirer acquirer_;
   TargetRefiner target_refiner_;
   TipRefiner tip_refiner_;
+  TargetRefiner marker_refiner_;  // the tip marker's circle fit (tip.marker)
   AlphaBeta2d target_filter_;
   AlphaBeta2d tip_filter_;
   Track target_track_;
@@ -76,6 +78,7 @@ class Tracker {
   double background_ = 0.0;
   double dark_ = 0.0;
   double radius_ = 0.0;
+  double marker_radius_ = 0.0;
   double axis_x_ = 1.0;
   double axis_y_ = 0.0;
 };

@@ -37,6 +37,8 @@ TEST(TrackerConfig, ReadsValues) {
   EXPECT_EQ(c.lost_after, 3);
   EXPECT_EQ(c.tip.from, Side::kRight);
   EXPECT_DOUBLE_EQ(c.filter.predict_s, 0.002);
+  EXPECT_FALSE(c.tip.marker);
+  EXPECT_TRUE(parse("tip: {marker: {enabled: true}}\n").tip.marker);
 }
 
 TEST(TrackerConfig, RefusesUnknownKeysWithFileLineAndKey) {
@@ -53,6 +55,10 @@ TEST(TrackerConfig, RefusesBadValues) {
   EXPECT_NE(error_of("acquisition: {subsample: 0}\n").find("subsample"), std::string::npos);
   EXPECT_NE(error_of("acquisition: {subsample: 12}\n").find("min_radius_px"), std::string::npos);
   EXPECT_NE(error_of("max_width: 4000\n").find("max_width"), std::string::npos);
+  EXPECT_NE(error_of("tip: {marker: {enabled: true, min_radius_px: 5, max_radius_px: 3}}\n")
+                .find("max_radius_px"),
+            std::string::npos);
+  EXPECT_NE(error_of("tip: {marker: {min_radius_px: 5}}\n").find("enabled"), std::string::npos);
 }
 
 }  // namespace

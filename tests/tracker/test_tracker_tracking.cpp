@@ -155,6 +155,34 @@ TEST(TrackerTracking, MeasuresTheTargetWhileTheTipsCloseOnIt) {
   }
 }
 
+TEST(TrackerTracking, MarkerModeReportsTheMarkersCentreAsTheTip) {
+  // A bright bead of radius 4 px just past the tweezers' point (drawn with the renderer's
+  // disc, so this frame has no target).
+  sim_render::Renderer renderer(sensor(2.0));
+  TrackerConfig config;
+  config.tip.marker = true;
+  Tracker tracker(config);
+  TrackerOutput out;
+  for (int k = 0; k < 10; ++k) {
+    auto s = scene(0, 0, 0, 500.0 + 1.5 * k, 600.0, k);
+    const double ax = 500.0, ay = 150.0, norm = std::hypot(ax, ay);  // tip - grip
+    s.disc.enabled = true;
+    s.disc.radius = 4.0;
+    s.disc.u = s.tweezers.tip_u + 5.5 * ax / norm;
+    s.disc.v = s.tweezers.tip_v + 5.5 * ay / norm;
+    const auto f = render(renderer, s);
+    ASSERT_EQ(tracker.step(f.view(), static_cast<std::uint64_t>(k) * kPeriodNs, out),
+              StepStatus::kOk);
+    ASSERT_TRUE(out.tip.valid) << "frame " << k;
+    EXPECT_NEAR(out.tip.measured_u, s.disc.u, 0.15) << "frame " << k;
+    EXPECT_NEAR(out.tip.measured_v, s.disc.v, 0.15) << "frame " << k;
+    EXPECT_FALSE(out.target.valid);  // a 4 px bead is no target
+    if (k > 0) {
+      EXPECT_FALSE(out.tip.acquired);
+    }
+  }
+}
+
 TEST(TrackerTracking, RefusesEmptyAndOversizedImages) {
   Tracker tracker(TrackerConfig{});
   TrackerOutput out;
