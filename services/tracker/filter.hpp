@@ -50,9 +50,13 @@ class AlphaBeta2d {
   double y() const noexcept { return y_; }
   double vx() const noexcept { return vx_; }  // px/s
   double vy() const noexcept { return vy_; }
-  // The estimate extrapolated by the configured latency.
-  double x_ahead() const noexcept { return x_ + vx_ * c_.predict_s; }
-  double y_ahead() const noexcept { return y_ + vy_ * c_.predict_s; }
+  // The estimate extrapolated by the configured latency (plus offset_s).
+  double x_ahead(double offset_s = 0.0) const noexcept {
+    return x_ + vx_ * (c_.predict_s + offset_s);
+  }
+  double y_ahead(double offset_s = 0.0) const noexcept {
+    return y_ + vy_ * (c_.predict_s + offset_s);
+  }
 
  private:
   void start(std::uint64_t stamp_ns, double mx, double my) noexcept {

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       .option("video", "FILE", "offline: a video file processed frame by frame")
       .option("fps", "HZ", "offline: frame rate that stamps the sequence (velocities in px/s)",
               "1000")
+      .option("exposure-us", "US", "offline: exposure time of the frames (motion blur)", "0")
       .flag("json", "offline: one JSON object per frame on stdout")
       .epilog(
           "Exit codes: 0 ok, 1 a frame or file failed (the rest was still processed) or "
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
     const double fps = cli.get_double("fps");
     if (!(fps > 0.0)) throw common::CliError("--fps must be positive");
     const auto period_ns = static_cast<std::uint64_t>(1e9 / fps);
+    const long long exposure_us = cli.get_int("exposure-us");
+    if (exposure_us < 0 || exposure_us > 1'000'000)
+      throw common::CliError("--exposure-us must be 0..1000000");
     const bool json = cli.has("json");
     tracker::Tracker t(config);
     auto sink = [&](const tracker::OfflineFrame& f) {
@@ -47,8 +51,10 @@ int main(int argc, char** argv) {
       std::printf("%s\n", line.c_str());
     };
     const tracker::OfflineSummary s =
-        images ? tracker::run_images(t, cli.get_all("image"), period_ns, sink)
-               : tracker::run_video(t, cli.get("video"), period_ns, sink);
+        images ? tracker::run_images(t, cli.get_all("image"), period_ns, sink,
+                                     static_cast<std::uint32_t>(exposure_us))
+               : tracker::run_video(t, cli.get("video"), period_ns, sink,
+                                    static_cast<std::uint32_t>(exposure_us));
     std::fflush(stdout);
     if (s.failed > 0) {
       log.error("%zu of %zu frames failed", s.failed, s.frames);

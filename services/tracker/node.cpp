@@ -61,7 +61,7 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
         return;
       }
       const ImageView view{f.data().data(), f.width(), f.height(), f.width(), f.roi_x(), f.roi_y()};
-      if (tracker.step(view, f.trace().exposure_ns(), out) != StepStatus::kOk) {
+      if (tracker.step(view, f.trace().exposure_ns(), out, f.exposure_us()) != StepStatus::kOk) {
         bad_frames.add();
         return;
       }

@@ -26,7 +26,8 @@ void feature_json(common::JsonWriter& j, const FeatureEstimate& f) {
 }
 
 // Runs one decoded image through the tracker, filling frame.
-void process(Tracker& tracker, const cv::Mat& decoded, OfflineFrame& frame) {
+void process(Tracker& tracker, const cv::Mat& decoded, std::uint32_t exposure_us,
+             OfflineFrame& frame) {
   cv::Mat gray;
   if (decoded.channels() == 3) {
     cv::cvtColor(decoded, gray, cv::COLOR_BGR2GRAY);
@@ -44,7 +45,7 @@ void process(Tracker& tracker, const cv::Mat& decoded, OfflineFrame& frame) {
   frame.height = gray.rows;
   const ImageView view{gray.ptr<std::uint8_t>(0),      gray.cols, gray.rows,
                        static_cast<int>(gray.step[0]), 0,         0};
-  const StepStatus st = tracker.step(view, frame.stamp_ns, frame.output);
+  const StepStatus st = tracker.step(view, frame.stamp_ns, frame.output, exposure_us);
   if (st != StepStatus::kOk) {
     frame.error = std::string(to_string(st)) + " (" + std::to_string(gray.cols) + "x" +
                   std::to_string(gray.rows) + ")";
@@ -104,7 +105,8 @@ std::string to_text(const OfflineFrame& f) {
 
 OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& paths,
                           std::uint64_t period_ns,
-                          const std::function<void(const OfflineFrame&)>& sink) {
+                          const std::function<void(const OfflineFrame&)>& sink,
+                          std::uint32_t exposure_us) {
   OfflineSummary summary;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     OfflineFrame frame;
@@ -124,7 +126,7 @@ OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& path
       if (frame.error.empty() && decoded.empty()) {
         frame.error = "cannot decode (corrupt, truncated or not a PNG/PGM image)";
       } else if (frame.error.empty()) {
-        process(tracker, decoded, frame);
+        process(tracker, decoded, exposure_us, frame);
       }
     }
     // A gap in the sequence: the next frame must not be matched to stale tracks.
@@ -137,7 +139,8 @@ OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& path
 }
 
 OfflineSummary run_video(Tracker& tracker, const std::string& path, std::uint64_t period_ns,
-                         const std::function<void(const OfflineFrame&)>& sink) {
+                         const std::function<void(const OfflineFrame&)>& sink,
+                         std::uint32_t exposure_us) {
   OfflineSummary summary;
   cv::VideoCapture capture;
   std::error_code ec;
@@ -160,7 +163,7 @@ OfflineSummary run_video(Tracker& tracker, const std::string& path, std::uint64_
     if (decoded.empty()) {
       frame.error = "empty frame";
     } else {
-      process(tracker, decoded, frame);
+      process(tracker, decoded, exposure_us, frame);
     }
     ++summary.frames;
     if (!frame.ok) ++summary.failed;

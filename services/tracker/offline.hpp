@@ -32,12 +32,15 @@ struct OfflineSummary {
   std::size_t failed = 0;  // frames that could not be read
 };
 
-// Frame i is stamped at i * period_ns. sink gets every frame in order.
+// Frame i's exposure starts at i * period_ns and lasts exposure_us (motion blur puts
+// measurements at mid-exposure). sink gets every frame in order.
 OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& paths,
                           std::uint64_t period_ns,
-                          const std::function<void(const OfflineFrame&)>& sink);
+                          const std::function<void(const OfflineFrame&)>& sink,
+                          std::uint32_t exposure_us = 0);
 // A video that cannot be opened counts as one failed frame.
 OfflineSummary run_video(Tracker& tracker, const std::string& path, std::uint64_t period_ns,
-                         const std::function<void(const OfflineFrame&)>& sink);
+                         const std::function<void(const OfflineFrame&)>& sink,
+                         std::uint32_t exposure_us = 0);
 
 }  // namespace tweezers::tracker

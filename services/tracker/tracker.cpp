@@ -87,10 +87,15 @@ void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, d
   tip_m_.quality = m.quality;
 }
 
-StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
-                         TrackerOutput& out) noexcept {
+StepStatus Tracker::step(const ImageView& img, std::uint64_t exposure_start_ns, TrackerOutput& out,
+                         std::uint32_t exposure_us) noexcept {
   const std::uint64_t t0 = common::monotonic_ns();
   out = TrackerOutput{};
+  // A blurred feature is measured where it was in the middle of the exposure: the filters
+  // run on mid-exposure stamps, and the reported positions are moved back to the
+  // exposure's start (the frame's stamp) before the latency prediction.
+  const std::uint64_t stamp_ns = exposure_start_ns + static_cast<std::uint64_t>(exposure_us) * 500U;
+  const double to_start_s = -0.5e-6 * exposure_us;
   if (img.data == nullptr || img.width < 2 || img.height < 2) return StepStatus::kEmptyImage;
   if (img.width > config_.max_width || img.height > config_.max_height)
     return StepStatus::kTooLarge;
@@ -166,10 +171,10 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t stamp_ns,
     out.tip_axis_u = axis_x_;
     out.tip_axis_v = axis_y_;
   }
-  auto fill = [](const AlphaBeta2d& f, FeatureEstimate& e) {
+  auto fill = [to_start_s](const AlphaBeta2d& f, FeatureEstimate& e) {
     if (!f.started()) return;
-    e.u = f.x_ahead();
-    e.v = f.y_ahead();
+    e.u = f.x_ahead(to_start_s);
+    e.v = f.y_ahead(to_start_s);
     e.du = f.vx();
     e.dv = f.vy();
   };

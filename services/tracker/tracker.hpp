@@ -24,11 +24,11 @@ const char* to_string(StepStatus s) noexcept;
 struct FeatureEstimate {
   bool valid = false;    // measured in this frame
   double quality = 0.0;  // 0..1
-  double u = 0.0;        // filtered, predicted by filter.predict_s [px, full sensor]
+  double u = 0.0;        // filtered, at exposure start + filter.predict_s [px, full sensor]
   double v = 0.0;
   double du = 0.0;  // [px/s]
   double dv = 0.0;
-  double measured_u = 0.0;  // this frame's raw measurement
+  double measured_u = 0.0;  // this frame's raw measurement (mid-exposure position)
   double measured_v = 0.0;
   bool acquired = false;  // found by whole-frame acquisition in this frame
 };
@@ -48,7 +48,10 @@ class Tracker {
  public:
   explicit Tracker(const TrackerConfig& config);
 
-  StepStatus step(const ImageView& img, std::uint64_t stamp_ns, TrackerOutput& out) noexcept;
+  // exposure_start_ns: the frame's stamp (Frame.trace.exposure_ns); exposure_us: its
+  // exposure time (Frame.exposure_us, 0 = unknown or negligible).
+  StepStatus step(const ImageView& img, std::uint64_t exposure_start_ns, TrackerOutput& out,
+                  std::uint32_t exposure_us = 0) noexcept;
   // Forget both tracks: the next step acquires over the whole frame.
   void reset() noexcept;
   const TrackerConfig& config() const noexcept { return config_; }

@@ -81,6 +81,26 @@ TEST(TrackerTracking, PredictsAcrossTheConfiguredLatency) {
   EXPECT_NEAR(out.target.u - out.target.measured_u, -6.0, 0.3);
 }
 
+TEST(TrackerTracking, MotionBlurIsMeasuredAtMidExposureAndReportedAtItsStart) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  TrackerOutput out;
+  const double du = -3000.0;  // px/s; 1 ms exposure: 3 px of blur
+  double u0 = 0;
+  for (int k = 0; k < 40; ++k) {
+    u0 = 1000.0 + du * k * 1e-3;  // position at the start of frame k's exposure
+    auto s = scene(u0, 500, 22, 300, 600, k);
+    s.exposure_s = 0.001;
+    s.disc.du = du;
+    const auto f = render(renderer, s);
+    tracker.step(f.view(), static_cast<std::uint64_t>(k) * kPeriodNs, out, 1000);
+    ASSERT_TRUE(out.target.valid) << k;
+    EXPECT_NEAR(out.target.measured_u, u0 + du * 0.0005, 0.1) << k;
+  }
+  EXPECT_NEAR(out.target.u, u0, 0.2);  // the frame's stamp is the exposure start
+  EXPECT_NEAR(out.target.du, du, 60.0);
+}
+
 TEST(TrackerTracking, ReacquiresTheTargetAfterItLeavesAndReentersTheView) {
   sim_render::Renderer renderer(sensor(2.0));
   Tracker tracker(TrackerConfig{});
