@@ -14,12 +14,18 @@ friction:
   mu_ts: 0.8
   mu_td: 0.6
 spring:
-  # The squeeze at the grip [N] below which the tips stay fully open. Chosen above the
-  # grip force that holds the 12 g tweezers in soft-finger contact against gravity
-  # (about 2.3 N with this skin), so the tips stay open while the grip is stiffened,
-  # and closing still fits within the fingers' 12 N output (paper, Sec. IV-A) [assumption].
-  preload: 4.0
-  # [N per m of tip gap]: closed at 4 + 300 * 0.015 = 8.5 N [assumption].
-  stiffness: 300.0
+  # The squeeze at the grip [N] below which the tips stay fully open. The grip that holds
+  # the tweezers in soft-finger contact also fights the spring, so the spring sets how
+  # hard the hand may accelerate in the air: the 12 g tool's weight alone takes ~3 N mm
+  # of the moment about the passive joint, and at the first guess of 4 N (air grip
+  # ~3.6 N, held moment ~5 N mm) almost nothing was left for the hand's motion (the
+  # servo, limited to what the grip holds, could not reach the grain within 200 ms).
+  # 7 N is a stiff pair of precision tweezers (a few N to start closing, like common
+  # steel tweezers squeezed at the grip, 30 mm from the rear end) [assumption]: at the
+  # air grip (~6.6 N) the skin holds ~12 N mm, ~2.5 times the weight's share.
+  preload: 7.0
+  # [N per m of tip gap]: closed at 7 + 250 * 0.015 = 10.75 N, and the closing squeeze
+  # (5 % more) stays within the fingers' 12 N output (paper, Sec. IV-A) [assumption].
+  stiffness: 250.0
   # Tip gap when open [m] (docs/frames.md: about 15 mm covers the grain's y offset).
   max_opening: 0.015

@@ -10,7 +10,7 @@ model:
   tool_link: tweezers
 
 law:
-  gain: 30.0                  # k of Eq. 8 [1/s]: the image error decays as exp(-k t)
+  gain: 45.0                  # k of Eq. 8 [1/s]: the image error decays as exp(-k t)
   feedforward: true           # add the target's image velocity (xidot_d)
 
 # Joints that move the tip in the image plane. The wrist roll and the thumb rotations
@@ -37,6 +37,12 @@ null_space:
 limits:
   speed_fraction: 0.9         # of the URDF velocity limits
   accel_time_s: 0.02          # 0 to full speed in 20 ms (the hand: 180 deg in 0.1 s)
+  # The hand can accelerate far harder than the grip holds the tweezers: at 20 ms to full
+  # speed the wrist alone turns them at ~1400 rad/s^2, ~35 N mm at the passive joint
+  # against ~5 N mm of rotational friction. Each command's change is scaled so the
+  # moment it causes (model::passive_joint_load) stays within this share of mu_rs F_n
+  # at the commanded grip; the rest covers the actuators' lag and the neglected terms.
+  grip_moment_fraction: 0.8
 
 freshness:
   max_feature_age_ms: 6.0     # exposure to now: 3 frame periods
@@ -55,6 +61,9 @@ plane:                        # Eq. 10: k -> k + a (b - |dxi/dx|)
   k_max: 60.0
   min_motion_m: 0.0005        # tip motion between estimates (noise floor)
   smoothing: 0.3
+  # The grip lightens from the air grip to the plane's (point contact) once the tip,
+  # by the kinematics with the measured passive angle, is this low over the table.
+  touch_height_m: 0.004
 
 downward:
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close

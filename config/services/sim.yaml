@@ -12,8 +12,12 @@ world:
   revolute_inertia: 0.0002        # reflected inertia of a hand joint [kg m^2] (assumption)
   slider_mass: 2.5                # hand + carriage on the slider [kg] (assumption)
   position_gain: 50.0             # COMMAND_POSITION: qdot = k (q_d - q) [1/s]
-  initial_grip_force: 4.5         # above the soft-finger need in the air (gravity ~3 mN m), tips nearly open
-  squeeze_rate: 80.0              # thumbs' squeeze rate [N/s]: 4.5 N of spring travel in ~56 ms
+  initial_grip_force: 6.0         # soft-finger under gravity (needs ~2.3 N), below the 7 N preload: tips open
+  # Thumbs' squeeze rate [N/s]: the fingers' full 12 N output in 40 ms (they close 180 deg
+  # in 0.1 s, Sec. IV-A) [assumption]; the 3.75 N of spring travel closes the tips in
+  # ~13 ms, and the plane's air-to-point grip change (~4 N) fits between frames of the
+  # descent. The first guess, 80 N/s, took ~60 ms to close, beyond the servo's 50 ms.
+  squeeze_rate: 300.0
   table_stiffness: 3000.0         # tip-table penalty contact [N/m]
   table_damping: 4.0              # ~critical for the tweezers swinging on the table [N s/m]
   tip_table_friction: 0.3         # steel tip on the table

@@ -73,6 +73,7 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   const ConfigMap lim = root.map("limits");
   c.speed_fraction = lim.number("speed_fraction", kFraction);
   c.accel_time_s = lim.number("accel_time_s", kPositive);
+  c.grip_moment_fraction = lim.number("grip_moment_fraction", kFraction);
 
   const ConfigMap fr = root.map("freshness");
   c.freshness.max_feature_age_ns = ms_to_ns(fr.number("max_feature_age_ms", kPositive));
@@ -94,6 +95,7 @@ ServoConfig load_servo_config(const ConfigMap& root) {
     pl.fail("k_min", "law.gain must lie within [k_min, k_max]");
   }
   c.rate.min_motion = pl.number("min_motion_m", kPositive);
+  c.touch_height_m = pl.number("touch_height_m", kNonNegative);
   c.rate.smoothing = pl.number("smoothing", kFraction);
 
   const ConfigMap dn = root.map("downward");

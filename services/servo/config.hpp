@@ -53,8 +53,10 @@ struct ServoConfig {
 
   PinvParams pinv;
   NullSpaceParams null_space;
-  double speed_fraction = 0.0;  // of each joint's URDF velocity limit
-  double accel_time_s = 0.0;    // time to reach full speed: accel limit = speed / this
+  double speed_fraction = 0.0;        // of each joint's URDF velocity limit
+  double accel_time_s = 0.0;          // time to reach full speed: accel limit = speed / this
+  double grip_moment_fraction = 0.0;  // share of the held moment the hand's acceleration may use
+  double touch_height_m = 0.0;  // plane: tip height under which the grip lightens to point contact
 
   FreshnessParams freshness;
   StrategyParams strategy;

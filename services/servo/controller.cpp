@@ -55,6 +55,8 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
       n_(robot.num_actuated()),
       forces_(servo::grip_forces(grip, tool_geometry(robot, ws_, config.tool_link, tip_, grip),
                                  config.grip)),
+      limiter_(robot, robot.link_index(config.tool_link),
+               model::tool_inertia(robot, config.tool_link), grip, config.grip_moment_fraction),
       dt_(config.frame_period_s),
       strategy_(config.strategy),
       grasp_(config.grasp),
@@ -117,6 +119,7 @@ void Controller::reset(std::uint64_t trial_id) noexcept {
   have_ref_passive_ = false;
   have_v_lock_ = false;
   have_down_gain_ = false;
+  near_table_ = false;
   prev_.setZero();
   contact_ = Contact::kSoftFinger;
   error_u_ = error_v_ = 0.0;
@@ -126,7 +129,9 @@ void Controller::reset(std::uint64_t trial_id) noexcept {
 
 double Controller::phase_grip_force() const noexcept {
   if (grasp_.closing()) return forces_.close;
-  if (strategy_.strategy() == Strategy::kPlane) return forces_.plane;
+  // Plane: soft-finger in the air like the other cases; point contact only once the
+  // tip is about to touch, so the approach's acceleration does not swing the tool.
+  if (strategy_.strategy() == Strategy::kPlane && near_table_) return forces_.plane;
   return forces_.air;
 }
 
@@ -225,7 +230,11 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   error_u_ = f.target.u - xi_u;
   error_v_ = f.target.v - xi_v;
   const double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
-  const GraspState g = grasp_.update({.now_ns = now_ns,
+  // The grasp's clock is the images' (exposure stamps): the 200 ms count from when the
+  // vision sensor saw the grain (Sec. IV-C), and a simulation that runs slower or faster
+  // than the wall clock keeps the same timing.
+  const std::uint64_t image_ns = f.exposure_ns;
+  const GraspState g = grasp_.update({.now_ns = image_ns,
                                       .target_valid = f.target.valid,
                                       .error_px = err,
                                       .relative_speed = rel_speed,
@@ -239,6 +248,13 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
 
   double k = cfg_.gain;
   if (strategy == Strategy::kPlane) {
+    // The table is z = 0 (docs/frames.md); hysteresis keeps a bounce from toggling it.
+    const double tip_z = model::link_position(robot_, ws_, q_, passive, tip_).z();
+    if (tip_z < cfg_.touch_height_m) {
+      near_table_ = true;
+    } else if (tip_z > 2.0 * cfg_.touch_height_m) {
+      near_table_ = false;
+    }
     // Eq. 10 with |dxi/dx| against the rigid-grip kinematics (passive angle frozen where
     // the grip held it): after touchdown the tip moves less in the image than the hand's
     // motion says, and the gain rises.
@@ -250,7 +266,7 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     if (!have_down_gain_) {
       have_down_gain_ = true;
       const double left =
-          std::max(cfg_.grasp.timeout_s - grasp_.since_seen(now_ns) - cfg_.downward_closing_s,
+          std::max(cfg_.grasp.timeout_s - grasp_.since_seen(image_ns) - cfg_.downward_closing_s,
                    cfg_.frame_period_s);
       down_gain_ = downward_gain(err, {.tolerance = cfg_.grasp.on_target_px,
                                        .time_left = left,
@@ -268,7 +284,9 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   null_space_motion(q_, rest_, limits_, weights_, cfg_.null_space, null_);
   resolve(pinv_ws_, weights_, xidot, null_, qdot_);
   const SaturationReport sat = saturate(qdot_, prev_, speed_, accel_, dt_);
-  if (sat.saturated()) ++saturated_;
+  const double beta = limiter_.scale(ws_, q_, passive, prev_, qdot_, dt_, phase_grip_force());
+  if (beta < 1.0) qdot_ = prev_ + beta * (qdot_ - prev_);
+  if (sat.saturated() || beta < 1.0) ++saturated_;
   prev_ = qdot_;
 
   cmd.mode = CommandMode::kVelocity;

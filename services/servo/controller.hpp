@@ -17,6 +17,7 @@
 #include "model/kinematics.hpp"
 #include "model/robot_model.hpp"
 #include "services/servo/config.hpp"
+#include "services/servo/grip_accel.hpp"
 #include "services/servo/grip_forces.hpp"
 #include "services/servo/types.hpp"
 
@@ -58,6 +59,7 @@ class Controller {
   model::LinkIndex tip_;
   int n_;
   GripForces forces_;
+  GripAccelLimiter limiter_;
   double dt_;
 
   JointVec weights_, speed_, accel_, rest_;
@@ -80,6 +82,7 @@ class Controller {
   bool have_v_lock_ = false;
   double v_lock_ = 0.0;
   bool have_down_gain_ = false;
+  bool near_table_ = false;  // plane: the tip is low, the grip lightened for touchdown
   double down_gain_ = 0.0;
 
   // Last cycle's outcome, for the status.

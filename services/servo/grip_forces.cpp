@@ -72,8 +72,11 @@ GripForces grip_forces(const model::GripModel& grip, const ToolGeometry& tool,
   if (!air.exists)
     throw GripError("servo grip: the skin cannot hold soft-finger contact under " +
                     describe("air load", f.loads.air, air.lower, air.upper));
-  f.air = pick("soft-finger in the air", f.loads.air, air.lower, std::min(air.upper, preload),
-               p.margin);
+  // As firm as the open tips allow (not mid-window): the servo's acceleration limit
+  // (grip_accel.hpp) spends the held moment, so every newton buys acceleration.
+  const double air_upper = std::min(air.upper, preload);
+  pick("soft-finger in the air", f.loads.air, air.lower, air_upper, p.margin);
+  f.air = air_upper * (1.0 - p.margin);
 
   const model::ForceWindow before = model::soft_finger_window(grip, f.loads.plane_air);
   const model::ForceWindow touch = model::point_contact_window(grip, f.loads.touchdown);

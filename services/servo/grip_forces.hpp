@@ -8,7 +8,8 @@
 //          the impact; the tip then slides), below the preload;
 //   close  just past the force that closes the tips (by the margin), within what the
 //          skin can take (Eq. 6).
-// air and plane sit in the middle of their windows after a relative margin is taken off
+// air sits at the top of its window (the servo's acceleration limit spends the held
+// moment), plane in the middle of its window, after a relative margin is taken off
 // both ends; an empty window is a start-up error naming the loads, not a guess.
 #include <Eigen/Geometry>
 #include <stdexcept>

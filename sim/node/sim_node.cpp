@@ -1,6 +1,8 @@
 #include "sim/node/sim_node.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +14,7 @@
 #include "services/runtime/loop.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/render/renderer.hpp"
+#include "sim/world/frame_clock.hpp"
 #include "sim/world/lockstep.hpp"
 #include "sim/world/world.hpp"
 
@@ -152,6 +155,7 @@ class SimNode {
     trial_id_ = t.trial_id();
     seed_ = t.seed();
     frame_index_ = 0;
+    clock_.start(monotonic_ns());
     servo_failed_ = false;
     gate_.reset();
     hand_.mode = CommandMode::kHold;
@@ -233,7 +237,16 @@ class SimNode {
   // and ground truth.
   std::uint64_t publish_frame() {
     const std::uint64_t seq = ++frame_seq_;
-    const std::uint64_t exposure = monotonic_ns();
+    std::uint64_t exposure = monotonic_ns();
+    if (config_.lockstep) {
+      const auto frame_ns =
+          static_cast<std::uint64_t>(std::llround(frame_time(frame_index_) * 1e9));
+      exposure = clock_.stamp(frame_ns, exposure);
+      for (std::uint64_t w = FrameClock::wait_ns(exposure, monotonic_ns()); w > 0;
+           w = FrameClock::wait_ns(exposure, monotonic_ns())) {
+        std::this_thread::sleep_for(std::chrono::nanoseconds(w));
+      }
+    }
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
@@ -385,6 +398,10 @@ class SimNode {
   model::GripModel grip_;
   World world_;
   LockstepGate gate_;
+  // Lockstep frames are stamped on the simulated period (frame_clock.hpp); at most 3 ms
+  // behind, so the stamp plus the pipeline's latency stays within the servo's 6 ms
+  // feature freshness.
+  FrameClock clock_{3'000'000};
   rt::Node node_;
   rt::Writer<msgs::FramePubSubType> frames_;
   rt::Writer<msgs::JointStatePubSubType> states_;

@@ -86,6 +86,7 @@ void World::reset(const Scenario& scenario, std::uint64_t seed) {
   slip_vel_.setZero();
   table_force_.setZero();
   held_ = false;
+  pressed_ = false;
   held_offset_.setZero();
   last_seen_ = -1.0;
   servo_failed_ = false;
@@ -222,8 +223,15 @@ void World::grain(double dt, StepEvents& events) noexcept {
     // Squeeze on the grain beyond what holds the tips at its diameter, on two faces.
     const double on_grain = squeeze_ - spring.squeeze_for_opening(2.0 * r);
     const double need = target_params_.mass * (tip_acc - kGravity).norm();
-    if (on_grain <= 0.0 || 2.0 * params_.grain_friction * on_grain < need) {
+    // Caught by the first arm to touch it, the grain is pressed only once the squeeze
+    // has closed the gap to its diameter (~13 ms later at the thumbs' squeeze rate);
+    // until then it rides between the closing arms, and only a grip opening again
+    // (the squeeze falling while not closing) lets it go.
+    if (on_grain > 0.0) pressed_ = true;
+    const bool let_go = pressed_ ? on_grain <= 0.0 : !command_.close;
+    if (let_go || (pressed_ && 2.0 * params_.grain_friction * on_grain < need)) {
       held_ = false;
+      pressed_ = false;
       events.released = true;
       target_.on_table = false;
     } else {

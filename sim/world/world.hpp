@@ -142,6 +142,10 @@ class World {
   Eigen::Vector3d slip_vel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d table_force_ = Eigen::Vector3d::Zero();
   bool held_ = false;
+  // The squeeze has reached the grain (the arms press on it): from then on a squeeze
+  // below the grain's diameter's means the grip let go. Before, the grain is caught
+  // between the closing arms, not yet pressed.
+  bool pressed_ = false;
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();  // grain centre in the tool frame
   double last_seen_ = -1.0;
   bool servo_failed_ = false;

@@ -14,7 +14,7 @@ using testing::World;
 
 void upward_no_close(ServoConfig& c) {
   c.strategy.fixed = Strategy::kUpward;
-  c.grasp.on_target_px = 1e-3;  // keep servoing: this test is about the law alone
+  c.grasp.on_target_px = 1e-9;  // keep servoing: this test is about the law alone
   c.grasp.timeout_s = 10.0;
 }
 
@@ -150,7 +150,10 @@ TEST(ClosedLoop, CommandsTheGripOfThePhase) {
   Loop plane(w);
   const Eigen::Vector2d s = plane.tip_uv();
   plane.step(true, s.x() + 50.0, s.y(), 0.0, 0.0);
-  EXPECT_DOUBLE_EQ(plane.command.grip_force, plane.controller().grip_forces().plane);
+  // The tip starts 35 mm over the table: the plane case holds the air grip until the
+  // tip is low (plane.touch_height_m), so the approach does not swing the tool.
+  ASSERT_GT(w.config.touch_height_m, 0.0);
+  EXPECT_DOUBLE_EQ(plane.command.grip_force, plane.controller().grip_forces().air);
   EXPECT_FALSE(plane.command.close);
 
   const World wd = World::load([](ServoConfig& c) { c.strategy.fixed = Strategy::kDownward; });

@@ -48,7 +48,7 @@ void expect_refused(const std::string& text, const std::string& needle) {
 }
 
 TEST(ServoConfig, RefusesBadValuesNamingTheKey) {
-  expect_refused(shipped_with("gain: 30.0", "gain: -1.0"), "law.gain");
+  expect_refused(shipped_with("gain: 45.0", "gain: -1.0"), "law.gain");
   expect_refused(shipped_with("mode: auto", "mode: sideways"), "strategy.mode");
   expect_refused(shipped_with("k_max: 60.0", "k_max: 5.0"), "k_min");
   expect_refused(shipped_with("closing_time_s: 0.03", "closing_time_s: 0.5"), "closing_time_s");
