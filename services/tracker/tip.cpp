@@ -14,26 +14,30 @@ constexpr double kLevelNear = 1.5;
 constexpr double kLevelFar = 3.0;
 constexpr int kMaxSamples = 1024;
 // Cross-sections behind the end that measure the point's taper.
-constexpr int kEndSections = 8;
-constexpr double kEndFirst = 1.0;
+constexpr int kEndSections = 10;
+constexpr double kEndFirst = 0.5;
 constexpr double kEndSpacing = 0.5;
-constexpr double kEndMinWidth = 1.8;  // narrower sections underestimate their width
+constexpr double kEndMinWidth = 1.2;  // narrower sections are mostly noise
 constexpr double kEndMaxRms = 0.15;
 constexpr double kEndMinTaper = 0.25;  // width lost per px of length to count as a point
 constexpr double kEndMaxShift = 2.5;
 // A point is narrow: its cross-sections need not reach as far as the shaft's.
 constexpr double kEndHalfWidth = 8.0;
+// The area width sums this far past each half-way crossing (the ramp of an edge).
+constexpr double kAreaMargin = 1.5;
+constexpr double kInsideMinWidth = 3.0;
 
 // Crossing from `from` in direction dir, refined with the level measured just beyond it,
 // so the threshold is half-way between the dark inside and whatever lies outside.
 bool refined_crossing(const double* p, int n, int from, int dir, double step, double inside,
-                      double guess_outside, double& pos) {
+                      double guess_outside, double& pos, double* outside_out = nullptr) {
   if (!find_crossing(p, n, from, dir, 0.5 * (inside + guess_outside), pos)) return false;
   const int near = static_cast<int>(std::lround(pos + dir * kLevelNear / step));
   const int far = static_cast<int>(std::lround(pos + dir * kLevelFar / step));
   double outside = 0;
   if (!mean_range(p, n, std::min(near, far), std::max(near, far), outside)) return false;
   if (outside - inside < 0.25 * (guess_outside - inside)) return false;
+  if (outside_out != nullptr) *outside_out = outside;
   return find_crossing(p, n, from, dir, 0.5 * (inside + outside), pos);
 }
 }  // namespace
@@ -53,7 +57,7 @@ TipRefiner::TipRefiner(const TipConfig& config, double dark_delta)
 
 bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, double ny,
                          double half_width, double background, double dark, double& mid_x,
-                         double& mid_y, double& width) noexcept {
+                         double& mid_y, double& width, double* area_width) noexcept {
   const double h = half_width;
   const int n = std::min(kMaxSamples, static_cast<int>(2.0 * h / kSectionStep) + 1);
   double* p = profile_.data();
@@ -63,12 +67,27 @@ bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, 
   }
   const int kmin = static_cast<int>(std::min_element(p, p + n) - p);
   if (p[kmin] > 0.5 * (dark + background)) return false;
-  double l = 0, r = 0;
-  if (!refined_crossing(p, n, kmin, -1, kSectionStep, dark, background, l) ||
-      !refined_crossing(p, n, kmin, +1, kSectionStep, dark, background, r))
+  double l = 0, r = 0, out_l = background, out_r = background;
+  if (!refined_crossing(p, n, kmin, -1, kSectionStep, dark, background, l, &out_l) ||
+      !refined_crossing(p, n, kmin, +1, kSectionStep, dark, background, r, &out_r))
     return false;
   width = (r - l) * kSectionStep;
   if (width < 1.0) return false;
+  if (area_width != nullptr) {
+    // The dark area across the section: unlike the crossings, unbiased however narrow the
+    // strip (a strip under ~3 px never reaches full darkness between bilinear samples).
+    // Summed over the run plus the anti-aliasing ramps, against the levels just outside.
+    const int margin = static_cast<int>(std::lround(kAreaMargin / kSectionStep));
+    const int j0 = std::max(0, static_cast<int>(std::floor(l)) - margin);
+    const int j1 = std::min(n - 1, static_cast<int>(std::ceil(r)) + margin);
+    double area = 0;
+    for (int j = j0; j <= j1; ++j) {
+      const double f = j1 > j0 ? static_cast<double>(j - j0) / (j1 - j0) : 0.5;
+      const double bg = out_l + f * (out_r - out_l);
+      if (bg - dark > 1.0) area += (bg - p[j]) / (bg - dark);
+    }
+    *area_width = area * kSectionStep;
+  }
   const double t_mid = -h + 0.5 * (l + r) * kSectionStep;
   mid_x = cx + nx * t_mid;
   mid_y = cy + ny * t_mid;
@@ -87,11 +106,13 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
   for (int i = 0; i < kEndSections; ++i) {
     const double s = s_cross - kEndFirst - i * kEndSpacing;
     double mx = 0, my = 0, w = 0;
-    if (!section(img, ox + dx * s, oy + dy * s, nx, ny, kEndHalfWidth, background, dark, mx, my, w))
+    double area_w = 0;
+    if (!section(img, ox + dx * s, oy + dy * s, nx, ny, kEndHalfWidth, background, dark, mx, my, w,
+                 &area_w))
       continue;
-    if (w < kEndMinWidth) continue;
+    if (area_w < kEndMinWidth) continue;
     end_s_[static_cast<std::size_t>(m)] = s;
-    end_w_[static_cast<std::size_t>(m)] = w;
+    end_w_[static_cast<std::size_t>(m)] = area_w;
     ++m;
   }
   while (m >= 3) {
@@ -148,13 +169,16 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
                       dark, mx_[k], my_[k], width_[k]);
     if (use_[k]) {
       ++usable;
-      if (d < nearest) {
+      // The midline profile starts inside the silhouette: at the nearest section wide
+      // enough for its midline to be fully dark (a prediction past the tip makes the
+      // first sections cut the thin point).
+      if (d < nearest && width_[k] >= kInsideMinWidth) {
         nearest = d;
         out.width = width_[k];
       }
     }
   }
-  if (usable < 3) return;
+  if (usable < 3 || nearest > 1e299) return;
   const LineFit line = fit_line(mx_.data(), my_.data(), use_.get(), sections);
   if (!line.ok) return;
   double dx = line.dx, dy = line.dy;

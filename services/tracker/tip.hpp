@@ -33,8 +33,8 @@ class TipRefiner {
  private:
   // The dark run across (cx, cy) along (nx, ny), searched over +-half_width px.
   bool section(const ImageView& img, double cx, double cy, double nx, double ny, double half_width,
-               double background, double dark, double& mid_x, double& mid_y,
-               double& width) noexcept;
+               double background, double dark, double& mid_x, double& mid_y, double& width,
+               double* area_width = nullptr) noexcept;
 
   double pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
                      double s_cross, double background, double dark) noexcept;

@@ -65,6 +65,24 @@ TEST(TrackerTracking, FollowsMovingFeaturesInTheRoiAndEstimatesVelocity) {
   EXPECT_NEAR(out.tip.dv, 0.0, 100.0);
 }
 
+TEST(TrackerTracking, KeepsTheTipWhenItReversesPastThePrediction) {
+  // At a reversal the prediction overshoots the tip, so the first cross-sections cut
+  // the thin point: the tip must still be found in its ROI, not re-acquired.
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  TrackerOutput out;
+  int acquisitions = 0;
+  for (int k = 0; k < 30; ++k) {
+    const double tip_u = 500.0 + 2.5 * (k < 15 ? k : 30 - k);
+    const auto f = render(renderer, scene(1000, 300, 22, tip_u, 600, k));
+    tracker.step(f.view(), static_cast<std::uint64_t>(k) * kPeriodNs, out);
+    ASSERT_TRUE(out.tip.valid) << k;
+    EXPECT_NEAR(out.tip.measured_u, tip_u, 0.5) << k;
+    if (out.acquisition_ran) ++acquisitions;
+  }
+  EXPECT_EQ(acquisitions, 1);
+}
+
 TEST(TrackerTracking, PredictsAcrossTheConfiguredLatency) {
   sim_render::Renderer renderer(sensor(0.0));
   TrackerConfig config;
