@@ -50,7 +50,7 @@ freshness:
 
 strategy:
   mode: auto                  # auto | plane | upward | downward
-  detect_frames: 3            # valid target frames before the case is decided
+  detect_frames: 3            # valid target frames the image speed is measured over
   vertical_speed_px_s: 600.0  # |mean dv| above this is flight (0.25 m/s at 0.5 m)
   phase2_speed_px_s: 1200.0   # upward: phase I -> II once the grain is slower (0.5 m/s)
 

@@ -208,7 +208,7 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     }
   }
 
-  strategy_.update(f.target);
+  strategy_.update(f.target, f.exposure_ns);
   const Strategy strategy = strategy_.strategy();
 
   double e_u = f.target.u - xi_u;

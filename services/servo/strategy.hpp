@@ -7,13 +7,22 @@
 // the table. The upward case has two phases: phase I servoes u only while the grain is
 // fast; phase II (u and v) starts once its image speed falls below a threshold, and
 // stays (no switching back and forth on a noisy speed).
+//
+// Both decisions read the image speed from the target's positions over the last
+// detect_frames frames (exposure stamps), not from the tracker's velocity: its filter
+// starts every track at zero velocity and restarts on a jump, which happens again and
+// again while the grain enters the view, so a grain rising at 5000 px/s showed dv 0, 0,
+// -1100 in its first frames and was taken for the plane case.
+#include <array>
+#include <cstdint>
+
 #include "services/servo/types.hpp"
 
 namespace tweezers::servo {
 
 struct StrategyParams {
   Strategy fixed = Strategy::kNone;  // kNone: detect
-  int detect_frames = 1;             // valid target frames averaged before deciding
+  int detect_frames = 1;             // valid target frames the speed is measured over (<= 100)
   double vertical_speed = 0.0;       // [px/s]: |mean dv| above this is flight
   double phase2_speed = 0.0;         // [px/s]: upward phase I -> II below this
 };
@@ -23,8 +32,9 @@ class StrategyLogic {
   explicit StrategyLogic(StrategyParams p) noexcept : p_(p) { reset(); }
   void reset() noexcept;
 
-  // Feeds one frame's target; returns the strategy (kNone while still detecting).
-  Strategy update(const ImagePoint& target) noexcept;
+  // Feeds one frame's target, exposed at stamp_ns; returns the strategy (kNone while
+  // still detecting).
+  Strategy update(const ImagePoint& target, std::uint64_t stamp_ns) noexcept;
 
   Strategy strategy() const noexcept { return strategy_; }
   int phase() const noexcept { return phase_; }
@@ -38,7 +48,11 @@ class StrategyLogic {
   Strategy strategy_ = Strategy::kNone;
   int phase_ = 1;
   int seen_ = 0;
-  double sum_dv_ = 0.0;
+  struct Sample {
+    double u = 0.0, v = 0.0;
+    std::uint64_t ns = 0;
+  };
+  std::array<Sample, 101> ring_{};  // the last detect_frames + 1 valid frames
 };
 
 }  // namespace tweezers::servo

@@ -76,20 +76,24 @@ TEST(ClosedLoop, PhaseOneMovesOnlyInUThenPhaseTwoServoesV) {
   double u = start.x() + 30.0, v = start.y() + 60.0;  // grain below, rising fast
   double dv = -2400.0;
   const double decel = 9.81 * 4740.0;  // gravity in px/s^2 at the tips' depth
-  int switched_at = -1;
+  int switched_at = -1, slow_at = -1;
   for (int i = 0; i < 60; ++i) {  // to just past the apex (52 ms)
+    if (slow_at < 0 && std::abs(dv) < w.config.strategy.phase2_speed) slow_at = i;
     loop.step(true, u, v, 0.0, dv);
     if (loop.status.phase == 1) {
       EXPECT_NEAR(loop.tip_uv().y(), start.y(), 0.5) << "v moved in phase I at step " << i;
-      EXPECT_GT(std::abs(dv), w.config.strategy.phase2_speed);
     } else if (switched_at < 0) {
       switched_at = i;
-      EXPECT_LT(std::abs(dv), w.config.strategy.phase2_speed);
-      EXPECT_GE(std::abs(dv - decel * loop.dt()), w.config.strategy.phase2_speed - 1e-9);
     }
     v += dv * loop.dt();
     dv += decel * loop.dt();
   }
+  // The speed is measured from the positions over detect_frames frames (it lags the
+  // instantaneous one by about half that window): the switch comes once the grain is
+  // slow, within that window.
+  ASSERT_GT(slow_at, 0);
+  EXPECT_GE(switched_at, slow_at);
+  EXPECT_LE(switched_at, slow_at + w.config.strategy.detect_frames);
   ASSERT_GT(switched_at, 0);
   // u was servoed in phase I: the tip is under the grain in u.
   const Eigen::Vector2d tip = loop.tip_uv();
