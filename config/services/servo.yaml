@@ -74,7 +74,11 @@ grasp:
   timeout_s: 0.2              # paper Sec. IV-C: grasp within 200 ms of first sight
   lost_s: 0.01                # target invisible this long: failed
   on_target_px: 6.0           # close when the tip is this near the grain ...
-  relative_speed_px_s: 400.0  # ... and this slow relative to it
+  # ... and this slow relative to it: 700 px/s is 0.15 m/s at the tips' depth, slow
+  # enough for the closing arms not to knock the grain away [assumption], and above the
+  # noise of the difference of two tracker velocities (~200 px/s): at 400 px/s the
+  # servo hovered on the grain without closing in 2 of 10 plane trials.
+  relative_speed_px_s: 700.0
   close_time_s: 0.05
   settle_speed_m_s: 0.02      # tip gap speed under which the tips have closed
   min_hold_gap_m: 0.005       # a closed gap under this held nothing (grain is 10 mm)

@@ -208,7 +208,7 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     }
   }
 
-  strategy_.update(f.target, f.exposure_ns);
+  strategy_.update(f.target, image_time_ns(f));
   const Strategy strategy = strategy_.strategy();
 
   double e_u = f.target.u - xi_u;
@@ -230,10 +230,11 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   error_u_ = f.target.u - xi_u;
   error_v_ = f.target.v - xi_v;
   const double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
-  // The grasp's clock is the images' (exposure stamps): the 200 ms count from when the
-  // vision sensor saw the grain (Sec. IV-C), and a simulation that runs slower or faster
-  // than the wall clock keeps the same timing.
-  const std::uint64_t image_ns = f.exposure_ns;
+  // The grasp's clock is the camera's frame count: the 200 ms count from when the vision
+  // sensor saw the grain (Sec. IV-C), and a simulation that runs slower or faster than
+  // the wall clock (whose stamps must then be moved up now and then to stay fresh) keeps
+  // the same timing. Dropped frames are gaps in the count, so they still take time.
+  const std::uint64_t image_ns = image_time_ns(f);
   const GraspState g = grasp_.update({.now_ns = image_ns,
                                       .target_valid = f.target.valid,
                                       .error_px = err,

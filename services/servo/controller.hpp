@@ -51,6 +51,10 @@ class Controller {
   void hold(CommandOut& command, StatusOut& status) noexcept;
   void fill_status(StatusOut& status) const noexcept;
   double phase_grip_force() const noexcept;
+  // Time of a frame on the camera's clock: its sequence number times the frame period.
+  std::uint64_t image_time_ns(const FeaturesIn& f) const noexcept {
+    return f.frame_seq * static_cast<std::uint64_t>(dt_ * 1e9 + 0.5);
+  }
 
   ServoConfig cfg_;
   const model::RobotModel& robot_;
