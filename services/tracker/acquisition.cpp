@@ -64,16 +64,17 @@ double Acquirer::estimate_background(const ImageView& img) noexcept {
     for (int x = s / 2; x < img.width; x += s) ++histogram_[row[x]];
   }
   // The mode of a histogram smoothed over 5 levels, so sensor noise does not split it.
+  // window holds the counts of levels c-2..c+2.
   std::uint32_t best = 0;
-  int best_level = 0;
+  int best_level = 2;
   std::uint32_t window = 0;
-  for (int i = 0; i < 5 && i < 256; ++i) window += histogram_[static_cast<std::size_t>(i)];
-  for (int c = 2; c < 254; ++c) {
+  for (int i = 0; i < 5; ++i) window += histogram_[static_cast<std::size_t>(i)];
+  for (int c = 2; c <= 253; ++c) {
     if (window > best) {
       best = window;
       best_level = c;
     }
-    window += histogram_[static_cast<std::size_t>(c + 3)];
+    if (c + 3 < 256) window += histogram_[static_cast<std::size_t>(c + 3)];
     window -= histogram_[static_cast<std::size_t>(c - 2)];
   }
   // Refine to a fractional level with the mean over the winning window.

@@ -232,6 +232,17 @@ TEST(TrackerTracking, RefusesEmptyAndOversizedImages) {
   std::vector<std::uint8_t> px(640 * 480, 90);
   EXPECT_EQ(small_tracker.step(ImageView{px.data(), 640, 480, 640, 0, 0}, 0, out),
             StepStatus::kTooLarge);
+  // Tiny frames (smaller than the scan step) and uniform or saturated ones are processed
+  // and simply contain nothing.
+  for (const int size : {2, 5, 9, 17}) {
+    for (const std::uint8_t grey : {0, 90, 255}) {
+      std::vector<std::uint8_t> tiny(static_cast<std::size_t>(size * size), grey);
+      ASSERT_EQ(tracker.step(ImageView{tiny.data(), size, size, size, 0, 0}, 0, out),
+                StepStatus::kOk);
+      EXPECT_FALSE(out.target.valid);
+      EXPECT_FALSE(out.tip.valid);
+    }
+  }
 }
 
 TEST(TrackerTracking, StepAllocatesNothing) {
