@@ -42,7 +42,10 @@ limits:
   # against ~5 N mm of rotational friction. Each command's change is scaled so the
   # moment it causes (model::passive_joint_load) stays within this share of mu_rs F_n
   # at the commanded grip; the rest covers the actuators' lag and the neglected terms.
-  grip_moment_fraction: 0.8
+  # The sim's first-order actuators (3 ms) reach ~1.4x the mean acceleration right after
+  # each 2 ms command step: at 0.8 the passive joint slipped in ~30 % of approach frames,
+  # at 0.65 in 4 % (plane) / 13 % (upward), at 0.55 in ~1 % but slower (fewer grasps).
+  grip_moment_fraction: 0.65
 
 freshness:
   max_feature_age_ms: 6.0     # exposure to now: 3 frame periods
