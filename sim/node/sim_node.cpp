@@ -155,7 +155,6 @@ class SimNode {
     trial_id_ = t.trial_id();
     seed_ = t.seed();
     frame_index_ = 0;
-    clock_.start(monotonic_ns());
     servo_failed_ = false;
     gate_.reset();
     hand_.mode = CommandMode::kHold;
@@ -166,6 +165,9 @@ class SimNode {
     last_applied_ = msgs::Trace{};
     trials_run_.add();
     wait_for_servo();
+    // Frame 0 is stamped now, after the (variable) wait for the servo, so the first
+    // frames are not behind the grid (which would move it up at a load-dependent frame).
+    clock_.start(monotonic_ns());
     running_ = true;
     log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
                static_cast<unsigned long long>(seed_));
