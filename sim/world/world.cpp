@@ -87,6 +87,7 @@ void World::reset(const Scenario& scenario, std::uint64_t seed) {
   table_force_.setZero();
   held_ = false;
   pressed_ = false;
+  tip_acc_felt_.setZero();
   held_offset_.setZero();
   last_seen_ = -1.0;
   servo_failed_ = false;
@@ -218,11 +219,9 @@ void World::grain(double dt, StepEvents& events) noexcept {
   if (held_) {
     target_.p = tool_pose_ * held_offset_;
     target_.v = tip_vel_;
-    const Eigen::Vector3d tip_acc =
-        fresh_ ? Eigen::Vector3d::Zero() : Eigen::Vector3d((tip_vel_ - tip_vel_prev_) / dt);
     // Squeeze on the grain beyond what holds the tips at its diameter, on two faces.
     const double on_grain = squeeze_ - spring.squeeze_for_opening(2.0 * r);
-    const double need = target_params_.mass * (tip_acc - kGravity).norm();
+    const double need = target_params_.mass * (tip_acc_felt_ - kGravity).norm();
     // Caught by the first arm to touch it, the grain is pressed only once the squeeze
     // has closed the gap to its diameter (~13 ms later at the thumbs' squeeze rate);
     // until then it rides between the closing arms, and only a grip opening again
@@ -373,6 +372,9 @@ void World::step() noexcept {
   if (!fresh_) {
     tip_vel_prev_ = tip_vel_;
     tip_vel_ = (tip_ - tip_prev_) / dt;
+    constexpr double kFeltTime = 0.001;  // [s]
+    const Eigen::Vector3d tip_acc = (tip_vel_ - tip_vel_prev_) / dt;
+    tip_acc_felt_ += (tip_acc - tip_acc_felt_) * std::min(1.0, dt / kFeltTime);
   }
   tip_prev_ = tip_;
 

@@ -132,6 +132,11 @@ class World {
   Eigen::Vector3d tip_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tip_vel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tip_vel_prev_ = Eigen::Vector3d::Zero();
+  // The tips' acceleration as the held grain feels it: low-passed over ~1 ms, because
+  // the rigid stick-slip and actuator models change the tip velocity within one 0.1 ms
+  // step (thousands of m/s^2 for a step) that the compliant skin, arms and grain never
+  // transmit.
+  Eigen::Vector3d tip_acc_felt_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_vel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_acc_ = Eigen::Vector3d::Zero();
