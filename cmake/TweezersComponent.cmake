@@ -75,8 +75,21 @@ endfunction()
 
 # tweezers_add_test(NAME <test> SOURCES ... DEPS ... [LABELS ...] [TIMEOUT s]): a GoogleTest
 # binary registered with ctest. Tests that open DDS participants take their domain id
-# from TWEEZERS_TEST_DOMAIN, which ctest sets uniquely per test so they can run in parallel.
-set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN 40)
+# from TWEEZERS_TEST_DOMAIN (and may use the next id too), which ctest sets uniquely per
+# test so they can run in parallel.
+# Two domains per test (the test's and the next). Ids stay at or below 100: from about
+# 101 up, Fast DDS's well-known ports (7400 + 250 * domain + ...) fall inside Linux's
+# ephemeral range (32768-60999), where any process's outgoing socket may already hold them.
+set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN 1)
+function(tweezers_take_domain out)
+  get_property(domain GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN)
+  if(domain GREATER 99)
+    message(FATAL_ERROR "out of DDS domain ids for tests (ids above 100 collide with ephemeral ports)")
+  endif()
+  math(EXPR next "${domain} + 2")
+  set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN ${next})
+  set(${out} ${domain} PARENT_SCOPE)
+endfunction()
 function(tweezers_add_test)
   cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   tweezers_sources_present(present ${A_SOURCES})
@@ -87,9 +100,7 @@ function(tweezers_add_test)
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest_main GTest::gmock tweezers_warnings)
   set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME ${A_NAME} COMMAND ${A_NAME})
-  get_property(domain GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN)
-  math(EXPR next "${domain} + 3")
-  set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN ${next})
+  tweezers_take_domain(domain)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 120)
   endif()
