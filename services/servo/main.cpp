@@ -116,6 +116,11 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   bool acting = false;  // last command was a velocity command
   std::uint64_t seq = 0;
   const auto wait = std::chrono::nanoseconds(config.freshness.max_feature_age_ns);
+  // --camera-rate 0 is lockstep simulation: time is the image clock (the frames' own
+  // stamps), so freshness is judged against the frame being answered, the joint state is
+  // the one published with that frame, and a slow frame is the simulator's lockstep
+  // timeout to count, not a reason to hold. The same seed then gives the same commands.
+  const bool image_clock = options.deadlines.camera_rate_hz <= 0.0;
 
   while (!shutdown.requested()) {
     while (trials.take(trial)) {
@@ -135,7 +140,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
 
     if (!features.wait(wait)) {
       // No features within the freshness age: stop rather than keep the last velocity.
-      if (acting) {
+      if (acting && !image_clock) {
         missing.add();
         ctl.missed_deadline(cmd, status);
         const std::uint64_t now = common::monotonic_ns();
@@ -149,7 +154,16 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     }
     if (!features.take_latest(f_msg)) continue;
     if (joints.take_latest(js_msg)) have_joints = true;
-    const std::uint64_t now = common::monotonic_ns();
+    if (image_clock) {
+      const std::uint64_t give_up = common::monotonic_ns() + 50'000'000ULL;
+      while ((!have_joints || js_msg.stamp_ns() < f_msg.trace().exposure_ns()) &&
+             common::monotonic_ns() < give_up && !shutdown.requested()) {
+        if (joints.wait(std::chrono::milliseconds(1)) && joints.take_latest(js_msg)) {
+          have_joints = true;
+        }
+      }
+    }
+    const std::uint64_t now = image_clock ? f_msg.trace().exposure_ns() : common::monotonic_ns();
     servo::StepResult r = servo::StepResult::kStaleJointState;
     if (!have_joints) {
       ctl.missed_deadline(cmd, status);

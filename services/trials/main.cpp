@@ -262,7 +262,8 @@ class Runner {
       if (a.frame_seq() == last_applied_seq_ || a.applied_ns() == 0 || a.exposure_ns() == 0)
         continue;
       last_applied_seq_ = a.frame_seq();
-      if (a.applied_ns() > a.exposure_ns()) {
+      // Lockstep stamps frames on the image clock, not the wall clock: no latency there.
+      if (o_.realtime && a.applied_ns() > a.exposure_ns()) {
         latency_us_.push_back(static_cast<double>(a.applied_ns() - a.exposure_ns()) / 1e3);
       }
     }

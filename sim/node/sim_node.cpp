@@ -14,7 +14,6 @@
 #include "services/runtime/loop.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/render/renderer.hpp"
-#include "sim/world/frame_clock.hpp"
 #include "sim/world/lockstep.hpp"
 #include "sim/world/world.hpp"
 
@@ -167,7 +166,6 @@ class SimNode {
     wait_for_servo();
     // Frame 0 is stamped now, after the (variable) wait for the servo, so the first
     // frames are not behind the grid (which would move it up at a load-dependent frame).
-    clock_.start(monotonic_ns());
     running_ = true;
     log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
                static_cast<unsigned long long>(seed_));
@@ -239,16 +237,16 @@ class SimNode {
   // and ground truth.
   std::uint64_t publish_frame() {
     const std::uint64_t seq = ++frame_seq_;
+    // Lockstep runs on the image clock: stamps advance by exactly one frame period per
+    // frame, across trials, whatever the pipeline's pace, so the tracker's velocities and
+    // the servo's timing see the same numbers in every run of a seed. Real time stamps
+    // the wall clock.
     std::uint64_t exposure = monotonic_ns();
     if (config_.lockstep) {
-      const auto frame_ns =
-          static_cast<std::uint64_t>(std::llround(frame_time(frame_index_) * 1e9));
-      exposure = clock_.stamp(frame_ns, exposure);
-      for (std::uint64_t w = FrameClock::wait_ns(exposure, monotonic_ns()); w > 0;
-           w = FrameClock::wait_ns(exposure, monotonic_ns())) {
-        std::this_thread::sleep_for(std::chrono::nanoseconds(w));
-      }
+      exposure = image_clock_base_ns_ + image_time_ns_;
+      image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / scenario_->fps));
     }
+    last_exposure_ns_ = exposure;
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
@@ -277,7 +275,8 @@ class SimNode {
     msgs::JointState s;
     s.last_applied(last_applied_);
     s.seq(++state_seq_);
-    s.stamp_ns(monotonic_ns());
+    // On the image clock in lockstep: the state belongs to the frame just published.
+    s.stamp_ns(config_.lockstep ? last_exposure_ns_ : monotonic_ns());
     s.model_hash(robot_.model_hash());
     const int n = robot_.num_actuated();
     s.count(static_cast<std::uint16_t>(n));
@@ -400,10 +399,9 @@ class SimNode {
   model::GripModel grip_;
   World world_;
   LockstepGate gate_;
-  // Lockstep frames are stamped on the simulated period (frame_clock.hpp); at most 3 ms
-  // behind, so the stamp plus the pipeline's latency stays within the servo's 6 ms
-  // feature freshness.
-  FrameClock clock_{3'000'000};
+  std::uint64_t image_clock_base_ns_ = monotonic_ns();
+  std::uint64_t image_time_ns_ = 0;
+  std::uint64_t last_exposure_ns_ = 0;
   rt::Node node_;
   rt::Writer<msgs::FramePubSubType> frames_;
   rt::Writer<msgs::JointStatePubSubType> states_;
