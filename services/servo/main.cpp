@@ -155,7 +155,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     if (!features.take_latest(f_msg)) continue;
     if (joints.take_latest(js_msg)) have_joints = true;
     if (image_clock) {
-      const std::uint64_t give_up = common::monotonic_ns() + 50'000'000ULL;
+      const std::uint64_t give_up = common::monotonic_ns() + 500'000'000ULL;
       while ((!have_joints || js_msg.stamp_ns() < f_msg.trace().exposure_ns()) &&
              common::monotonic_ns() < give_up && !shutdown.requested()) {
         if (joints.wait(std::chrono::milliseconds(1)) && joints.take_latest(js_msg)) {
