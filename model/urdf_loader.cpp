@@ -22,6 +22,18 @@ namespace tweezers::model {
 
 namespace {
 
+// The limits table row of a joint already checked to have limits.
+JointLimit limit_of(const std::string& name, const urdf::Joint& joint) {
+  JointLimit limit;
+  limit.name = name;
+  limit.type = joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+  limit.lower = joint.limits->lower;
+  limit.upper = joint.limits->upper;
+  limit.velocity = joint.limits->velocity;
+  limit.effort = joint.limits->effort;
+  return limit;
+}
+
 struct XmlJoint {
   std::string name;
   std::string type;
@@ -299,29 +311,13 @@ class UrdfLoader {
       if (uj->type == urdf::Joint::FIXED) continue;
       actuated_index[xj.name] = static_cast<int>(model.actuated_names_.size());
       model.actuated_names_.push_back(xj.name);
-      JointLimit limit;
-      limit.name = xj.name;
-      limit.type =
-          uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
-      limit.lower = uj->limits->lower;
-      limit.upper = uj->limits->upper;
-      limit.velocity = uj->limits->velocity;
-      limit.effort = uj->limits->effort;
-      model.limits_.push_back(limit);
+      model.limits_.push_back(limit_of(xj.name, *uj));
     }
     for (const auto& p : options_.passive) {
       if (!passive_found.count(p.joint)) fail("passive joint '" + p.joint + "' is not in the URDF");
       if (!finite(p.scale)) fail("passive joint '" + p.joint + "': scale is not finite");
       const auto uj = urdf.getJoint(p.joint);
-      JointLimit limit;
-      limit.name = p.joint;
-      limit.type =
-          uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
-      limit.lower = uj->limits->lower;
-      limit.upper = uj->limits->upper;
-      limit.velocity = uj->limits->velocity;
-      limit.effort = uj->limits->effort;
-      model.passive_limits_.push_back(limit);
+      model.passive_limits_.push_back(limit_of(p.joint, *uj));
     }
 
     // Depth-first from the root, children in document order: parents precede children.

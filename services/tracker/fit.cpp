@@ -38,11 +38,9 @@ double median_inplace(double* v, int n) noexcept {
 
 namespace {
 
-// Kasa fit: minimise sum (x^2 + y^2 + D x + E y + F)^2 over the used points, centred on
-// their mean for conditioning.
-CircleFit kasa(const double* x, const double* y, const bool* use, int n) noexcept {
-  CircleFit f;
-  double mx = 0, my = 0;
+// Mean of the used points (mx, my); returns how many were used (0 leaves the means 0).
+int masked_mean(const double* x, const double* y, const bool* use, int n, double& mx,
+                double& my) noexcept {
   int m = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
@@ -50,9 +48,20 @@ CircleFit kasa(const double* x, const double* y, const bool* use, int n) noexcep
     my += y[i];
     ++m;
   }
+  if (m > 0) {
+    mx /= m;
+    my /= m;
+  }
+  return m;
+}
+
+// Kasa fit: minimise sum (x^2 + y^2 + D x + E y + F)^2 over the used points, centred on
+// their mean for conditioning.
+CircleFit kasa(const double* x, const double* y, const bool* use, int n) noexcept {
+  CircleFit f;
+  double mx = 0, my = 0;
+  const int m = masked_mean(x, y, use, n, mx, my);
   if (m < 5) return f;
-  mx /= m;
-  my /= m;
   double suu = 0, suv = 0, svv = 0, suuu = 0, svvv = 0, suvv = 0, svuu = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
@@ -121,16 +130,8 @@ CircleFit fit_circle(const double* x, const double* y, bool* use, double* residu
 LineFit fit_line(const double* x, const double* y, const bool* use, int n) noexcept {
   LineFit f;
   double mx = 0, my = 0;
-  int m = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!use[i]) continue;
-    mx += x[i];
-    my += y[i];
-    ++m;
-  }
+  const int m = masked_mean(x, y, use, n, mx, my);
   if (m < 2) return f;
-  mx /= m;
-  my /= m;
   double cxx = 0, cxy = 0, cyy = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
