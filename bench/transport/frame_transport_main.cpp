@@ -4,7 +4,6 @@
 // p50/p99/max and lost frames. The reader is this binary with --reader, started here.
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/child_process.hpp"
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/json.hpp"
@@ -22,8 +22,6 @@
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
-
-extern char** environ;
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;
@@ -87,25 +85,14 @@ RunResult run_writer(const std::string& self, const tr::NodeOptions& base, bool 
                      double rate_hz, double seconds, tweezers::common::Logger& log) {
   RunResult r{loan ? "loan" : "copy", rate_hz, 0, ""};
   int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+  if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
   std::vector<std::string> args = {self,     "--reader", "--domain", std::to_string(base.domain_id),
                                    "--path", r.path};
   if (!base.qos_file.empty()) {
     args.push_back("--qos");
     args.push_back(base.qos_file);
   }
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t child = 0;
-  if (posix_spawn(&child, self.c_str(), &actions, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error("cannot start the reader process");
-  }
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t child = tweezers::common::spawn_process(args, {.stdout_fd = pipe_fds[1]});
   close(pipe_fds[1]);
   FILE* from_reader = fdopen(pipe_fds[0], "r");
   char line[4096];

@@ -1,8 +1,9 @@
 #include "services/trials/pipeline_process.hpp"
 
+#include "common/child_process.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,39 +13,22 @@
 #include <stdexcept>
 #include <thread>
 
-extern char** environ;
-
 namespace tweezers::trials {
 
 PipelineProcess::PipelineProcess(const std::vector<std::string>& argv, const std::string& log_path)
     : log_path_(log_path) {
   const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write the pipeline log '" + log_path + "'");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fd, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  // Its own process group, so stopping it reaches every process it started.
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
-  posix_spawnattr_setpgroup(&attr, 0);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  std::vector<std::string> args = argv;
-  std::vector<char*> cargs;
-  for (auto& a : args) cargs.push_back(a.data());
-  cargs.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, cargs[0], &actions, &attr, cargs.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  ::close(fd);
-  if (rc != 0) {
+  try {
+    // Its own process group, so stopping it reaches every process it started.
+    pid_ = common::spawn_process(
+        argv, {.stdout_fd = fd, .stderr_fd = fd, .stdin_null = true, .own_process_group = true});
+  } catch (...) {
+    ::close(fd);
     pid_ = -1;
-    throw std::runtime_error("cannot start '" + argv[0] + "'");
+    throw;
   }
+  ::close(fd);
 }
 
 PipelineProcess::~PipelineProcess() {

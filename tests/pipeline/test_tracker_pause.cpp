@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,12 +12,11 @@
 #include <regex>
 #include <thread>
 
+#include "common/child_process.hpp"
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "run_tool.hpp"
 #include "services/runtime/node.hpp"
-
-extern char** environ;
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;
@@ -32,16 +30,11 @@ class Launch {
  public:
   Launch(const std::vector<std::string>& args, const std::string& log) : log_(log) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_adddup2(&fa, fd, STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&fa, fd, STDERR_FILENO);
-    std::vector<std::string> a = args;
-    std::vector<char*> argv;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
+    try {
+      pid_ = tweezers::common::spawn_process(args, {.stdout_fd = fd, .stderr_fd = fd});
+    } catch (const std::exception&) {
+      pid_ = -1;
+    }
     ::close(fd);
   }
   ~Launch() {

@@ -1,21 +1,22 @@
 #pragma once
 // Starts a test peer process and terminates it when the test ends.
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
+#include <stdexcept>
 
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "common/child_process.hpp"
 
 class PeerProcess {
  public:
-  explicit PeerProcess(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  explicit PeerProcess(const std::vector<std::string>& args) {
+    try {
+      pid_ = tweezers::common::spawn_process(args);
+    } catch (const std::exception&) {
+      pid_ = -1;
+    }
   }
   ~PeerProcess() {
     if (pid_ > 0) {

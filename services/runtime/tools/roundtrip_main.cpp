@@ -3,7 +3,6 @@
 // latency per topic. It proves the IDL types, the QoS profiles and the transports
 // (data-sharing loans for frames) work between two processes.
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/child_process.hpp"
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/json.hpp"
@@ -21,8 +21,6 @@
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
-
-extern char** environ;
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;
@@ -199,20 +197,13 @@ int main(int argc, char** argv) {
     const auto period = std::chrono::milliseconds(cli.get_int("period-ms"));
 
     // The echo side is a second process: same binary, same domain and profiles.
-    std::vector<std::string> args = {argv[0], "--echo", "--domain",
+    std::vector<std::string> args = {"/proc/self/exe", "--echo", "--domain",
                                      std::to_string(options.domain_id)};
     if (!options.qos_file.empty()) {
       args.push_back("--qos");
       args.push_back(options.qos_file);
     }
-    std::vector<char*> cargs;
-    for (auto& a : args) cargs.push_back(a.data());
-    cargs.push_back(nullptr);
-    pid_t child = 0;
-    if (posix_spawn(&child, "/proc/self/exe", nullptr, nullptr, cargs.data(), environ) != 0) {
-      log.error("cannot start the echo process");
-      return 1;
-    }
+    const pid_t child = tweezers::common::spawn_process(args);
     std::vector<TopicResult> results;
     {
       tr::Node node(options, log);
