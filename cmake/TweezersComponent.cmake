@@ -80,10 +80,18 @@ endfunction()
 # Two domains per test (the test's and the next). Ids stay at or below 100: from about
 # 101 up, Fast DDS's well-known ports (7400 + 250 * domain + ...) fall inside Linux's
 # ephemeral range (32768-60999), where any process's outgoing socket may already hold them.
-set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN 1)
+# Two build trees whose suites run at the same time on one host must not share ids: give
+# the second a TWEEZERS_TEST_DOMAIN_BASE of its own (it may then go above 100, at the risk
+# above).
+set(TWEEZERS_TEST_DOMAIN_BASE 1 CACHE STRING "first DDS domain id the tests take")
+set_property(GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN ${TWEEZERS_TEST_DOMAIN_BASE})
 function(tweezers_take_domain out)
   get_property(domain GLOBAL PROPERTY TWEEZERS_NEXT_DOMAIN)
-  if(domain GREATER 99)
+  set(limit 99)
+  if(TWEEZERS_TEST_DOMAIN_BASE GREATER 1)
+    set(limit 231)
+  endif()
+  if(domain GREATER limit)
     message(FATAL_ERROR "out of DDS domain ids for tests (ids above 100 collide with ephemeral ports)")
   endif()
   math(EXPR next "${domain} + 2")
@@ -91,7 +99,9 @@ function(tweezers_take_domain out)
   set(${out} ${domain} PARENT_SCOPE)
 endfunction()
 function(tweezers_add_test)
-  cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  # DDS: the test talks DDS and gets its own pair of domain ids in TWEEZERS_TEST_DOMAIN
+  # (there are only ~50 pairs below the ephemeral port range, so other tests take none).
+  cmake_parse_arguments(A "DDS" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   tweezers_sources_present(present ${A_SOURCES})
   if(NOT present)
     return()
@@ -100,12 +110,16 @@ function(tweezers_add_test)
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest_main GTest::gmock tweezers_warnings)
   set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME ${A_NAME} COMMAND ${A_NAME})
-  tweezers_take_domain(domain)
+  set(domain_env "")
+  if(A_DDS)
+    tweezers_take_domain(domain)
+    set(domain_env "TWEEZERS_TEST_DOMAIN=${domain};")
+  endif()
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 120)
   endif()
   set_tests_properties(${A_NAME} PROPERTIES
     TIMEOUT ${A_TIMEOUT}
     LABELS "${A_LABELS}"
-    ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TWEEZERS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/tweezers.xml")
+    ENVIRONMENT "${domain_env}TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TWEEZERS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/tweezers.xml")
 endfunction()

@@ -9,7 +9,7 @@ endif()
 # The fuzz target lives in fuzz/hw (the root CMakeLists.txt does not add fuzz/).
 add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz/hw ${PROJECT_BINARY_DIR}/fuzz/hw)
 if(TARGET tweezers-hw-bridge)
-  tweezers_add_test(NAME test_hw_bridge_node SOURCES test_bridge_node.cpp
+  tweezers_add_test(NAME test_hw_bridge_node DDS SOURCES test_bridge_node.cpp
     DEPS tweezers::runtime tweezers::model tweezers::common LABELS integration TIMEOUT 120)
   add_dependencies(test_hw_bridge_node tweezers-hw-bridge tweezers-hw-emulator)
 endif()

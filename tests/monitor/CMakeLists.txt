@@ -8,7 +8,7 @@ add_executable(monitor_test_publisher test_publisher.cpp)
 target_link_libraries(monitor_test_publisher PRIVATE tweezers::runtime tweezers_warnings)
 set_target_properties(monitor_test_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
-tweezers_add_test(NAME test_monitor_pipeline SOURCES test_monitor_pipeline.cpp
+tweezers_add_test(NAME test_monitor_pipeline DDS SOURCES test_monitor_pipeline.cpp
   DEPS tweezers::common LABELS integration TIMEOUT 120)
 target_compile_definitions(test_monitor_pipeline PRIVATE
   MONITOR_TEST_PUBLISHER="$<TARGET_FILE:monitor_test_publisher>")

@@ -25,7 +25,7 @@ add_test(NAME test_pipeline_determinism
 set_tests_properties(test_pipeline_determinism PROPERTIES TIMEOUT 400 LABELS integration
   RUN_SERIAL TRUE ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
 
-tweezers_add_test(NAME test_pipeline_tracker_pause SOURCES test_tracker_pause.cpp
+tweezers_add_test(NAME test_pipeline_tracker_pause DDS SOURCES test_tracker_pause.cpp
   DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
 # Each runs a whole pipeline (four processes plus the driver); on a 2-core machine two at
 # once, or beside the rest of the suite, would measure the machine rather than the code.

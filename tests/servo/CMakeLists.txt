@@ -16,7 +16,7 @@ target_compile_definitions(test_servo_no_alloc PRIVATE
   TWEEZERS_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
 
 # The node as a process on its own DDS domain (needs tweezers-servo built).
-tweezers_add_test(NAME test_servo_node
+tweezers_add_test(NAME test_servo_node DDS
   SOURCES test_servo_node.cpp
   DEPS tweezers::runtime tweezers::model LABELS integration TIMEOUT 60)
 add_dependencies(test_servo_node tweezers-servo)

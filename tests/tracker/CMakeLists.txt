@@ -9,6 +9,6 @@ tweezers_add_test(NAME test_tracker_offline SOURCES test_tracker_offline.cpp
   LABELS unit)
 # The executable under test must be built with the test.
 add_dependencies(test_tracker_offline tweezers-tracker)
-tweezers_add_test(NAME test_tracker_node SOURCES test_tracker_node.cpp
+tweezers_add_test(NAME test_tracker_node DDS SOURCES test_tracker_node.cpp
   DEPS tweezers::runtime LABELS integration TIMEOUT 60)
 add_dependencies(test_tracker_node tweezers-tracker tweezers-frame-grabber)
