@@ -16,7 +16,8 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "config/qos/tweezers.xml)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
   cli.option("camera-rate", "HZ",
-             "camera rate the topic deadlines derive from; 0 disables them (default: "
+             "the deployment's camera rate: topic deadlines derive from it, and the sim and "
+             "the servo run at it in real time; 0 = lockstep, no deadlines (default: "
              "$TWEEZERS_CAMERA_RATE_HZ or 1000)");
 }
 

@@ -58,7 +58,16 @@ void print_check(const servo::Controller& ctl, const model::RobotModel& robot, b
 }
 
 int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdown) {
-  const servo::ServoConfig config = servo::load_servo_config_file(cli.get("config"));
+  servo::ServoConfig config = servo::load_servo_config_file(cli.get("config"));
+  rt::NodeOptions options = rt::node_options(cli);
+  // In real time the frames come at the deployment's camera rate, whatever servo.yaml
+  // assumed: the acceleration limits and the grasp timing are per frame period.
+  if (options.deadlines.camera_rate_hz > 0.0 &&
+      std::abs(options.deadlines.camera_rate_hz * config.frame_period_s - 1.0) > 1e-6) {
+    log.info("frame period from the camera rate %.1f Hz (%s says %.1f Hz)",
+             options.deadlines.camera_rate_hz, config.source.c_str(), 1.0 / config.frame_period_s);
+    config.frame_period_s = 1.0 / options.deadlines.camera_rate_hz;
+  }
   const model::RobotModel robot = model::RobotModel::from_urdf_file(config.urdf_path);
   const model::Camera camera = model::Camera::from_yaml_file(config.camera_path);
   const model::GripModel grip = model::grip_model_from_yaml_file(config.tool_path);
@@ -68,7 +77,6 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     return 0;
   }
 
-  rt::NodeOptions options = rt::node_options(cli);
   rt::Node node(options, log);
   auto features =
       node.make_reader<msgs::FeaturesPubSubType>(rt::topics::kFeatures, rt::Role::kFeatures);
@@ -84,11 +92,6 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   if (options.deadlines.camera_rate_hz > 0.0) {
     command_qos.deadline =
         std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / options.deadlines.camera_rate_hz));
-    if (std::abs(options.deadlines.camera_rate_hz * config.frame_period_s - 1.0) > 1e-6) {
-      log.warn("camera rate %.1f Hz differs from frame_rate_hz in %s (%.1f Hz)",
-               options.deadlines.camera_rate_hz, config.source.c_str(),
-               1.0 / config.frame_period_s);
-    }
   }
   auto commands = node.make_writer<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                  rt::Role::kCommand, command_qos);
@@ -114,6 +117,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   servo::StatusOut status;
   bool have_joints = false;
   bool acting = false;  // last command was a velocity command
+  bool awaiting_first_features = false;
   std::uint64_t seq = 0;
   const auto wait = std::chrono::nanoseconds(config.freshness.max_feature_age_ns);
   // --camera-rate 0 is lockstep simulation: time is the image clock (the frames' own
@@ -130,15 +134,27 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
         acting = false;
         log.info("trial %llu %s (%s): reset", static_cast<unsigned long long>(trial.trial_id()),
                  trial.command() == msgs::TRIAL_START ? "start" : "stop", trial.scenario().c_str());
-        // Published at once so the simulator sees the reset before the first frame.
+        // Published at once so the simulator sees the reset before the first frame; in
+        // lockstep only once the tracker's features can reach us (the simulator starts
+        // the trial on this status, and a first frame whose features go nowhere costs a
+        // lockstep timeout).
         ctl.missed_deadline(cmd, status);
-        servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), common::monotonic_ns(), status_msg);
-        statuses.write(status_msg);
+        if (!image_clock || features.matched() > 0) {
+          servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), common::monotonic_ns(), status_msg);
+          statuses.write(status_msg);
+        }
+        awaiting_first_features = trial.command() == msgs::TRIAL_START;
       }
     }
     if (joints.take_latest(js_msg)) have_joints = true;
 
     if (!features.wait(wait)) {
+      // The reset status may have gone out before the simulator's reader matched ours
+      // (the first trial after start-up): say it again until the trial's frames come.
+      if (awaiting_first_features && features.matched() > 0) {
+        servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), common::monotonic_ns(), status_msg);
+        statuses.write(status_msg);
+      }
       // No features within the freshness age: stop rather than keep the last velocity.
       if (acting && !image_clock) {
         missing.add();
@@ -153,6 +169,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
       continue;
     }
     if (!features.take_latest(f_msg)) continue;
+    awaiting_first_features = false;
     if (joints.take_latest(js_msg)) have_joints = true;
     if (image_clock) {
       const std::uint64_t give_up = common::monotonic_ns() + 500'000'000ULL;

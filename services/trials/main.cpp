@@ -20,6 +20,7 @@
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
+#include "services/trials/cycle_stats.hpp"
 #include "services/trials/outcome_stats.hpp"
 #include "services/trials/pipeline_process.hpp"
 #include "services/trials/plot.hpp"
@@ -106,6 +107,8 @@ struct Options {
   std::string out_dir;
   double trial_timeout_s = 30.0;
   double ready_timeout_s = 60.0;
+  double duration_s = 0.0;      // > 0: wall time per scenario instead of a trial count
+  double camera_rate_hz = 0.0;  // > 0: real time at this rate instead of the launch file's
 };
 
 class Runner {
@@ -119,7 +122,7 @@ class Runner {
         truth_(node.make_reader<msgs::GroundTruthPubSubType>(tr::topics::kGroundTruth,
                                                              tr::Role::kStatus, {.depth = 4096})),
         state_(node.make_reader<msgs::JointStatePubSubType>(tr::topics::kJointState,
-                                                            tr::Role::kState)),
+                                                            tr::Role::kState, {.depth = 4096})),
         diag_(node.make_reader<msgs::DiagnosticsPubSubType>(
             tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {
     if (o.trace) {
@@ -237,14 +240,33 @@ class Runner {
     trial_.write(stop);
   }
 
+  // Lockstep: where each frame's wall time went, since the last call.
+  CycleBreakdown take_cycle() {
+    pump_side_topics();
+    return std::exchange(cycle_, {}).summarize();
+  }
+
   // End-to-end latency samples (exposure -> command applied) since the last call.
   std::vector<double> take_latencies() { return std::exchange(latency_us_, {}); }
 
-  // Deadline misses counted so far on every node's readers (sum of their latest reports).
-  std::uint64_t deadline_misses() {
+  // Deadline misses counted so far on every node's readers ("node r:topic"), from their
+  // latest diagnostics.
+  std::map<std::string, std::uint64_t> deadline_misses() {
+    pump_side_topics();
+    return misses_by_reader_;
+  }
+
+  // A counter summed over the nodes that report it, from their latest diagnostics.
+  std::uint64_t counter_total(const std::string& name) {
     pump_side_topics();
     std::uint64_t total = 0;
-    for (const auto& [node, misses] : misses_by_node_) total += misses;
+    const std::string suffix = " " + name;
+    for (const auto& [key, value] : counters_) {
+      if (key.size() > suffix.size() &&
+          key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        total += value;
+      }
+    }
     return total;
   }
 
@@ -259,9 +281,16 @@ class Runner {
     msgs::JointState s;
     while (state_.take(s)) {
       const auto& a = s.last_applied();
+      // The sim clears last_applied when a trial starts: the next trace begins a new chain.
+      if (a.applied_ns() == 0) chain_broken_ = true;
       if (a.frame_seq() == last_applied_seq_ || a.applied_ns() == 0 || a.exposure_ns() == 0)
         continue;
       last_applied_seq_ = a.frame_seq();
+      if (!o_.realtime) {
+        cycle_.add({a.frame_seq(), a.frame_pub_ns(), a.features_pub_ns(), a.command_pub_ns(),
+                    a.applied_ns()},
+                   std::exchange(chain_broken_, false));
+      }
       // Lockstep stamps frames on the image clock, not the wall clock: no latency there.
       if (o_.realtime && a.applied_ns() > a.exposure_ns()) {
         latency_us_.push_back(static_cast<double>(a.applied_ns() - a.exposure_ns()) / 1e3);
@@ -269,11 +298,12 @@ class Runner {
     }
     msgs::Diagnostics d;
     while (diag_.take(d)) {
-      std::uint64_t misses = 0;
+      const std::string node = d.node().c_str();
       for (const auto& t : d.topics()) {
-        if (std::string(t.topic().c_str()).rfind("r:", 0) == 0) misses += t.deadline_missed();
+        const std::string topic = t.topic().c_str();
+        if (topic.rfind("r:", 0) == 0) misses_by_reader_[node + " " + topic] = t.deadline_missed();
       }
-      misses_by_node_[d.node().c_str()] = misses;
+      for (const auto& c : d.counters()) counters_[node + " " + c.name().c_str()] = c.value();
     }
   }
 
@@ -289,9 +319,12 @@ class Runner {
   std::map<std::uint64_t, msgs::Features> features_by_frame_;
   std::map<std::uint64_t, msgs::ServoStatus> status_by_frame_;
   std::uint64_t last_applied_seq_ = 0;
+  CycleStats cycle_;
+  bool chain_broken_ = true;
   std::vector<msgs::GroundTruth> truth_rows_;
   std::vector<double> latency_us_;
-  std::map<std::string, std::uint64_t> misses_by_node_;
+  std::map<std::string, std::uint64_t> misses_by_reader_;
+  std::map<std::string, std::uint64_t> counters_;
 };
 
 std::vector<std::string> write_plots(const std::string& dir,
@@ -359,6 +392,12 @@ int main(int argc, char** argv) {
       "deadline misses and end-to-end latency per scenario.");
   cli.option("scenario", "NAME", "plane_slide, upward, downward or all", "all");
   cli.option("trials", "N", "trials per scenario", "10");
+  cli.option("duration", "S",
+             "instead of --trials: run trials for S seconds of wall time in all, shared "
+             "equally by the scenarios (for the real-time figures)");
+  cli.option("camera-rate", "HZ",
+             "real time: run the pipeline at this camera rate (deadlines, sim frames, servo "
+             "period) instead of the launch file's");
   cli.option("seed", "S", "base seed; trial seeds derive from it", "1");
   cli.flag("realtime", "run the sim at wall-clock rate (default: lockstep, deterministic)");
   cli.flag("json", "print the JSON report on stdout instead of the table");
@@ -399,6 +438,19 @@ int main(int argc, char** argv) {
     o.trace = cli.has("trace");
     o.launch_file = cli.get("launch");
     o.out_dir = cli.get("out");
+    if (cli.has("duration")) {
+      o.duration_s = cli.get_double("duration");
+      if (!(o.duration_s > 0.0 && o.duration_s <= 86400.0))
+        throw tweezers::common::CliError("--duration must be in (0, 86400] seconds");
+    }
+    if (cli.has("camera-rate")) {
+      o.camera_rate_hz = cli.get_double("camera-rate");
+      if (!o.realtime)
+        throw tweezers::common::CliError(
+            "--camera-rate needs --realtime (lockstep runs at the scenarios' own rate)");
+      if (!(o.camera_rate_hz >= 1.0 && o.camera_rate_hz <= 10000.0))
+        throw tweezers::common::CliError("--camera-rate must be 1..10000 Hz");
+    }
     o.trial_timeout_s = cli.get_double("trial-timeout");
     o.ready_timeout_s = cli.get_double("ready-timeout");
     const int domain = static_cast<int>(cli.get_int("domain"));
@@ -423,6 +475,10 @@ int main(int argc, char** argv) {
       if (o.realtime) {
         args.push_back("--set");
         args.push_back("sim.arg=--realtime");
+        if (o.camera_rate_hz > 0.0) {
+          args.push_back("--camera-rate");
+          args.push_back(std::to_string(o.camera_rate_hz));
+        }
       } else {
         // Lockstep runs at whatever pace the slowest process allows: wall-clock deadlines
         // mean nothing there; the sim counts commands that miss its lockstep timeout.
@@ -469,10 +525,18 @@ int main(int argc, char** argv) {
       const std::string& name = o.scenarios[si];
       std::vector<TrialRecord> records;
       Trajectory first;
-      const std::uint64_t misses_before = runner.deadline_misses();
+      const auto misses_before = runner.deadline_misses();
+      const std::uint64_t frames_before = runner.counter_total("sim.frames_published");
       runner.take_latencies();
+      runner.take_cycle();
       const std::uint64_t t0 = monotonic_ns();
-      for (int i = 0; i < o.trials && !shutdown.requested(); ++i) {
+      const double share_s = o.duration_s / static_cast<double>(o.scenarios.size());
+      auto more = [&](int i) {
+        if (shutdown.requested()) return false;
+        if (o.duration_s > 0.0) return static_cast<double>(monotonic_ns() - t0) / 1e9 < share_s;
+        return i < o.trials;
+      };
+      for (int i = 0; more(i); ++i) {
         const std::uint64_t seed = trial_seed(o.seed, si, static_cast<std::uint64_t>(i));
         records.push_back(runner.run_trial(name, ++trial_id, seed, i == 0 ? &first : nullptr,
                                            pipeline ? &*pipeline : nullptr));
@@ -480,11 +544,24 @@ int main(int argc, char** argv) {
         bar.update(++done, name + ": " + outcome_name(records.back().outcome));
       }
       const double wall = static_cast<double>(monotonic_ns() - t0) / 1e9;
-      std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // one more diagnostics report
-      const std::uint64_t misses = runner.deadline_misses() - misses_before;
+      // Deadlines exist only in real time; their counts reach the runner in the nodes'
+      // diagnostics, published once a second.
+      if (o.realtime) std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+      std::map<std::string, std::uint64_t> misses_by_reader;
+      std::uint64_t misses = 0;
+      for (const auto& [reader, n] : runner.deadline_misses()) {
+        const auto it = misses_before.find(reader);
+        const std::uint64_t before = it == misses_before.end() ? 0 : it->second;
+        if (n > before) misses_by_reader[reader] = n - before;
+        misses += n > before ? n - before : 0;
+      }
       auto latency = runner.take_latencies();
       all_latency.insert(all_latency.end(), latency.begin(), latency.end());
       summaries.push_back(summarize_trials(name, records, misses, latency, wall));
+      ScenarioSummary& summary = summaries.back();
+      summary.misses_by_reader = std::move(misses_by_reader);
+      summary.frames_published = runner.counter_total("sim.frames_published") - frames_before;
+      if (!o.realtime) summary.lockstep_cycle = runner.take_cycle();
       all_records.emplace_back(name, std::move(records));
       shown.emplace_back(name, std::move(first));
     }

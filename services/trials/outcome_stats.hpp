@@ -4,10 +4,12 @@
 // Plain data in, plain data out (no DDS).
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "common/stats.hpp"
+#include "services/trials/cycle_stats.hpp"
 
 namespace tweezers::trials {
 
@@ -50,6 +52,11 @@ struct ScenarioSummary {
   std::uint64_t frames = 0;
   common::Summary e2e_latency_us;
   double trials_per_second = 0.0;
+  CycleBreakdown lockstep_cycle;  // lockstep only (count 0 in real time)
+  // Real time: the misses per reader ("node r:topic") and every frame the sim published
+  // meanwhile (trial and idle frames), the denominator of a miss rate.
+  std::map<std::string, std::uint64_t> misses_by_reader;
+  std::uint64_t frames_published = 0;
 };
 
 ScenarioSummary summarize_trials(const std::string& scenario,

@@ -47,6 +47,33 @@ std::string format_table(const std::vector<ScenarioSummary>& summaries) {
                 static_cast<unsigned long long>(s.deadline_misses), s.e2e_latency_us.p50,
                 s.e2e_latency_us.p99);
   }
+  for (const auto& s : summaries) {
+    if (s.frames_published == 0) continue;
+    std::string readers;
+    for (const auto& [reader, n] : s.misses_by_reader) {
+      if (!readers.empty()) readers.append(", ");
+      readers.append(reader).append(" ").append(std::to_string(n));
+    }
+    out += line(
+        "%-12s deadline misses %llu over %llu frames published (%.3f%%)%s%s\n", s.scenario.c_str(),
+        static_cast<unsigned long long>(s.deadline_misses),
+        static_cast<unsigned long long>(s.frames_published),
+        100.0 * static_cast<double>(s.deadline_misses) / static_cast<double>(s.frames_published),
+        readers.empty() ? "" : ": ", readers.c_str());
+  }
+  bool any_cycle = false;
+  for (const auto& s : summaries) any_cycle = any_cycle || s.lockstep_cycle.cycle_us.count > 0;
+  if (!any_cycle) return out;
+  out += line("\n%-12s %22s %14s %14s %14s %14s\n", "lockstep", "frame cycle p50/p99",
+              "tracker p50", "servo p50", "command p50", "sim p50");
+  out += line("%-12s %22s %14s %14s %14s %14s\n", "", "[us]", "[us]", "[us]", "[us]", "[us]");
+  for (const auto& s : summaries) {
+    const CycleBreakdown& c = s.lockstep_cycle;
+    if (c.cycle_us.count == 0) continue;
+    out +=
+        line("%-12s %14.0f/%7.0f %14.0f %14.0f %14.0f %14.0f\n", s.scenario.c_str(), c.cycle_us.p50,
+             c.cycle_us.p99, c.tracker_us.p50, c.servo_us.p50, c.command_us.p50, c.sim_us.p50);
+  }
   return out;
 }
 
@@ -87,9 +114,30 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
       j.key(kOutcomeNames[i]).value(s.outcomes[i]);
     j.end_object();
     j.key("deadline_misses").value(s.deadline_misses).key("frames").value(s.frames);
+    if (s.frames_published > 0) {
+      j.key("frames_published").value(s.frames_published);
+      j.key("deadline_misses_by_reader").begin_object();
+      for (const auto& [reader, n] : s.misses_by_reader) j.key(reader).value(n);
+      j.end_object();
+    }
     j.key("e2e_latency_us");
     summary_json(j, s.e2e_latency_us);
     j.key("trials_per_second").value(s.trials_per_second);
+    if (s.lockstep_cycle.cycle_us.count > 0) {
+      const CycleBreakdown& c = s.lockstep_cycle;
+      j.key("lockstep_cycle_us").begin_object();
+      j.key("cycle");
+      summary_json(j, c.cycle_us);
+      j.key("tracker");
+      summary_json(j, c.tracker_us);
+      j.key("servo");
+      summary_json(j, c.servo_us);
+      j.key("command");
+      summary_json(j, c.command_us);
+      j.key("sim");
+      summary_json(j, c.sim_us);
+      j.end_object();
+    }
     j.end_object();
   }
   j.end_array();

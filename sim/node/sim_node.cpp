@@ -65,6 +65,9 @@ msgs::Vec3 vec(const Eigen::Vector3d& v) {
 }
 
 class SimNode {
+  static constexpr int kFirstFrameRepeats = 3;
+  static constexpr double kStateRateHz = 1000.0;  // the bridge's rate (hw/PROTOCOL.md)
+
  public:
   SimNode(const SimConfig& config, const rt::NodeOptions& options, common::Logger& log,
           rt::ShutdownSignal& shutdown)
@@ -92,8 +95,13 @@ class SimNode {
         lockstep_misses_(node_.counter("sim.lockstep_misses")),
         stale_(node_.counter("sim.commands_stale")),
         loan_failures_(node_.counter("sim.frame_loan_failures")),
+        frames_published_(node_.counter("sim.frames_published")),
         trials_run_(node_.counter("sim.trials")),
-        command_(std::make_unique<msgs::JointCommand>()) {
+        command_(std::make_unique<msgs::JointCommand>()),
+        // Real time runs at the deployment's camera rate, the one every node's deadlines
+        // come from (the paper's 500 fps when none is given).
+        realtime_fps_(options.deadlines.camera_rate_hz > 0.0 ? options.deadlines.camera_rate_hz
+                                                             : 500.0) {
     const int n = robot_.num_actuated();
     if (n > static_cast<int>(msgs::MAX_JOINTS)) {
       throw std::runtime_error("the robot has " + std::to_string(n) +
@@ -107,16 +115,16 @@ class SimNode {
   }
 
   int run() {
+    if (!config_.lockstep) {
+      realtime_run();
+      return 0;
+    }
     while (!shutdown_.requested()) {
       if (!running_) {
         if (trials_.wait(std::chrono::milliseconds(50))) handle_trial_messages();
         continue;
       }
-      if (config_.lockstep) {
-        lockstep_frame();
-      } else {
-        realtime_trial();
-      }
+      lockstep_frame();
       handle_trial_messages();
     }
     return 0;
@@ -129,6 +137,7 @@ class SimNode {
       if (t.command() == msgs::TRIAL_STOP) {
         if (running_) log_.info("trial %llu stopped", static_cast<unsigned long long>(trial_id_));
         running_ = false;
+        starting_ = false;
         continue;
       }
       start_trial(t);
@@ -149,7 +158,14 @@ class SimNode {
       log_.error("trial %llu: cannot start scenario '%s': %s",
                  static_cast<unsigned long long>(t.trial_id()), name.c_str(), e.what());
       running_ = false;
+      starting_ = false;
       return;
+    }
+    fps_ = config_.lockstep ? scenario_->fps : realtime_fps_;
+    if (!config_.lockstep && fps_ != scenario_->fps && !warned_fps_) {
+      warned_fps_ = true;
+      log_.info("real time at the camera rate %.0f fps (scenario '%s' says %.0f)", fps_,
+                name.c_str(), scenario_->fps);
     }
     trial_id_ = t.trial_id();
     seed_ = t.seed();
@@ -163,6 +179,14 @@ class SimNode {
     world_.set_command(hand_);
     last_applied_ = msgs::Trace{};
     trials_run_.add();
+    misses_at_start_ = lockstep_misses_.get();
+    if (!config_.lockstep) {
+      // The camera keeps streaming (idle frames) while the servo resets: see realtime_run.
+      running_ = false;
+      starting_ = true;
+      start_deadline_ns_ = monotonic_ns() + config_.servo_ready_timeout_ns;
+      return;
+    }
     wait_for_servo();
     // Frame 0 is stamped now, after the (variable) wait for the servo, so the first
     // frames are not behind the grid (which would move it up at a load-dependent frame).
@@ -173,9 +197,15 @@ class SimNode {
 
   // The servo resets on system/trial and says so on servo/status; frames before that
   // would be judged by the previous trial's state machine.
+  // Also waits for the frame and command links: a frame nobody reads, or a command sent
+  // before its reader matched, would cost the first trial a lockstep miss.
   void wait_for_servo() {
     const std::uint64_t end = monotonic_ns() + config_.servo_ready_timeout_ns;
     msgs::ServoStatus s;
+    while (monotonic_ns() < end && !shutdown_.requested() &&
+           (frames_.matched() < 1 || commands_.matched() < 1)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     while (monotonic_ns() < end && !shutdown_.requested()) {
       status_.wait(std::chrono::milliseconds(5));
       while (status_.take(s)) {
@@ -185,6 +215,20 @@ class SimNode {
     log_.warn("trial %llu: no servo/status for it within %.0f ms; starting anyway",
               static_cast<unsigned long long>(trial_id_),
               static_cast<double>(config_.servo_ready_timeout_ns) / 1e6);
+  }
+
+  // Real time, between a trial's start and its first frame: true once the servo has said
+  // it reset for this trial (or the wait timed out, which is logged).
+  bool servo_ready_now() {
+    msgs::ServoStatus s;
+    while (status_.take(s)) {
+      if (s.trial_id() == trial_id_) return true;
+    }
+    if (monotonic_ns() < start_deadline_ns_) return false;
+    log_.warn("trial %llu: no servo/status for it within %.0f ms; starting anyway",
+              static_cast<unsigned long long>(trial_id_),
+              static_cast<double>(config_.servo_ready_timeout_ns) / 1e6);
+    return true;
   }
 
   void watch_servo_status() {
@@ -229,29 +273,33 @@ class SimNode {
     return true;
   }
 
-  double frame_time(std::uint64_t index) const {
-    return static_cast<double>(index) / scenario_->fps;
-  }
+  double frame_time(std::uint64_t index) const { return static_cast<double>(index) / fps_; }
 
   // Renders and publishes the frame of the world's current state, with its joint state
   // and ground truth.
-  std::uint64_t publish_frame() {
-    const std::uint64_t seq = ++frame_seq_;
+  // kRepeat: the same frame again (same seq and stamps), when the first copy went
+  // unanswered. kIdle: the camera between trials: the world held still, no grain in
+  // view, no ground truth.
+  enum class FrameKind { kTrial, kRepeat, kIdle };
+  std::uint64_t publish_frame(FrameKind kind = FrameKind::kTrial) {
+    const bool repeat = kind == FrameKind::kRepeat;
+    const std::uint64_t seq = repeat ? frame_seq_ : ++frame_seq_;
     // Lockstep runs on the image clock: stamps advance by exactly one frame period per
     // frame, across trials, whatever the pipeline's pace, so the tracker's velocities and
     // the servo's timing see the same numbers in every run of a seed. Real time stamps
     // the wall clock.
-    std::uint64_t exposure = monotonic_ns();
-    if (config_.lockstep) {
+    std::uint64_t exposure = repeat ? last_exposure_ns_ : monotonic_ns();
+    if (config_.lockstep && !repeat) {
       exposure = image_clock_base_ns_ + image_time_ns_;
-      image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / scenario_->fps));
+      image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
     }
     last_exposure_ns_ = exposure;
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
     } else {
-      const sim_render::Scene scene = make_scene(world_, seq);
+      sim_render::Scene scene = make_scene(world_, seq);
+      if (kind == FrameKind::kIdle) scene.disc.enabled = false;
       renderer_->render(scene, std::span<std::uint8_t>(frame->data().data(), frame->data().size()));
       frame->width(static_cast<std::uint16_t>(scene.roi.width));
       frame->height(static_cast<std::uint16_t>(scene.roi.height));
@@ -265,9 +313,10 @@ class SimNode {
       frame->trace().exposure_ns(exposure);
       frame->trace().frame_pub_ns(monotonic_ns());
       frames_.publish_loan(frame);
+      frames_published_.add();
     }
     publish_state();
-    publish_truth(seq);
+    if (kind == FrameKind::kTrial) publish_truth(seq);
     return seq;
   }
 
@@ -335,6 +384,13 @@ class SimNode {
       log_.warn("trial %llu: undecided at the %.2f s hard stop; reporting timeout",
                 static_cast<unsigned long long>(trial_id_), scenario_->duration_s);
     }
+    const std::uint64_t misses = lockstep_misses_.get() - misses_at_start_;
+    if (config_.lockstep && misses > 0) {
+      // Each one held the previous command for a frame: the trial no longer repeats.
+      log_.warn("trial %llu: %llu of %llu frames had no command within the lockstep timeout",
+                static_cast<unsigned long long>(trial_id_), static_cast<unsigned long long>(misses),
+                static_cast<unsigned long long>(frame_index_));
+    }
     publish_final();
     running_ = false;
   }
@@ -349,9 +405,19 @@ class SimNode {
     const std::uint64_t seq = publish_frame();
     gate_.frame_sent(seq, monotonic_ns());
     msgs::JointCommand& c = *command_;
+    int repeats = 0;
     for (;;) {
       const auto state = gate_.poll(monotonic_ns());
       if (state == LockstepGate::State::kTimedOut) {
+        // A trial's first frame can go unanswered only because a link of the pipeline was
+        // still matching (the first trial after start-up): the world has not moved yet,
+        // so the same frame again keeps the trial repeatable. Later frames count a miss.
+        if (frame_index_ == 0 && repeats < kFirstFrameRepeats) {
+          ++repeats;
+          publish_frame(FrameKind::kRepeat);
+          gate_.frame_sent(seq, monotonic_ns());
+          continue;
+        }
         lockstep_misses_.add();
         break;
       }
@@ -375,19 +441,49 @@ class SimNode {
     if (trial_over()) finish_trial();
   }
 
-  void realtime_trial() {
-    rt::PeriodicLoop loop(std::chrono::nanoseconds(static_cast<long long>(1e9 / scenario_->fps)));
+  // One loop for the node's life, as the cell's devices stream: joint states at ~1 kHz
+  // like the hardware bridge (hand/joint_state's deadline assumes it), a frame every
+  // k-th tick at the camera rate; trial frames while a trial runs, idle frames between
+  // trials (after the first), so every reader's deadline counts only real lateness.
+  // Commands apply when they arrive: the newest wins.
+  void realtime_run() {
+    const int ticks_per_frame =
+        std::max(1, static_cast<int>(std::lround(kStateRateHz / realtime_fps_)));
+    const double tick_s = 1.0 / (realtime_fps_ * ticks_per_frame);
+    rt::PeriodicLoop loop(std::chrono::nanoseconds(std::llround(tick_s * 1e9)));
     msgs::JointCommand& c = *command_;
-    loop.run([&] { return running_ && !shutdown_.requested(); },
+    log_.info("real time: %.0f fps, joint state every %.2f ms", realtime_fps_, tick_s * 1e3);
+    std::uint64_t tick = 0;
+    loop.run([&] { return !shutdown_.requested(); },
              [&](std::uint64_t) {
-               // Commands apply when they arrive: the newest one wins.
+               handle_trial_messages();
+               if (starting_ && servo_ready_now()) {
+                 starting_ = false;
+                 running_ = true;
+                 tick = 0;
+               }
+               const bool frame_tick = tick % static_cast<std::uint64_t>(ticks_per_frame) == 0;
+               if (!running_) {
+                 while (commands_.take(c)) {
+                 }
+                 if (renderer_ && frame_tick) {
+                   publish_frame(FrameKind::kIdle);
+                 } else if (renderer_) {
+                   publish_state();
+                 }
+                 ++tick;
+                 return;
+               }
                while (commands_.take(c)) apply(c);
                watch_servo_status();
-               publish_frame();
-               ++frame_index_;
-               world_.run_until(frame_time(frame_index_));
+               if (frame_tick) {
+                 publish_frame();
+               } else {
+                 publish_state();
+               }
+               ++tick;
+               world_.run_until(static_cast<double>(tick) * tick_s);
                if (trial_over()) finish_trial();
-               handle_trial_messages();
              });
   }
 
@@ -413,6 +509,7 @@ class SimNode {
   rt::NamedCounter& lockstep_misses_;
   rt::NamedCounter& stale_;
   rt::NamedCounter& loan_failures_;
+  rt::NamedCounter& frames_published_;
   rt::NamedCounter& trials_run_;
   std::unique_ptr<msgs::JointCommand> command_;
   std::map<std::string, Scenario> scenarios_;
@@ -421,10 +518,16 @@ class SimNode {
   HandCommand hand_;
   msgs::Trace last_applied_;
   bool running_ = false;
+  bool starting_ = false;  // real time: reset, waiting for the servo's reset status
+  std::uint64_t start_deadline_ns_ = 0;
+  double realtime_fps_;
+  double fps_ = 500.0;  // this trial's frame rate
+  bool warned_fps_ = false;
   bool servo_failed_ = false;
   std::uint64_t trial_id_ = 0;
   std::uint64_t seed_ = 0;
   std::uint64_t frame_index_ = 0;
+  std::uint64_t misses_at_start_ = 0;
   std::uint64_t frame_seq_ = 0;
   std::uint64_t state_seq_ = 0;
 };
