@@ -5,7 +5,7 @@ tweezers_yaml: ../robot/tweezers.yaml
 scenario_dir: ../scenarios
 mode: lockstep               # lockstep (deterministic) | realtime (wall-clock frames)
 lockstep_timeout_ms: 500     # no command for a frame this long: a miss, previous command held (long: a miss breaks a seed's repeatability, and in lockstep only slowness causes one)
-servo_ready_timeout_ms: 2000  # wait this long for servo/status with the new trial_id (the servo repeats it until frames come)
+servo_ready_timeout_ms: 5000  # wait this long for servo/status with the new trial_id (the servo repeats it until frames come)
 world:
   substep_s: 0.0001               # 0.1 ms physics step; 20 per frame at 500 fps
   actuator_time_constant_s: 0.003 # first-order joint response (assumption; 180 deg / 0.1 s hand)

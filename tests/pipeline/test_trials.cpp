@@ -52,7 +52,7 @@ TEST(Pipeline, TenLockstepTrialsGraspAtLeastEight) {
   }
 }
 
-TEST(Pipeline, SameSeedSameOutcomesInLockstep) {
+TEST(Pipeline, SameSeedSameOutcomesAndTimesInLockstep) {
   if (std::getenv("TWEEZERS_TRIAL_SCENARIO") != nullptr)
     GTEST_SKIP() << "run once, in test_pipeline_determinism";
   const auto a = run_trials("all", test_domain(), ::testing::TempDir() + "trials_det_a", 3, 11);
@@ -62,5 +62,7 @@ TEST(Pipeline, SameSeedSameOutcomesInLockstep) {
   for (std::size_t i = 0; i < a["trials"].size(); ++i) {
     EXPECT_EQ(a["trials"][i]["seed"], b["trials"][i]["seed"]);
     EXPECT_EQ(a["trials"][i]["outcome"], b["trials"][i]["outcome"]) << i;
+    // Lockstep runs on the image clock: the same frames, hence the same time to the frame.
+    EXPECT_EQ(a["trials"][i]["time_to_grasp_ms"], b["trials"][i]["time_to_grasp_ms"]) << i;
   }
 }
