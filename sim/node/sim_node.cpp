@@ -11,7 +11,6 @@
 #include "common/clock.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/loop.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/world/lockstep.hpp"
@@ -96,6 +95,7 @@ class SimNode {
         stale_(node_.counter("sim.commands_stale")),
         loan_failures_(node_.counter("sim.frame_loan_failures")),
         frames_published_(node_.counter("sim.frames_published")),
+        ticks_skipped_(node_.counter("sim.realtime_ticks_skipped")),
         trials_run_(node_.counter("sim.trials")),
         command_(std::make_unique<msgs::JointCommand>()),
         // Real time runs at the deployment's camera rate, the one every node's deadlines
@@ -445,46 +445,65 @@ class SimNode {
   // like the hardware bridge (hand/joint_state's deadline assumes it), a frame every
   // k-th tick at the camera rate; trial frames while a trial runs, idle frames between
   // trials (after the first), so every reader's deadline counts only real lateness.
-  // Commands apply when they arrive: the newest wins.
+  // A command applies the moment it arrives, as the bridge forwards it: the world is
+  // stepped lazily up to the wall-clock instant of arrival, then takes the command.
   void realtime_run() {
     const int ticks_per_frame =
         std::max(1, static_cast<int>(std::lround(kStateRateHz / realtime_fps_)));
     const double tick_s = 1.0 / (realtime_fps_ * ticks_per_frame);
-    rt::PeriodicLoop loop(std::chrono::nanoseconds(std::llround(tick_s * 1e9)));
+    const auto tick_ns = static_cast<std::uint64_t>(std::llround(tick_s * 1e9));
     msgs::JointCommand& c = *command_;
     log_.info("real time: %.0f fps, joint state every %.2f ms", realtime_fps_, tick_s * 1e3);
     std::uint64_t tick = 0;
-    loop.run([&] { return !shutdown_.requested(); },
-             [&](std::uint64_t) {
-               handle_trial_messages();
-               if (starting_ && servo_ready_now()) {
-                 starting_ = false;
-                 running_ = true;
-                 tick = 0;
-               }
-               const bool frame_tick = tick % static_cast<std::uint64_t>(ticks_per_frame) == 0;
-               if (!running_) {
-                 while (commands_.take(c)) {
-                 }
-                 if (renderer_ && frame_tick) {
-                   publish_frame(FrameKind::kIdle);
-                 } else if (renderer_) {
-                   publish_state();
-                 }
-                 ++tick;
-                 return;
-               }
-               while (commands_.take(c)) apply(c);
-               watch_servo_status();
-               if (frame_tick) {
-                 publish_frame();
-               } else {
-                 publish_state();
-               }
-               ++tick;
-               world_.run_until(static_cast<double>(tick) * tick_s);
-               if (trial_over()) finish_trial();
-             });
+    std::uint64_t trial_start_ns = 0;
+    std::uint64_t next = monotonic_ns();
+    while (!shutdown_.requested()) {
+      for (std::uint64_t now = monotonic_ns(); now < next; now = monotonic_ns()) {
+        if (!commands_.wait(std::chrono::nanoseconds(next - now))) continue;
+        while (commands_.take(c)) {
+          if (!running_) continue;
+          const double at_s = static_cast<double>(monotonic_ns() - trial_start_ns) / 1e9;
+          world_.run_until(std::min(at_s, static_cast<double>(tick) * tick_s));
+          apply(c);
+        }
+      }
+      handle_trial_messages();
+      if (starting_ && servo_ready_now()) {
+        starting_ = false;
+        running_ = true;
+        tick = 0;
+        trial_start_ns = monotonic_ns();
+      }
+      const bool frame_tick = tick % static_cast<std::uint64_t>(ticks_per_frame) == 0;
+      if (running_) {
+        world_.run_until(static_cast<double>(tick) * tick_s);
+        watch_servo_status();
+        if (trial_over()) {
+          finish_trial();
+        } else if (frame_tick) {
+          publish_frame();
+        } else {
+          publish_state();
+        }
+      } else if (renderer_) {
+        if (frame_tick) {
+          publish_frame(FrameKind::kIdle);
+        } else {
+          publish_state();
+        }
+      }
+      ++tick;
+      // Behind by more than a tick (the machine stalled us): skip the lost ticks rather
+      // than publish a burst; the readers' deadlines count the gap.
+      next += tick_ns;
+      const std::uint64_t now = monotonic_ns();
+      if (now > next + tick_ns) {
+        const std::uint64_t skipped = (now - next) / tick_ns;
+        next += skipped * tick_ns;
+        if (running_) tick += skipped;
+        ticks_skipped_.add(skipped);
+      }
+    }
   }
 
   const SimConfig& config_;
@@ -510,6 +529,7 @@ class SimNode {
   rt::NamedCounter& stale_;
   rt::NamedCounter& loan_failures_;
   rt::NamedCounter& frames_published_;
+  rt::NamedCounter& ticks_skipped_;
   rt::NamedCounter& trials_run_;
   std::unique_ptr<msgs::JointCommand> command_;
   std::map<std::string, Scenario> scenarios_;
