@@ -69,6 +69,13 @@ plane:                        # Eq. 10: k -> k + a (b - |dxi/dx|)
   touch_height_m: 0.004
 
 downward:
+  # Planned intercept (services/servo/intercept.hpp): the grain's fall is predicted with
+  # gravity in the image (camera model), the tips wait and then accelerate down so they
+  # reach the meeting row at the grain's predicted speed. The meeting row is this far
+  # above the image's bottom edge (80 px: ~1.7 cm, the grain's 24 px radius and a margin
+  # kept in view). 0 turns the plan off and uses the exponential law below.
+  meet_margin_px: 80.0
+  # Exponential law (Eq. 8 with k = ln(e0 / tol) / T, the slowest gain that still closes).
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close
   k_min: 10.0
   k_max: 80.0

@@ -29,6 +29,23 @@ ToolGeometry tool_geometry(const model::RobotModel& robot, model::KinematicsWork
   return t;
 }
 
+// Free fall in the image: pixels per second squared at the tip's home, by projecting it
+// and a point 1 cm below it (v grows downward in the image).
+InterceptParams intercept_params(const ServoConfig& c, const model::Camera& camera,
+                                 const model::RobotModel& robot, model::KinematicsWorkspace& ws,
+                                 model::LinkIndex tip, const model::GripModel& grip) {
+  const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
+  const Eigen::Vector3d x =
+      model::link_position(robot, ws, home, {0.0, grip.spring.max_opening()}, tip);
+  const Eigen::Vector2d a = camera.project(x);
+  const Eigen::Vector2d b = camera.project(Eigen::Vector3d(x - Eigen::Vector3d(0.0, 0.0, 0.01)));
+  InterceptParams p;
+  p.gravity_px_s2 = 9.81 * (b.y() - a.y()) / 0.01;
+  p.meet_v_px = camera.intrinsics().height - c.downward_meet_margin_px;
+  p.min_samples = std::max(c.strategy.detect_frames, 2);
+  return p;
+}
+
 bool finite_state(const JointStateIn& s, int n) noexcept {
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(s.q[static_cast<std::size_t>(i)]) ||
@@ -61,7 +78,8 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
       strategy_(config.strategy),
       grasp_(config.grasp),
       freshness_(config.freshness),
-      rate_(config.rate) {
+      rate_(config.rate),
+      intercept_(intercept_params(config, camera, robot, ws_, tip_, grip)) {
   if (n_ > kMaxJoints) {
     throw common::ConfigError(cfg_.source + ": the robot has " + std::to_string(n_) +
                               " actuated joints, more than the messages carry (16)");
@@ -119,6 +137,10 @@ void Controller::reset(std::uint64_t trial_id) noexcept {
   have_ref_passive_ = false;
   have_v_lock_ = false;
   have_down_gain_ = false;
+  intercept_.reset();
+  have_first_ = false;
+  first_ns_ = 0;
+  tip_v0_ = 0.0;
   near_table_ = false;
   prev_.setZero();
   contact_ = Contact::kSoftFinger;
@@ -209,6 +231,14 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   }
 
   strategy_.update(f.target, image_time_ns(f));
+  if (f.target.valid) {
+    if (!have_first_) {
+      have_first_ = true;
+      first_ns_ = image_time_ns(f);
+      tip_v0_ = xi_v;
+    }
+    intercept_.add(f.target.u, f.target.v, plan_time(f));
+  }
   const Strategy strategy = strategy_.strategy();
 
   double e_u = f.target.u - xi_u;
@@ -263,6 +293,14 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
         robot_, ws_, q_, model::PassiveState{ref_passive_, js.grip_opening}, tip_);
     const double rate = rate_.update(xi_u, xi_v, x.x(), x.y(), x.z());
     k = eq10_gain(cfg_.gain, rate_.has_rate() ? rate : cfg_.plane.b, cfg_.plane);
+  } else if (strategy == Strategy::kDownward && cfg_.downward_meet_margin_px > 0.0) {
+    const InterceptRef ref = intercept_.reference(plan_time(f), tip_v0_);
+    if (ref.valid) {
+      e_u = ref.u - xi_u;
+      e_v = ref.v - xi_v;
+      ff_u = ref.du;
+      ff_v = ref.dv;
+    }
   } else if (strategy == Strategy::kDownward) {
     if (!have_down_gain_) {
       have_down_gain_ = true;

@@ -19,6 +19,7 @@
 #include "services/servo/config.hpp"
 #include "services/servo/grip_accel.hpp"
 #include "services/servo/grip_forces.hpp"
+#include "services/servo/intercept.hpp"
 #include "services/servo/types.hpp"
 
 namespace tweezers::servo {
@@ -55,6 +56,11 @@ class Controller {
   std::uint64_t image_time_ns(const FeaturesIn& f) const noexcept {
     return f.frame_seq * static_cast<std::uint64_t>(dt_ * 1e9 + 0.5);
   }
+  // Seconds since the grain's first frame on the camera's clock (the intercept's time).
+  double plan_time(const FeaturesIn& f) const noexcept {
+    const std::uint64_t t = image_time_ns(f);
+    return t > first_ns_ ? static_cast<double>(t - first_ns_) * 1e-9 : 0.0;
+  }
 
   ServoConfig cfg_;
   const model::RobotModel& robot_;
@@ -79,6 +85,7 @@ class Controller {
   GraspMachine grasp_;
   Freshness freshness_;
   ImageRateEstimator rate_;
+  InterceptPlanner intercept_;
 
   std::uint64_t trial_id_ = 0;
   bool have_ref_passive_ = false;
@@ -88,6 +95,9 @@ class Controller {
   bool have_down_gain_ = false;
   bool near_table_ = false;  // plane: the tip is low, the grip lightened for touchdown
   double down_gain_ = 0.0;
+  bool have_first_ = false;  // downward: the first frame of the grain, the plan's t = 0
+  std::uint64_t first_ns_ = 0;
+  double tip_v0_ = 0.0;  // the tip's image row then (where it waits)
 
   // Last cycle's outcome, for the status.
   Contact contact_ = Contact::kSoftFinger;

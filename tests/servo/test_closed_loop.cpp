@@ -160,7 +160,11 @@ TEST(ClosedLoop, CommandsTheGripOfThePhase) {
   EXPECT_DOUBLE_EQ(plane.command.grip_force, plane.controller().grip_forces().air);
   EXPECT_FALSE(plane.command.close);
 
-  const World wd = World::load([](ServoConfig& c) { c.strategy.fixed = Strategy::kDownward; });
+  // A grain standing still: the exponential law (the intercept plan predicts a fall).
+  const World wd = World::load([](ServoConfig& c) {
+    c.strategy.fixed = Strategy::kDownward;
+    c.downward_meet_margin_px = 0.0;
+  });
   Loop down(wd);
   down.set_grain_gap(0.010);
   const Eigen::Vector2d t = down.tip_uv();
@@ -183,8 +187,12 @@ TEST(ClosedLoop, PointContactIsEstimatedFromThePassiveJoint) {
   EXPECT_EQ(loop.status.contact, Contact::kPoint);
 }
 
+// The exponential downward law, kept for meet_margin_px: 0 (the intercept plan off).
 TEST(ClosedLoop, DownwardGainMinimisesRelativeSpeedAtClosing) {
-  const World w = World::load([](ServoConfig& c) { c.strategy.fixed = Strategy::kDownward; });
+  const World w = World::load([](ServoConfig& c) {
+    c.strategy.fixed = Strategy::kDownward;
+    c.downward_meet_margin_px = 0.0;
+  });
   Loop loop(w);
   const Eigen::Vector2d s = loop.tip_uv();
   const double e0 = std::hypot(60.0, 40.0);
