@@ -75,6 +75,8 @@ downward:
   # above the image's bottom edge (80 px: ~1.7 cm, the grain's 24 px radius and a margin
   # kept in view). 0 turns the plan off and uses the exponential law below.
   meet_margin_px: 80.0
+  tip_accel_m_s2: 20.0
+  tip_speed_m_s: 0.8
   # Exponential law (Eq. 8 with k = ln(e0 / tol) / T, the slowest gain that still closes).
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close
   k_min: 10.0

@@ -104,6 +104,8 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.downward_k_max = dn.number("k_max", kPositive);
   if (c.downward_k_min > c.downward_k_max) dn.fail("k_min", "k_min is larger than k_max");
   c.downward_meet_margin_px = dn.number("meet_margin_px", kNonNegative);
+  c.downward_tip_accel = dn.number("tip_accel_m_s2", kPositive);
+  c.downward_tip_speed = dn.number("tip_speed_m_s", kPositive);
 
   const ConfigMap gr = root.map("grasp");
   c.grasp.timeout_s = gr.number("timeout_s", kPositive);

@@ -42,6 +42,8 @@ InterceptParams intercept_params(const ServoConfig& c, const model::Camera& came
   InterceptParams p;
   p.gravity_px_s2 = 9.81 * (b.y() - a.y()) / 0.01;
   p.meet_v_px = camera.intrinsics().height - c.downward_meet_margin_px;
+  p.accel_px_s2 = p.gravity_px_s2 * c.downward_tip_accel / 9.81;
+  p.speed_px_s = p.gravity_px_s2 * c.downward_tip_speed / 9.81;
   p.min_samples = std::max(c.strategy.detect_frames, 2);
   return p;
 }

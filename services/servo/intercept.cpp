@@ -51,38 +51,67 @@ InterceptRef InterceptPlanner::reference(double t, double tip_v0) const noexcept
   InterceptRef r;
   if (!fitted_) return r;
   r.valid = true;
-  const double g = p_.gravity_px_s2;
-  // Meeting time: the grain's predicted row reaches meet_v.
-  const double c = v0_ - p_.meet_v_px;
-  const double disc = vd_ * vd_ - 2.0 * g * c;
-  double t_meet = t;
-  if (g > 0.0 && disc >= 0.0) {
-    t_meet = std::max(t, (-vd_ + std::sqrt(disc)) / g);
-  } else if (vd_ > 0.0) {
-    t_meet = std::max(t, -c / vd_);
-  }
-  r.t_meet = t_meet;
+  const double acc = p_.accel_px_s2, top = p_.speed_px_s;
   double gu = 0.0, gv = 0.0, gdu = 0.0, gdv = 0.0;
-  predict(t_meet, gu, gv, gdu, gdv);
-  const double travel = gv - tip_v0;  // [px] down to the meeting point
-  double pu = 0.0, pv = 0.0, pdu = 0.0, pdv = 0.0;
-  predict(t, pu, pv, pdu, pdv);
-  r.u = pu;
-  r.du = pdu;
-  if (travel <= 0.0 || gdv <= 0.0 || t >= t_meet) {
-    r.v = pv;
-    r.dv = pdv;
-    r.t_start = t;
+  predict(t, gu, gv, gdu, gdv);
+  r.u = gu;
+  r.du = gdu;
+  // Candidate meetings every millisecond until the grain reaches the lowest row (at most
+  // half a second ahead).
+  constexpr double kStep = 0.001;
+  bool found = false;
+  double best_rel = 0.0, best_tm = t, best_ts = t, best_end = 0.0, best_gdv = 0.0;
+  if (acc > 0.0 && top > 0.0) {
+    for (int i = 0; i <= 500; ++i) {
+      const double tm = t + kStep * i;
+      double u = 0.0, v = 0.0, du = 0.0, dv = 0.0;
+      predict(tm, u, v, du, dv);
+      if (v > p_.meet_v_px && found) break;
+      const double d = v - tip_v0;  // [px] the tip's way down to the grain's row
+      if (d < 0.0) continue;
+      double end = 0.0, move = 0.0;
+      if (d <= top * top / (2.0 * acc)) {
+        end = std::sqrt(2.0 * acc * d);
+        move = end / acc;
+      } else {
+        end = top;
+        move = top / acc + (d - top * top / (2.0 * acc)) / top;
+      }
+      const double ts = tm - move;
+      if (ts < 0.0) continue;  // not reachable from rest at the first frame
+      const double rel = std::abs(dv - end);
+      if (!found || rel < best_rel) {
+        found = true;
+        best_rel = rel;
+        best_tm = tm;
+        best_ts = ts;
+        best_end = end;
+        best_gdv = dv;
+      }
+      if (v > p_.meet_v_px) break;
+    }
+  }
+  if (!found || t >= best_tm) {
+    // Nothing to plan (the grain at or below the tip, or the meeting passed): the grain.
+    r.v = gv;
+    r.dv = gdv;
+    r.t_meet = r.t_start = t;
+    r.grain_speed = gdv;
     return r;
   }
-  // From rest at constant acceleration the tip reaches the grain's speed gdv after
-  // tau = 2 travel / gdv, having covered the travel.
-  const double tau = 2.0 * travel / gdv;
-  r.t_start = t_meet - tau;
-  r.accel = gdv / tau;
-  const double s = std::max(0.0, t - r.t_start);
-  r.v = tip_v0 + 0.5 * r.accel * s * s;
-  r.dv = r.accel * s;
+  r.t_meet = best_tm;
+  r.t_start = best_ts;
+  r.meet_speed = best_end;
+  r.grain_speed = best_gdv;
+  const double s = std::max(0.0, t - best_ts);
+  const double ramp = best_end / acc;  // time spent accelerating
+  if (s <= ramp) {
+    r.v = tip_v0 + 0.5 * acc * s * s;
+    r.dv = acc * s;
+  } else {
+    r.v = tip_v0 + 0.5 * acc * ramp * ramp + best_end * (s - ramp);
+    r.dv = best_end;
+  }
   return r;
 }
 

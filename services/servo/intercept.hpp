@@ -6,32 +6,36 @@
 //   1. predict: fit the grain's image path with gravity known (the camera model gives
 //      gravity in pixels at the grain's depth): v(t) = v0 + vd0 t + g t^2 / 2, u(t) = u0 +
 //      ud0 t, least squares over every frame seen;
-//   2. meet: the meeting row is low in the view (meet_v), reached at t_m;
-//   3. plan: the tip waits, then accelerates down at a constant rate so that at t_m it is
-//      at the grain's predicted point moving at the grain's predicted speed (constant
-//      acceleration from rest covers half of speed x time: tau = 2 d / vd(t_m));
+//   2. meet: the tip can accelerate down at accel_px_s2 up to speed_px_s (what the hand
+//      gives it within the grip's held moment and its joint speeds). For each candidate
+//      meeting time, the tip's fastest arrival at the grain's predicted row (wait, then
+//      accelerate, then cruise) gives its speed there; the meeting is where the relative
+//      speed is smallest (earliest on a tie), never below meet_v (kept in view);
+//   3. plan: that profile (wait at the tip's row, accelerate, cruise), arriving with the
+//      grain at t_m;
 //   4. the servo tracks the planned point and velocity (the image law's reference), u
 //      following the grain's prediction; from t_m on, the grain itself.
 //
 // Image coordinates [px], times [s] on the camera's clock from the first sample. Plain
 // data, no allocation.
-#include <array>
-#include <cstdint>
 
 namespace tweezers::servo {
 
 struct InterceptParams {
   double gravity_px_s2 = 0.0;  // image acceleration of a free fall (v grows downward)
-  double meet_v_px = 0.0;      // image row of the meeting point
+  double meet_v_px = 0.0;      // lowest image row of the meeting point
+  double accel_px_s2 = 0.0;    // the tip's downward acceleration the plan counts on
+  double speed_px_s = 0.0;     // and its top downward speed
   int min_samples = 3;         // fit only from this many frames
 };
 
 struct InterceptRef {
   bool valid = false;  // false: not enough frames to predict
   double u = 0.0, v = 0.0, du = 0.0, dv = 0.0;
-  double t_meet = 0.0;   // [s] from the first sample
-  double t_start = 0.0;  // [s]: when the tip starts down
-  double accel = 0.0;    // [px/s^2]: the tip's planned acceleration
+  double t_meet = 0.0;       // [s] from the first sample
+  double t_start = 0.0;      // [s]: when the tip starts down
+  double meet_speed = 0.0;   // [px/s]: the tip's planned speed at the meeting
+  double grain_speed = 0.0;  // [px/s]: the grain's predicted speed there
 };
 
 class InterceptPlanner {
@@ -45,8 +49,8 @@ class InterceptPlanner {
   // The grain's predicted position and velocity at t (valid after min_samples).
   bool predict(double t, double& u, double& v, double& du, double& dv) const noexcept;
 
-  // Reference for the tip at t given where it started (u0, v0: its position when the plan
-  // was first made, at rest). The plan is refreshed with every new sample.
+  // Reference for the tip at t, which waited at rest on row tip_v0 since the first frame.
+  // Re-planned from every call, so it follows the fit as frames come in.
   InterceptRef reference(double t, double tip_v0) const noexcept;
 
   int samples() const noexcept { return n_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "common/config.hpp"
 #include "sim/world/rng.hpp"
@@ -95,6 +96,14 @@ SimTrial SimLoop::run(std::uint64_t seed, double noise_px) {
                    t.target_pos.x(), t.tip_pos.z(), t.tip_vel.z(), t.tip_pos.x(), t.target_uv.y(),
                    t.tip_uv.y(), status.error_u, status.error_v, t.passive_angle, t.squeeze,
                    t.tip_gap, to_string(status.strategy), to_string(status.grasp));
+      if (std::getenv("LAB_Q") != nullptr) {
+        std::fprintf(trace, "   q");
+        for (int i = 0; i < n; ++i) std::fprintf(trace, " %.3f", world.q()(i));
+        std::fprintf(trace, "  cmd");
+        for (int i = 0; i < n; ++i)
+          std::fprintf(trace, " %.2f", cmd.qdot_d[static_cast<std::size_t>(i)]);
+        std::fprintf(trace, "\n");
+      }
     }
     hand.mode =
         cmd.mode == CommandMode::kVelocity ? sim::CommandMode::kVelocity : sim::CommandMode::kHold;
