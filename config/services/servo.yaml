@@ -75,8 +75,15 @@ downward:
   # above the image's bottom edge (80 px: ~1.7 cm, the grain's 24 px radius and a margin
   # kept in view). 0 turns the plan off and uses the exponential law below.
   meet_margin_px: 80.0
-  tip_accel_m_s2: 20.0
-  tip_speed_m_s: 0.8
+  # The tip's downward acceleration and top speed the plan counts on, and how far the tips
+  # first rise (a longer way down, at a shallower tweezers pitch where pitching moves the
+  # tip more vertically). Tuned in the in-process loop (tests/servo/servo_sim_lab): over
+  # seeds 1-10 the smallest grain-to-tips speed within 8 mm of the tip was 0.76 m/s (rise
+  # 100 px, 30 m/s^2, 2 m/s), against 1.10 m/s for the exponential chase and 1.2-1.4 m/s
+  # without the rise; the capture needs <= 0.3 m/s (notes/issue-8-downward.md).
+  tip_accel_m_s2: 30.0
+  tip_speed_m_s: 2.0
+  rise_px: 100.0
   # Exponential law (Eq. 8 with k = ln(e0 / tol) / T, the slowest gain that still closes).
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close
   k_min: 10.0

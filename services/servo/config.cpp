@@ -106,6 +106,7 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.downward_meet_margin_px = dn.number("meet_margin_px", kNonNegative);
   c.downward_tip_accel = dn.number("tip_accel_m_s2", kPositive);
   c.downward_tip_speed = dn.number("tip_speed_m_s", kPositive);
+  c.downward_rise_px = dn.number("rise_px", kNonNegative);
 
   const ConfigMap gr = root.map("grasp");
   c.grasp.timeout_s = gr.number("timeout_s", kPositive);

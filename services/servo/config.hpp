@@ -67,8 +67,9 @@ struct ServoConfig {
   double downward_k_max = 0.0;
   double downward_meet_margin_px = 0.0;
   double downward_tip_accel = 0.0;  // [m/s^2]: the tip's downward acceleration the plan counts on
-  double downward_tip_speed = 0.0;  // [m/s]: and its top downward speed  // meeting row: this far
-                                    // above the image's bottom edge
+  double downward_tip_speed = 0.0;  // [m/s]: and its top downward speed
+  double downward_rise_px = 0.0;    // [px]: the tips first rise this far (a longer way down)  //
+                                  // meeting row: this far above the image's bottom edge
   GraspParams grasp;
   GripParams grip;
   double contact_angle_tol = 0.0;  // [rad]: passive-angle change that means point contact

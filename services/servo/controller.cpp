@@ -296,7 +296,7 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     const double rate = rate_.update(xi_u, xi_v, x.x(), x.y(), x.z());
     k = eq10_gain(cfg_.gain, rate_.has_rate() ? rate : cfg_.plane.b, cfg_.plane);
   } else if (strategy == Strategy::kDownward && cfg_.downward_meet_margin_px > 0.0) {
-    const InterceptRef ref = intercept_.reference(plan_time(f), tip_v0_);
+    const InterceptRef ref = intercept_.reference(plan_time(f), tip_v0_ - cfg_.downward_rise_px);
     if (ref.valid) {
       e_u = ref.u - xi_u;
       e_v = ref.v - xi_v;

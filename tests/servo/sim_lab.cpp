@@ -32,10 +32,10 @@ int main(int argc, char** argv) {
     ++counts[o];
     std::printf(
         "seed %llu %-8s strategy %s grasp %s '%s' close_at %.4f rel %.3f passive %.3f tip_vz@level "
-        "%.3f grain %.3f\n",
+        "%.3f grain %.3f near_rel %.3f\n",
         static_cast<unsigned long long>(seed0 + static_cast<std::uint64_t>(i)), o.c_str(),
         servo::to_string(r.strategy), servo::to_string(r.grasp), r.reason.c_str(), r.closed_at_s,
-        r.rel_speed, r.max_passive, r.tip_vz_at_level, r.grain_vz_at_level);
+        r.rel_speed, r.max_passive, r.tip_vz_at_level, r.grain_vz_at_level, r.closest_rel_speed);
   }
   for (const auto& [k, v] : counts) std::printf("%s: %d\n", k.c_str(), v);
   return 0;

@@ -9,8 +9,15 @@
 
 namespace tweezers::servo::testing {
 
-SimLoop::SimLoop(const SimLoopFiles& files)
-    : config_(load_servo_config_file(files.servo_yaml)),
+namespace {
+ServoConfig edited(ServoConfig c, void (*edit)(ServoConfig&)) {
+  if (edit != nullptr) edit(c);
+  return c;
+}
+}  // namespace
+
+SimLoop::SimLoop(const SimLoopFiles& files, void (*edit)(ServoConfig&))
+    : config_(edited(load_servo_config_file(files.servo_yaml), edit)),
       robot_(model::RobotModel::from_urdf_file(config_.urdf_path)),
       camera_(model::Camera::from_yaml_file(config_.camera_path)),
       grip_(model::grip_model_from_yaml_file(config_.tool_path)),
@@ -45,6 +52,12 @@ SimTrial SimLoop::run(std::uint64_t seed, double noise_px) {
         t.target_pos.z() <= t.tip_pos.z()) {
       out.tip_vz_at_level = t.tip_vel.z();
       out.grain_vz_at_level = t.target_vel.z();
+    }
+    if ((t.target_pos - t.tip_pos).norm() < 0.008) {
+      const double rel = (t.target_vel - t.tip_vel).norm();
+      if (std::isnan(out.closest_rel_speed) || rel < out.closest_rel_speed) {
+        out.closest_rel_speed = rel;
+      }
     }
     if (t.outcome != sim::Outcome::kRunning || t.t > scenario_.duration_s) break;
 

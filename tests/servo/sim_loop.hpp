@@ -38,11 +38,14 @@ struct SimTrial {
   // When the grain first comes down to the tip's height (air cases; NaN if it never does):
   double tip_vz_at_level = std::nan("");  // the tip's vertical velocity [m/s]
   double grain_vz_at_level = std::nan("");
+  // Smallest |grain - tips| velocity while the grain is within 8 mm of the tip point.
+  double closest_rel_speed = std::nan("");
 };
 
 class SimLoop {
  public:
-  explicit SimLoop(const SimLoopFiles& files);
+  // edit, when given, changes the servo's configuration after loading.
+  explicit SimLoop(const SimLoopFiles& files, void (*edit)(ServoConfig&) = nullptr);
   SimTrial run(std::uint64_t seed, double noise_px = 0.0);
   const sim::Scenario& scenario() const { return scenario_; }
   // Per-frame lines (truth, status) to this file when set.

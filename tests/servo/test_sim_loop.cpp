@@ -16,10 +16,11 @@ std::string source_dir() {
   return dir != nullptr ? dir : TWEEZERS_SOURCE_DIR_FALLBACK;
 }
 
-SimLoop loop_for(const std::string& scenario) {
+SimLoop loop_for(const std::string& scenario, void (*edit)(ServoConfig&) = nullptr) {
   const std::string src = source_dir();
   return SimLoop({src + "/config/services/servo.yaml", src + "/config/services/sim.yaml",
-                  src + "/config/scenarios/" + scenario + ".yaml"});
+                  src + "/config/scenarios/" + scenario + ".yaml"},
+                 edit);
 }
 
 int grasps(SimLoop& loop, Strategy expected, int trials) {
@@ -42,19 +43,28 @@ TEST(SimLoop, UpwardGraspsAtLeastNineOfTen) {
   EXPECT_GE(grasps(loop, Strategy::kUpward, 10), 9);
 }
 
-// The planned intercept: the tips wait, then go down with the grain instead of rising to
-// meet it (Eq. 8's chase, which met it head-on at > 2 m/s relative). This checks the
-// plan's direction and that the hand follows it, not a grasp: at 20 cm from rest the
-// grain passes the tips at ~2 m/s, beyond what the hand reaches (notes/issue-8-downward.md).
-TEST(SimLoop, DownwardTipsAreGoingDownWhenTheGrainReachesThem) {
-  SimLoop loop = loop_for("downward");
+// The planned intercept: the tips rise a little, wait, then go down with the grain, so
+// it passes them slower than under Eq. 8's chase (the exponential law, meet_margin_px 0).
+// This checks that purpose, not a grasp: at 20 cm from rest the grain passes the tips at
+// ~2 m/s, beyond what this hand reaches (notes/issue-8-downward.md).
+TEST(SimLoop, DownwardInterceptMeetsTheGrainSlowerThanTheChase) {
+  const ServoConfig shipped = load_servo_config_file(source_dir() + "/config/services/servo.yaml");
+  ASSERT_GT(shipped.downward_meet_margin_px, 0.0);  // the shipped config plans
+  SimLoop intercept = loop_for("downward");
+  SimLoop chase = loop_for("downward", [](ServoConfig& c) { c.downward_meet_margin_px = 0.0; });
+  double sum_planned = 0.0, sum_chase = 0.0;
   for (int seed = 1; seed <= 10; ++seed) {
-    const SimTrial r = loop.run(static_cast<std::uint64_t>(seed), 0.3);
-    EXPECT_EQ(r.strategy, Strategy::kDownward) << "seed " << seed;
-    ASSERT_FALSE(std::isnan(r.tip_vz_at_level)) << "seed " << seed;
-    EXPECT_LT(r.tip_vz_at_level, -0.3) << "seed " << seed;
-    EXPECT_LT(r.grain_vz_at_level, r.tip_vz_at_level) << "seed " << seed;
+    const SimTrial planned = intercept.run(static_cast<std::uint64_t>(seed), 0.3);
+    const SimTrial chased = chase.run(static_cast<std::uint64_t>(seed), 0.3);
+    EXPECT_EQ(planned.strategy, Strategy::kDownward) << "seed " << seed;
+    ASSERT_FALSE(std::isnan(planned.closest_rel_speed)) << "seed " << seed;
+    ASSERT_FALSE(std::isnan(chased.closest_rel_speed)) << "seed " << seed;
+    EXPECT_LT(planned.closest_rel_speed, chased.closest_rel_speed) << "seed " << seed;
+    sum_planned += planned.closest_rel_speed;
+    sum_chase += chased.closest_rel_speed;
   }
+  // Measured: 0.76 against 1.10 m/s on average (seeds 1-10, 0.3 px noise).
+  EXPECT_LT(sum_planned / 10.0, sum_chase / 10.0 - 0.2);
 }
 
 }  // namespace
