@@ -65,11 +65,10 @@ struct ServoConfig {
   double downward_closing_s = 0.0;  // time reserved at the end of the budget to close
   double downward_k_min = 0.0;
   double downward_k_max = 0.0;
-  double downward_meet_margin_px = 0.0;
-  double downward_tip_accel = 0.0;  // [m/s^2]: the tip's downward acceleration the plan counts on
-  double downward_tip_speed = 0.0;  // [m/s]: and its top downward speed
-  double downward_rise_px = 0.0;    // [px]: the tips first rise this far (a longer way down)  //
-                                  // meeting row: this far above the image's bottom edge
+  double downward_meet_margin_px = 0.0;  // meeting row this far above the image bottom (0: off)
+  double downward_tip_accel = 0.0;       // [m/s^2]: the tip's acceleration the plan counts on
+  double downward_tip_speed = 0.0;       // [m/s]: and its top downward speed
+  double downward_rise_px = 0.0;         // [px]: the tips first rise this far
   GraspParams grasp;
   GripParams grip;
   double contact_angle_tol = 0.0;  // [rad]: passive-angle change that means point contact
