@@ -1,0 +1,11 @@
+# Deployment across hosts: the sim pipeline on three network-namespace hosts joined by
+# veths, discovery by multicast and by a Fast DDS Discovery Server. Runs as root (skips
+# otherwise). No domain id is taken: the participants live in the test's own namespaces,
+# where no other test's traffic can reach them. RUN_SERIAL: whole pipelines.
+tweezers_add_test(NAME test_deploy_cross_host SOURCES test_cross_host.cpp
+  DEPS tweezers::common nlohmann_json::nlohmann_json LABELS integration TIMEOUT 150)
+if(TARGET test_deploy_cross_host)
+  set_tests_properties(test_deploy_cross_host PROPERTIES RUN_SERIAL TRUE)
+  add_dependencies(test_deploy_cross_host tweezers-launch tweezers-sim tweezers-tracker
+                   tweezers-servo tweezers-monitor tweezers-trials)
+endif()

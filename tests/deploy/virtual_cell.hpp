@@ -1,0 +1,184 @@
+#pragma once
+// A virtual cell for tests: scripts/netns_cell.sh's hosts (network namespaces on a
+// bridge, each command with its own /dev/shm) and the processes a test starts on them,
+// all removed by the destructors, and by the next run's sweep when a test was killed.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/child_process.hpp"
+
+namespace tweezers::test {
+
+inline std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : fallback;
+}
+inline std::string source_path(const std::string& p) {
+  return env_or("TWEEZERS_SOURCE_DIR", ".") + "/" + p;
+}
+inline std::string bin_path(const std::string& name) {
+  return env_or("TWEEZERS_BIN_DIR", "build/bin") + "/" + name;
+}
+inline std::string cell_script() {
+  return source_path("scripts/netns_cell.sh");
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a command to completion (no shell), output to log; returns its exit status.
+inline int run_to_end(const std::vector<std::string>& argv, const std::string& log) {
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  const pid_t pid =
+      common::spawn_process(argv, {.stdout_fd = fd, .stderr_fd = fd, .stdin_null = true});
+  if (fd >= 0) ::close(fd);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+struct LinkStats {
+  std::uint64_t rx_bytes = 0;
+  std::uint64_t tx_bytes = 0;
+};
+
+// One process on a host of the cell. The chain script -> ip netns exec -> sh -> CMD
+// execs in place, so the pid is CMD's own, and setpriv makes it die with the test.
+class HostProcess {
+ public:
+  HostProcess(const std::string& prefix, const std::string& host,
+              const std::vector<std::string>& cmd, const std::string& log,
+              const std::vector<std::string>& env = {})
+      : log_(log) {
+    std::vector<std::string> argv = {cell_script(),      "exec",        prefix, host,
+                                     "/usr/bin/setpriv", "--pdeathsig", "KILL", "--",
+                                     "/usr/bin/env"};
+    argv.insert(argv.end(), env.begin(), env.end());
+    argv.insert(argv.end(), cmd.begin(), cmd.end());
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_ = common::spawn_process(
+        argv, {.stdout_fd = fd, .stderr_fd = fd, .stdin_null = true, .own_process_group = true});
+    if (fd >= 0) ::close(fd);
+  }
+  HostProcess(const HostProcess&) = delete;
+  HostProcess& operator=(const HostProcess&) = delete;
+  ~HostProcess() { stop(); }
+
+  // Exit status once it ended within timeout, else -1 (still running).
+  int wait_for(std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (pid_ > 0) {
+      int status = 0;
+      const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+      if (r == pid_) {
+        pid_ = -1;
+        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        break;
+      }
+      if (std::chrono::steady_clock::now() > end) return -1;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return status_;
+  }
+
+  // SIGTERM (the launcher stops its children), SIGKILL to the group after 8 s.
+  void stop() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGTERM);
+    if (wait_for(std::chrono::seconds(8)) < 0 && pid_ > 0) {
+      ::kill(-pid_, SIGKILL);
+      wait_for(std::chrono::seconds(2));
+    }
+  }
+  const std::string& log() const { return log_; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = -1;
+  std::string log_;
+};
+
+class VirtualCell {
+ public:
+  // Empty error() when the cell is up; else why it could not be made (not root, ...).
+  VirtualCell(const std::vector<std::string>& hosts, bool multicast, const std::string& log)
+      : log_(log) {
+    static int counter = 0;
+    prefix_ = "tzc" + std::to_string(::getpid()) + "x" + std::to_string(++counter);
+    if (::geteuid() != 0) {
+      error_ = "needs root (network namespaces): run the test as root, as CI does";
+      down_done_ = true;
+      return;
+    }
+    run_to_end({cell_script(), "sweep"}, log_);
+    std::vector<std::string> argv = {cell_script(), "up", prefix_, "--owner",
+                                     std::to_string(::getpid())};
+    if (!multicast) argv.push_back("--no-multicast");
+    argv.insert(argv.end(), hosts.begin(), hosts.end());
+    if (run_to_end(argv, log_) != 0) {
+      error_ = "cannot make network namespaces and veths (CAP_NET_ADMIN, CAP_SYS_ADMIN?): " +
+               slurp(log_);
+      down();
+      return;
+    }
+  }
+  VirtualCell(const VirtualCell&) = delete;
+  VirtualCell& operator=(const VirtualCell&) = delete;
+  ~VirtualCell() { down(); }
+
+  void down() {
+    if (!down_done_) run_to_end({cell_script(), "down", prefix_}, log_);
+    down_done_ = true;
+  }
+  const std::string& error() const { return error_; }
+  const std::string& prefix() const { return prefix_; }
+
+  std::string address(const std::string& host) const { return out_of({"addr", prefix_, host}); }
+  LinkStats stats(const std::string& host) const {
+    std::istringstream in(out_of({"stats", prefix_, host}));
+    LinkStats s;
+    in >> s.rx_bytes >> s.tx_bytes;
+    return s;
+  }
+
+ private:
+  std::string out_of(const std::vector<std::string>& args) const {
+    const std::string out = log_ + ".out";
+    std::vector<std::string> argv = {cell_script()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const pid_t pid = common::spawn_process(argv, {.stdout_fd = fd, .stdin_null = true});
+    if (fd >= 0) ::close(fd);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const std::string s = slurp(out);
+    const auto end = s.find_last_not_of(" \n");
+    return end == std::string::npos ? std::string() : s.substr(0, end + 1);
+  }
+
+  std::string prefix_;
+  std::string log_;
+  std::string error_;
+  bool down_done_ = false;
+};
+
+}  // namespace tweezers::test
