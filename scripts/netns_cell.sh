@@ -5,7 +5,8 @@
 # (a tmpfs in a private mount namespace), so Fast DDS's shared-memory transport and
 # data-sharing cannot take a shortcut between hosts. Needs root (CAP_NET_ADMIN, CAP_SYS_ADMIN).
 #
-#   netns_cell.sh up PREFIX [--no-multicast] [--owner PID] HOST...   e.g. up tzc1 camera control operator
+#   netns_cell.sh up PREFIX [--no-multicast] [--owner PID] HOST[@OFFSET_S]...
+#                                                 e.g. up tzc1 camera_pc control_pc@1000 runner
 #   netns_cell.sh exec PREFIX HOST CMD [ARG...]   CMD in HOST's netns, with its own /dev/shm
 #   netns_cell.sh addr PREFIX HOST                HOST's IPv4 address
 #   netns_cell.sh stats PREFIX HOST               "RX_BYTES TX_BYTES" of HOST's eth0
@@ -18,12 +19,15 @@
 # default multicast discovery works. --no-multicast: no such route, and the switch
 # forwards no multicast (as managed switches that block it): only a Discovery Server
 # lets the participants find each other.
+# HOST@OFFSET_S: what runs on HOST sees CLOCK_MONOTONIC shifted by OFFSET_S seconds (a
+# time namespace), as machines booted at different times do; stamps taken on one host
+# then mean nothing on another unless the code translates them.
 # --owner: the process the cell belongs to (a test); `sweep` removes cells whose owner
 # died without cleaning up (a test killed by its timeout).
 set -euo pipefail
 
 die() { echo "netns_cell.sh: $*" >&2; exit 2; }
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 
 host_ns() { echo "$1-$2"; }
 host_file() { echo "/run/tweezers-cell/$1.hosts"; }  # the host list of a cell, one a line
@@ -40,16 +44,21 @@ cmd_up() {
   done
   [[ $# -ge 1 ]] || die "up: name at least one host"
   [[ ! -e /run/netns/$prefix-sw ]] || die "up: a cell '$prefix' exists already"
+  local spec
+  for spec in "$@"; do
+    [[ $spec =~ ^[A-Za-z0-9_]+(@[0-9]+)?$ ]] || die "up: host '$spec' is not NAME or NAME@SECONDS"
+  done
   ip netns add "$prefix-sw"
   mkdir -p /run/tweezers-cell
-  printf '%s\n' "$@" >"$(host_file "$prefix")"
+  printf '%s\n' "$@" | tr '@' ' ' >"$(host_file "$prefix")"
   if [[ -n $owner ]]; then echo "$owner" >"/run/tweezers-cell/$prefix.owner"; fi
   ip -n "$prefix-sw" link set lo up
   ip -n "$prefix-sw" link add br0 type bridge mcast_snooping 0
   ip -n "$prefix-sw" link set br0 up
   local i=0 h ns
-  for h in "$@"; do
+  for spec in "$@"; do
     i=$((i + 1))
+    h=${spec%@*}
     ns=$(host_ns "$prefix" "$h")
     ip netns add "$ns"
     ip -n "$ns" link set lo up
@@ -69,16 +78,23 @@ cmd_exec() {
   [[ $# -ge 1 ]] || die "exec: no command"
   local ns; ns=$(host_ns "$prefix" "$host")
   [[ -e /run/netns/$ns ]] || die "exec: no host '$host' in cell '$prefix'"
+  local offset=0 h o
+  while read -r h o; do
+    if [[ $h == "$host" ]]; then offset=${o:-0}; fi
+  done <"$(host_file "$prefix")"
+  local timens=()
+  # unshare forks for a time namespace; --kill-child passes our death (or SIGTERM) on.
+  if [[ $offset != 0 ]]; then timens=(unshare --time --monotonic "$offset" --fork --kill-child=TERM); fi
   # ip netns exec gives the command a mount namespace of its own (slave to the host's):
   # the tmpfs on /dev/shm is seen by this command and its children only, and goes away
   # with them.
-  exec ip netns exec "$ns" /bin/sh -c \
+  exec ip netns exec "$ns" "${timens[@]}" /bin/sh -c \
     'mount -t tmpfs -o size=1g,mode=1777 tweezers-shm /dev/shm && exec "$@"' sh "$@"
 }
 
 cmd_addr() {
   local prefix=$1 host=$2 i=0 h
-  while read -r h; do
+  while read -r h _; do
     i=$((i + 1))
     if [[ $h == "$host" ]]; then echo "10.77.0.$i"; return; fi
   done <"$(host_file "$prefix")"
@@ -94,7 +110,7 @@ cmd_stats() {
 cmd_down() {
   local prefix=$1 h ns pids
   local hosts=()
-  if [[ -f $(host_file "$prefix") ]]; then mapfile -t hosts <"$(host_file "$prefix")"; fi
+  if [[ -f $(host_file "$prefix") ]]; then mapfile -t hosts < <(cut -d' ' -f1 "$(host_file "$prefix")"); fi
   for h in "${hosts[@]}"; do
     ns=$(host_ns "$prefix" "$h")
     [[ -e /run/netns/$ns ]] || continue

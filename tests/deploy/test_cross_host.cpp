@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 
 constexpr int kDomain = 0;  // inside the test's own namespaces: nothing else is there
 constexpr int kTrials = 3;
-const std::vector<std::string> kHosts = {"camera_pc", "control_pc", "runner"};
+// Each host's CLOCK_MONOTONIC 1000 s apart, as machines booted at different times: in
+// lockstep nothing compares stamps taken on different hosts, so this must not matter.
+const std::vector<std::string> kHosts = {"camera_pc", "control_pc@1000", "runner@2000"};
 
 std::vector<std::string> host_launch(const std::string& layout) {
   // --camera-rate 0: lockstep, as tweezers-trials asks of a pipeline it launches.

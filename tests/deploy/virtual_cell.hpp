@@ -60,16 +60,19 @@ struct LinkStats {
   std::uint64_t tx_bytes = 0;
 };
 
-// One process on a host of the cell. The chain script -> ip netns exec -> sh -> CMD
-// execs in place, so the pid is CMD's own, and setpriv makes it die with the test.
+// One process on a host of the cell. The chain setpriv -> script -> ip netns exec ->
+// [unshare --time, which forks] -> sh -> CMD execs in place, so the pid is CMD's own
+// (unshare's on a host with a clock offset), and it dies with the test.
 class HostProcess {
  public:
   HostProcess(const std::string& prefix, const std::string& host,
               const std::vector<std::string>& cmd, const std::string& log,
               const std::vector<std::string>& env = {})
       : log_(log) {
-    std::vector<std::string> argv = {cell_script(),      "exec",        prefix, host,
-                                     "/usr/bin/setpriv", "--pdeathsig", "KILL", "--",
+    // setpriv first: the death signal survives the execs down to CMD (or to unshare,
+    // which passes it on as SIGTERM, on a host with a clock offset).
+    std::vector<std::string> argv = {"/usr/bin/setpriv", "--pdeathsig", "KILL", "--",
+                                     cell_script(),      "exec",        prefix, host,
                                      "/usr/bin/env"};
     argv.insert(argv.end(), env.begin(), env.end());
     argv.insert(argv.end(), cmd.begin(), cmd.end());
@@ -99,10 +102,11 @@ class HostProcess {
     return status_;
   }
 
-  // SIGTERM (the launcher stops its children), SIGKILL to the group after 8 s.
+  // SIGTERM to the group (the launcher stops its children; unshare --fork ignores it and
+  // ends with its child), SIGKILL after 8 s.
   void stop() {
     if (pid_ <= 0) return;
-    ::kill(pid_, SIGTERM);
+    ::kill(-pid_, SIGTERM);
     if (wait_for(std::chrono::seconds(8)) < 0 && pid_ > 0) {
       ::kill(-pid_, SIGKILL);
       wait_for(std::chrono::seconds(2));
