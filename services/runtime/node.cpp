@@ -108,6 +108,8 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw RuntimeError("cannot create the DDS publisher/subscriber");
   }
+  // After the participant, so its pools are locked too (MCL_FUTURE covers what follows).
+  if (options_.lock_memory) apply_realtime({.lock_memory = true}, log_);
   log_.debug("participant '%s' on domain %d with profiles %s", options_.name.c_str(),
              options_.domain_id, qos_file.c_str());
 }

@@ -50,6 +50,7 @@ struct NodeOptions {
   // Deadlines of the periodic topics derive from this (deadlines.hpp); applied to
   // every writer and reader unless EntityOverrides::deadline says otherwise.
   DeadlinePolicy deadlines;
+  bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
 };
 
 // Per-entity changes on top of the role's XML profile.

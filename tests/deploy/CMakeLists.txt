@@ -9,3 +9,6 @@ if(TARGET test_deploy_cross_host)
   add_dependencies(test_deploy_cross_host tweezers-launch tweezers-sim tweezers-tracker
                    tweezers-servo tweezers-monitor tweezers-trials)
 endif()
+
+tweezers_add_test(NAME test_deploy_mlock DDS SOURCES test_mlock.cpp
+  DEPS tweezers::runtime LABELS unit)
