@@ -12,3 +12,8 @@ endif()
 
 tweezers_add_test(NAME test_deploy_mlock DDS SOURCES test_mlock.cpp
   DEPS tweezers::runtime LABELS unit)
+
+# The systemd unit templates (config/systemd/), checked by systemd-analyze verify.
+add_test(NAME test_deploy_systemd_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_units.sh)
+set_tests_properties(test_deploy_systemd_units PROPERTIES LABELS unit TIMEOUT 60
+  SKIP_RETURN_CODE 77 ENVIRONMENT "TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,8 @@
-# Camera PC of a three-machine cell: the camera and the image processing.
+# Camera PC of a three-machine cell: the camera, the image processing and the monitor.
+# The monitor reads camera/frame; here it takes each frame by loan, on another host
+# every frame (1.3 MB, 500 Hz: 5 Gbit/s) would cross the cell network for it.
 #   tweezers-launch config/launch/hosts/camera_pc.yaml --domain 0
+# (docs/deployment.md: all three hosts, discovery, clocks)
 domain: 0
 qos: ../../qos/tweezers.xml
 grace_period_s: 3
@@ -14,3 +17,8 @@ processes:
     restart: on-failure
     max_restarts: 10
     restart_backoff_s: 0.2
+  - name: monitor
+    executable: tweezers-monitor
+    config: ../../services/monitor.yaml
+    restart: on-failure
+    max_restarts: 10
