@@ -48,6 +48,9 @@ cmd_up() {
   for spec in "$@"; do
     [[ $spec =~ ^[A-Za-z0-9_]+(@[0-9]+)?$ ]] || die "up: host '$spec' is not NAME or NAME@SECONDS"
   done
+  if [[ "$*" == *@* ]] && ! unshare --time --monotonic 1 --fork true 2>/dev/null; then
+    die "up: no time namespaces here (Linux 5.6 or later, util-linux 2.36): HOST@SECONDS cannot work"
+  fi
   ip netns add "$prefix-sw"
   mkdir -p /run/tweezers-cell
   printf '%s\n' "$@" | tr '@' ' ' >"$(host_file "$prefix")"

@@ -1,7 +1,7 @@
 # The real cell: camera through the frame grabber, the actuator controller through the
 # hardware bridge (DESIGN.md section 2). On several hosts, run one launch file per host
-# with the processes of that host enabled (--set NAME.enabled=false for the others);
-# cross-host latencies then need PTP (DESIGN.md section 5).
+# with the processes of that host enabled (--set NAME.enabled=false for the others),
+# or the layouts in hosts/; what the stamps mean across hosts: docs/deployment.md.
 #   tweezers-launch config/launch/cell.yaml --domain 3
 domain: 0
 qos: ../qos/tweezers.xml

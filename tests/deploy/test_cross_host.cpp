@@ -7,6 +7,7 @@
 // a Fast DDS Discovery Server (`fastdds discovery`) on the control PC.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -111,6 +112,9 @@ void expect_trials_crossed_hosts(const TrialsRun& run, const LinkStats& camera,
   // 3 of 3 on one host with seed 1; a best-effort sample lost on the wire costs a
   // lockstep timeout, which may change one trial, not the point of the test.
   EXPECT_GE(s["grasped"].get<int>(), kTrials - 1) << s.dump() << "\n" << logs;
+  std::printf("control_pc eth0: %llu B in, %llu B out over %d frames\n",
+              static_cast<unsigned long long>(control.rx_bytes),
+              static_cast<unsigned long long>(control.tx_bytes), s["frames"].get<int>());
   // The servo's host saw the traffic on its veth both ways: a trial is ~130 frames of
   // features and joint state in and commands and status out (measured: about 230 kB
   // each way per trial); discovery alone is a few kB.

@@ -138,8 +138,7 @@ class VirtualCell {
     if (!multicast) argv.push_back("--no-multicast");
     argv.insert(argv.end(), hosts.begin(), hosts.end());
     if (run_to_end(argv, log_) != 0) {
-      error_ = "cannot make network namespaces and veths (CAP_NET_ADMIN, CAP_SYS_ADMIN?): " +
-               slurp(log_);
+      error_ = "cannot make the cell (network namespaces, veths, time namespaces): " + slurp(log_);
       down();
       return;
     }
