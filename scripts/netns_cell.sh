@@ -70,8 +70,8 @@ cmd_up() {
     if [[ $multicast == 0 ]]; then ip netns exec "$prefix-sw" bridge link set dev "p$i" mcast_flood off; fi
     ip -n "$ns" addr add "10.77.0.$i/24" dev eth0
     ip -n "$ns" link set eth0 up
-    # The route a host needs to send to DDS's discovery group 239.255.0.1 (Fast DDS 2.9
-    # also names the interface on its multicast sockets, but other DDS tools do not).
+    # The route to DDS's discovery group 239.255.0.1 for a socket that names no interface
+    # (Fast DDS 2.9 names one on its multicast sockets and worked without it).
     if [[ $multicast == 1 ]]; then ip -n "$ns" route add 224.0.0.0/4 dev eth0; fi
   done
 }
