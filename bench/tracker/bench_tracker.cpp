@@ -79,9 +79,9 @@ struct Rms {
 };
 
 // Whole-frame acquisition of both features plus their sub-pixel refinement.
-void BM_TrackerAcquisition(benchmark::State& state) {
+void run_acquisition(benchmark::State& state, const tracker::TrackerConfig& config) {
   const auto& f = frames();
-  tracker::Tracker t(tracker::TrackerConfig{});
+  tracker::Tracker t(config);
   tracker::TrackerOutput out;
   Rms target, tip;
   std::size_t i = 0;
@@ -98,6 +98,14 @@ void BM_TrackerAcquisition(benchmark::State& state) {
   state.counters["tip_rms_px"] = tip.value();
   state.counters["found_frac"] =
       static_cast<double>(target.n) / static_cast<double>(state.iterations());
+  state.counters["tip_found_frac"] =
+      static_cast<double>(tip.n) / static_cast<double>(state.iterations());
+  state.counters["scan_step_px"] = config.acquisition.subsample;
+}
+
+// The shipped configuration: targets down to 6 px radius, so a scan step of 8 px.
+void BM_TrackerAcquisition(benchmark::State& state) {
+  run_acquisition(state, tracker::TrackerConfig{});
 }
 BENCHMARK(BM_TrackerAcquisition)->Unit(benchmark::kMicrosecond);
 
@@ -191,6 +199,22 @@ void BM_VispDot2Tracking(benchmark::State& state) {
   state.counters["failures"] = failures;
 }
 BENCHMARK(BM_VispDot2Tracking)->Unit(benchmark::kMicrosecond);
+
+// The tracker told what vpDot2's search is told: vpDot2 learns the disc's size from its
+// reference dot and accepts blobs down to its size precision of it, so here the smallest
+// target is that fraction of the disc's radius, and the scan step follows from it (and
+// from the tweezers' shaft width, which then sets it).
+void BM_TrackerAcquisitionSizeMatched(benchmark::State& state) {
+  bench::VispDot2 dot;
+  const Frame& f0 = frames()[0];
+  tracker::TrackerConfig config;
+  config.target.min_radius_px = dot.size_precision() * f0.radius;
+  config.acquisition.subsample =
+      tracker::scan_step_for(config.target.min_radius_px, config.tip.shaft_width_px);
+  state.counters["min_radius_px"] = config.target.min_radius_px;
+  run_acquisition(state, config);
+}
+BENCHMARK(BM_TrackerAcquisitionSizeMatched)->Unit(benchmark::kMicrosecond);
 
 // vpDot2 finding the disc over the whole frame (searchDotsInArea with a reference dot).
 void BM_VispDot2Acquisition(benchmark::State& state) {

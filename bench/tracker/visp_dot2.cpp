@@ -66,4 +66,8 @@ bool VispDot2::search(const std::uint8_t* pixels, int width, int height, double&
   }
 }
 
+double VispDot2::size_precision() const {
+  return impl_->dot.getSizePrecision();
+}
+
 }  // namespace tweezers::bench

@@ -17,6 +17,10 @@ class VispDot2 {
   bool track(const std::uint8_t* pixels, int width, int height, double& u, double& v);
   // Searches the whole frame for blobs like the initialised one; false when none.
   bool search(const std::uint8_t* pixels, int width, int height, double& u, double& v);
+  // How much smaller than the initialised blob a found one may be (vpDot2's size
+  // precision: a found blob's width and height are at least this fraction of it);
+  // searchDotsInArea derives its search grid from the initialised blob's size.
+  double size_precision() const;
 
  private:
   struct Impl;

@@ -6,7 +6,10 @@ max_height: 1024
 lost_after: 1            # frames a feature may fail in its ROI before whole-frame re-acquisition
 
 acquisition:
-  subsample: 8           # scan every 8th pixel of every 8th row (must stay <= 1.5 * min radius)
+  # subsample: scan every n-th pixel of every n-th row. Left out, it is derived from
+  # target.min_radius_px and tip.shaft_width_px: min(sqrt 2 * min radius, shaft / 2),
+  # 8 px here (every disc of 6 px radius holds a sample, consecutive scan rows cross the
+  # shaft); larger features give a faster scan. If set, it must stay <= 1.5 * min radius.
   bright_delta: 40       # target pixels are this much above the background mode
   dark_delta: 30         # tweezers pixels are this much below it
   min_target_samples: 2
@@ -27,6 +30,7 @@ tip:
   section_spacing_px: 2
   half_width_px: 16      # cross-section half-length: must exceed the silhouette's half-width
   search_px: 24          # how far past the predicted tip its end is searched (covers the scan step)
+  shaft_width_px: 24     # the silhouette's width away from its point (sets the scan step, above)
   min_quality: 0.3
   marker:                # a bright round marker at the tip: the tip is then its centre
     enabled: false

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 namespace tweezers::tracker {
@@ -13,6 +14,8 @@ constexpr std::uint8_t kDark = 2;
 // The full-resolution walk from the scanned extreme toward the tip.
 constexpr int kMaxTipWalk = 400;
 constexpr int kTipWalkHalfWidth = 3;
+// How many scan rows ahead of the one being read the next ones are prefetched.
+constexpr int kPrefetchRows = 2;
 
 // Unit vector pointing away from the border the tweezers enter from.
 void away_from(Side side, double& x, double& y) {
@@ -51,39 +54,77 @@ Acquirer::Acquirer(const AcquisitionConfig& acq, const TargetConfig& target, con
   runs_.resize(max_runs);
   parent_.assign(max_runs, -1);
   blobs_.resize(kMaxBlobs);
-  histogram_.assign(256, 0);
+  grid_.assign(cells, 0);
+  classes_.assign((static_cast<std::size_t>(grid_w_) + 7) / 8 * 8, kNone);
+  histogram_.assign(4 * 256, 0);
 }
 
-double Acquirer::estimate_background(const ImageView& img) noexcept {
-  // A coarser scan than the labelling one is enough for the mode of a mostly uniform
-  // background, and the labelling thresholds need it before the labelling starts.
-  std::fill(histogram_.begin(), histogram_.end(), 0U);
-  const int s = acq_.subsample * 2;
-  for (int y = s / 2; y < img.height; y += s) {
-    const std::uint8_t* row = img.data + static_cast<std::ptrdiff_t>(y) * img.stride;
-    for (int x = s / 2; x < img.width; x += s) ++histogram_[row[x]];
+void Acquirer::gather(const ImageView& img, int gw, int gh) noexcept {
+  const int s = acq_.subsample;
+  const std::ptrdiff_t row_step = static_cast<std::ptrdiff_t>(s) * img.stride;
+  const std::ptrdiff_t s2 = 2 * s, s3 = 3 * s, s4 = 4 * s;
+  for (int gy = 0; gy < gh; ++gy) {
+    const std::uint8_t* row = img.data + gy * row_step;
+    // Scan rows are far apart, so the hardware prefetcher does not see the next ones
+    // coming; asking for them a few rows ahead hides most of the memory latency.
+    if (gy + kPrefetchRows < gh) {
+      const std::uint8_t* ahead = row + kPrefetchRows * row_step;
+      for (int x = 0; x < img.width; x += 64) __builtin_prefetch(ahead + x);
+    }
+    std::uint8_t* g = grid_.data() + static_cast<std::ptrdiff_t>(gy) * gw;
+    // Unrolled by hand: left alone, the compiler emulates a vector gather, which costs
+    // more than these plain byte moves.
+    const std::uint8_t* p = row;
+    int gx = 0;
+    for (; gx + 4 <= gw; gx += 4, p += s4) {
+      g[gx] = p[0];
+      g[gx + 1] = p[s];
+      g[gx + 2] = p[s2];
+      g[gx + 3] = p[s3];
+    }
+    for (; gx < gw; ++gx, p += s) g[gx] = *p;
   }
+}
+
+double Acquirer::estimate_background(int gw, int gh) noexcept {
+  // Every other sample of every other grid row is enough for the mode of a mostly
+  // uniform background. Four histograms filled in turn: a background sample after
+  // sample hits the same bin, and one histogram would wait on each increment.
+  std::fill(histogram_.begin(), histogram_.end(), 0U);
+  std::uint32_t* h = histogram_.data();
+  for (int gy = 1; gy < gh; gy += 2) {
+    const std::uint8_t* g = grid_.data() + static_cast<std::ptrdiff_t>(gy) * gw;
+    int gx = 1;
+    for (; gx + 6 < gw; gx += 8) {
+      ++h[g[gx]];
+      ++h[256 + g[gx + 2]];
+      ++h[512 + g[gx + 4]];
+      ++h[768 + g[gx + 6]];
+    }
+    for (; gx < gw; gx += 2) ++h[g[gx]];
+  }
+  for (int i = 0; i < 256; ++i) h[i] += h[256 + i] + h[512 + i] + h[768 + i];
   // The mode of a histogram smoothed over 5 levels, so sensor noise does not split it.
   // window holds the counts of levels c-2..c+2.
   std::uint32_t best = 0;
   int best_level = 2;
   std::uint32_t window = 0;
-  for (int i = 0; i < 5; ++i) window += histogram_[static_cast<std::size_t>(i)];
+  for (int i = 0; i < 5; ++i) window += h[i];
   for (int c = 2; c <= 253; ++c) {
     if (window > best) {
       best = window;
       best_level = c;
     }
-    if (c + 3 < 256) window += histogram_[static_cast<std::size_t>(c + 3)];
-    window -= histogram_[static_cast<std::size_t>(c - 2)];
+    if (c + 3 < 256) window += h[c + 3];
+    window -= h[c - 2];
   }
   // Refine to a fractional level with the mean over the winning window.
   double sum = 0.0;
   double n = 0.0;
   for (int i = best_level - 2; i <= best_level + 2; ++i) {
-    const double h = histogram_[static_cast<std::size_t>(i)];
-    sum += h * i;
-    n += h;
+    const double count = h[i];
+    sum += count * i;
+    n += count;
   }
   return n > 0.0 ? sum / n : static_cast<double>(best_level);
 }
@@ -110,46 +151,65 @@ void Acquirer::unite(int a, int b) noexcept {
   }
 }
 
-int Acquirer::label_runs(const ImageView& img, double bright_thr, double dark_thr,
+int Acquirer::label_runs(int gw, int gh, double bright_thr, double dark_thr,
                          AcquisitionResult& out) noexcept {
-  const int s = acq_.subsample;
-  const int gw = (img.width - 1) / s + 1;
-  const int gh = (img.height - 1) / s + 1;
+  // Integer thresholds for the integer samples: v > bright_thr <=> v >= floor(bright_thr) + 1,
+  // v < dark_thr <=> v <= ceil(dark_thr) - 1; a class whose threshold is out of 0..255
+  // matches nothing.
+  const int bright_min = static_cast<int>(std::floor(bright_thr)) + 1;
+  const int dark_max = static_cast<int>(std::ceil(dark_thr)) - 1;
+  const auto hi = static_cast<std::uint8_t>(std::clamp(bright_min, 0, 255));
+  const auto lo = static_cast<std::uint8_t>(std::clamp(dark_max, 0, 255));
+  const std::uint8_t bright_bit = bright_min <= 255 ? kBright : kNone;
+  const std::uint8_t dark_bit = dark_max >= 0 ? kDark : kNone;
+  std::uint8_t* cls = classes_.data();
+  std::fill(cls + gw, cls + classes_.size(), kNone);
   const int max_runs = static_cast<int>(runs_.size());
   int runs = 0;
   int prev_begin = 0, prev_end = 0;
   for (int gy = 0; gy < gh; ++gy) {
-    const std::uint8_t* row = img.data + static_cast<std::ptrdiff_t>(gy * s) * img.stride;
-    // Scan rows are far apart, so the hardware prefetcher does not see the next one coming;
-    // asking for it a row ahead hides most of the memory latency of this scan.
-    if (gy + 1 < gh) {
-      const std::uint8_t* next = row + static_cast<std::ptrdiff_t>(s) * img.stride;
-      for (int x = 0; x < img.width; x += 64) __builtin_prefetch(next + x);
+    const std::uint8_t* g = grid_.data() + static_cast<std::ptrdiff_t>(gy) * gw;
+    // Branch-free, so the compiler vectorises it: most samples are background.
+    for (int gx = 0; gx < gw; ++gx) {
+      const std::uint8_t v = g[gx];
+      cls[gx] = static_cast<std::uint8_t>((v >= hi ? bright_bit : 0) | (v <= lo ? dark_bit : 0));
     }
     const int row_begin = runs;
     std::uint8_t open = kNone;
-    for (int gx = 0; gx < gw; ++gx) {
-      const double v = row[gx * s];
-      const std::uint8_t c = v > bright_thr ? kBright : (v < dark_thr ? kDark : kNone);
+    for (int gx = 0; gx < gw;) {
+      // Eight background samples at a time.
+      if ((gx & 7) == 0) {
+        std::uint64_t word = 0;
+        std::memcpy(&word, cls + gx, sizeof word);
+        if (word == 0) {
+          open = kNone;
+          gx += 8;
+          continue;
+        }
+      }
+      const std::uint8_t c = cls[gx];
+      const double v = g[gx];
       if (c != open) {
         open = c;
-        if (c == kNone) continue;
-        if (runs >= max_runs) {
-          out.overflow = true;
-          return runs;
+        if (c != kNone) {
+          if (runs >= max_runs) {
+            out.overflow = true;
+            return runs;
+          }
+          Run& r = runs_[static_cast<std::size_t>(runs)];
+          r.y = gy;
+          r.x0 = r.x1 = gx;
+          r.cls = c;
+          r.sgrey = v;
+          parent_[static_cast<std::size_t>(runs)] = -1;
+          ++runs;
         }
-        Run& r = runs_[static_cast<std::size_t>(runs)];
-        r.y = gy;
-        r.x0 = r.x1 = gx;
-        r.cls = c;
-        r.sgrey = v;
-        parent_[static_cast<std::size_t>(runs)] = -1;
-        ++runs;
       } else if (c != kNone) {
         Run& r = runs_[static_cast<std::size_t>(runs - 1)];
         r.x1 = gx;
         r.sgrey += v;
       }
+      ++gx;
     }
     // Join each run to the same-class runs of the row above that it touches (4-connected);
     // both lists are sorted by x, so one merge pass does it.
@@ -174,9 +234,10 @@ void Acquirer::run(const ImageView& img, AcquisitionResult& out) noexcept {
   const int gh = (img.height - 1) / s + 1;
   if (img.data == nullptr || img.width < 2 || img.height < 2 || gw > grid_w_ || gh > grid_h_)
     return;
-  const double bg = estimate_background(img);
+  gather(img, gw, gh);
+  const double bg = estimate_background(gw, gh);
   out.background = bg;
-  const int runs = label_runs(img, bg + acq_.bright_delta, bg - acq_.dark_delta, out);
+  const int runs = label_runs(gw, gh, bg + acq_.bright_delta, bg - acq_.dark_delta, out);
 
   // Number the roots and accumulate each blob's moments from its runs in closed form.
   int blobs = 0;

@@ -1,8 +1,10 @@
 #pragma once
 // Whole-frame acquisition: a subsampled scan that labels bright and dark blobs (runs of
 // scan samples joined by union-find), picks the target disc and the tweezers silhouette,
-// and returns coarse positions for the full-resolution refinement. Workspace is sized once for the
-// largest frame, so run() allocates nothing.
+// and returns coarse positions for the full-resolution refinement. The frame is read
+// once: the scan samples are copied into a small grid (which stays in the L1 cache), and
+// the background, the classes and the runs all come from that grid. Workspace is sized
+// once for the largest frame, so run() allocates nothing.
 #include <cstdint>
 #include <vector>
 
@@ -62,9 +64,11 @@ class Acquirer {
     double sgrey = 0;
   };
 
-  double estimate_background(const ImageView& img) noexcept;
-  // Labels the scan rows into runs_ and parent_; returns the number of runs.
-  int label_runs(const ImageView& img, double bright_thr, double dark_thr,
+  // Copies every subsample-th pixel of every subsample-th row into grid_ (gw x gh).
+  void gather(const ImageView& img, int gw, int gh) noexcept;
+  double estimate_background(int gw, int gh) noexcept;
+  // Labels the grid rows into runs_ and parent_; returns the number of runs.
+  int label_runs(int gw, int gh, double bright_thr, double dark_thr,
                  AcquisitionResult& out) noexcept;
   int find(int i) noexcept;
   void unite(int a, int b) noexcept;
@@ -79,6 +83,8 @@ class Acquirer {
   std::vector<Run> runs_;
   std::vector<std::int32_t> parent_;  // per run; a root holds -1, or -(blob + 2) once numbered
   std::vector<Blob> blobs_;
+  std::vector<std::uint8_t> grid_;     // the scan samples, row-major, gw per row
+  std::vector<std::uint8_t> classes_;  // one grid row's classes, padded to whole words
   std::vector<std::uint32_t> histogram_;
 };
 

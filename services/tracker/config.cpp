@@ -1,6 +1,8 @@
 #include "services/tracker/config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace tweezers::tracker {
 namespace {
@@ -17,7 +19,7 @@ double read_positive(const ConfigMap& m, const std::string& key, double fallback
 }
 
 void read_acquisition(const ConfigMap& m, AcquisitionConfig& c) {
-  c.subsample = read_int(m, "subsample", c.subsample, 1, 16);
+  c.subsample = read_int(m, "subsample", c.subsample, 1, 64);
   c.bright_delta = m.number_or("bright_delta", c.bright_delta, Bounds{.min = 1.0, .max = 254.0});
   c.dark_delta = m.number_or("dark_delta", c.dark_delta, Bounds{.min = 1.0, .max = 254.0});
   c.min_target_samples = read_int(m, "min_target_samples", c.min_target_samples, 1, 1e6);
@@ -49,6 +51,8 @@ void read_tip(const ConfigMap& m, TipConfig& c) {
       m.number_or("section_spacing_px", c.section_spacing_px, Bounds{.min = 0.5, .max = 50.0});
   c.half_width_px = m.number_or("half_width_px", c.half_width_px, Bounds{.min = 3.0, .max = 200.0});
   c.search_px = m.number_or("search_px", c.search_px, Bounds{.min = 2.0, .max = 100.0});
+  c.shaft_width_px =
+      m.number_or("shaft_width_px", c.shaft_width_px, Bounds{.min = 2.0, .max = 400.0});
   c.min_quality = m.number_or("min_quality", c.min_quality, Bounds{.min = 0.0, .max = 1.0});
   if (auto marker = m.map_if("marker")) {
     c.marker = marker->boolean("enabled");
@@ -75,14 +79,23 @@ void read_filter(const ConfigMap& m, FilterConfig& c) {
 
 }  // namespace
 
+int scan_step_for(double min_radius_px, double shaft_width_px) noexcept {
+  const double step =
+      std::floor(std::min(min_radius_px * std::numbers::sqrt2, 0.5 * shaft_width_px));
+  return step < 1.0 ? 1 : step > 64.0 ? 64 : static_cast<int>(step);
+}
+
 TrackerConfig parse_tracker_config(const ConfigMap& root) {
   TrackerConfig c;
   c.max_width = read_int(root, "max_width", c.max_width, 16, 1280);
   c.max_height = read_int(root, "max_height", c.max_height, 16, 1024);
   c.lost_after = read_int(root, "lost_after", c.lost_after, 1, 1000);
-  if (auto m = root.map_if("acquisition")) read_acquisition(*m, c.acquisition);
+  auto acquisition = root.map_if("acquisition");
+  if (acquisition) read_acquisition(*acquisition, c.acquisition);
   if (auto m = root.map_if("target")) read_target(*m, c.target);
   if (auto m = root.map_if("tip")) read_tip(*m, c.tip);
+  if (!acquisition || !acquisition->has("subsample"))
+    c.acquisition.subsample = scan_step_for(c.target.min_radius_px, c.tip.shaft_width_px);
   if (auto m = root.map_if("filter")) read_filter(*m, c.filter);
   if (static_cast<double>(c.acquisition.subsample) > c.target.min_radius_px * 1.5)
     root.fail("acquisition",

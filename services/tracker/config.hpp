@@ -12,8 +12,17 @@ namespace tweezers::tracker {
 // along its long axis, on the side away from this border.
 enum class Side { kLeft, kRight, kTop, kBottom };
 
+// The acquisition's default scan step: the largest that still puts a sample inside every
+// target of min_radius_px (the largest circle between the points of a square grid has
+// radius step / sqrt 2) and crosses the tweezers' shaft of shaft_width_px in consecutive
+// scan rows (at most half its width), so the shaft is one blob. Larger features, faster
+// scan.
+int scan_step_for(double min_radius_px, double shaft_width_px) noexcept;
+
 struct AcquisitionConfig {
-  int subsample = 8;           // scan every n-th pixel of every n-th row
+  // Scan every n-th pixel of every n-th row; when not configured,
+  // scan_step_for(target.min_radius_px, tip.shaft_width_px) (8 for the defaults).
+  int subsample = 8;
   double bright_delta = 40.0;  // grey levels above the background for the target
   double dark_delta = 30.0;    // grey levels below the background for the tweezers
   int min_target_samples = 2;  // subsampled pixels a target candidate needs
@@ -34,8 +43,9 @@ struct TipConfig {
   int sections = 10;              // cross-sections behind the tip that give the axis
   double section_start_px = 3.0;  // first cross-section's distance behind the tip
   double section_spacing_px = 2.0;
-  double half_width_px = 16.0;  // cross-section search half-length
-  double search_px = 24.0;      // axial search beyond the predicted tip
+  double half_width_px = 16.0;   // cross-section search half-length
+  double search_px = 24.0;       // axial search beyond the predicted tip
+  double shaft_width_px = 24.0;  // the silhouette's width away from its point (scan step)
   double min_quality = 0.3;
   // A bright round marker at the tip: when enabled the tip is the marker's centre, found
   // near the silhouette's extreme, instead of the extreme itself.

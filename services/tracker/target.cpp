@@ -21,6 +21,38 @@ constexpr double kFineStep = 0.5;
 constexpr double kCoarseStep = 1.0;
 // How far (in bright_delta) the level outside the edge may be from the frame's background.
 constexpr double kOutsideTolerance = 0.75;
+
+// Walks from (x, y) along (dx, dy) in whole pixels while the level is >= thr, at most
+// max_steps; the edge is interpolated between the last pixel above and the first below.
+// False when the walk leaves the image or does not end within max_steps.
+bool chord_end(const ImageView& img, int x, int y, int dx, int dy, int max_steps, double thr,
+               double& edge) noexcept {
+  double inside = img.at(x, y);
+  for (int k = 1; k <= max_steps; ++k) {
+    const int px = x + k * dx, py = y + k * dy;
+    if (px < 0 || py < 0 || px >= img.width || py >= img.height) return false;
+    const double v = img.at(px, py);
+    if (v < thr) {
+      edge = (k - 1) + (inside - thr) / (inside - v);
+      return true;
+    }
+    inside = v;
+  }
+  return false;
+}
+
+// Midpoint and length of the chord through (x, y) along (dx, dy), in pixels along it.
+bool chord(const ImageView& img, int x, int y, int dx, int dy, int max_steps, double thr,
+           double& mid, double& length) noexcept {
+  if (img.at(x, y) < thr) return false;
+  double plus = 0, minus = 0;
+  if (!chord_end(img, x, y, dx, dy, max_steps, thr, plus) ||
+      !chord_end(img, x, y, -dx, -dy, max_steps, thr, minus))
+    return false;
+  mid = 0.5 * (plus - minus);
+  length = plus + minus;
+  return true;
+}
 }  // namespace
 
 TargetRefiner::TargetRefiner(const TargetConfig& config, double bright_delta)
@@ -57,10 +89,7 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
     // The image is convex: both ends inside means every sample is.
     if (!img.contains(cx + c * t0, cy + s * t0) || !img.contains(cx + c * tn, cy + s * tn))
       continue;
-    for (int j = 0; j < n; ++j) {
-      const double t = t0 + j * step;
-      p[j] = bilinear_inside(img, cx + c * t, cy + s * t);
-    }
+    sample_line_inside(img, cx + c * t0, cy + s * t0, c * step, s * step, n, p);
     // Walk in from the outside: the disc's interior shading cannot fake an edge there.
     // The first threshold sits above this ray's own far outside level, which may be the
     // table rather than the backdrop.
@@ -97,6 +126,32 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
   return found;
 }
 
+bool TargetRefiner::centre_on_chords(const ImageView& img, double x0, double y0, double background,
+                                     double& cx, double& cy, double& r) const noexcept {
+  // Every chord's midpoint lies on the perpendicular through the centre: a row through
+  // the coarse centre gives x, the column through that x gives y and the diameter, and a
+  // row through that y checks it (a disc cut by the tweezers or merged with a neighbour
+  // gives chords that disagree, and the caller falls back to its coarse round).
+  const double thr = background + 0.5 * bright_delta_;
+  const int max_steps = static_cast<int>(2.0 * config_.max_radius_px) + 2;
+  auto px = [&](double v, int size) { return std::clamp(static_cast<int>(v + 0.5), 0, size - 1); };
+  int x = px(x0, img.width), y = px(y0, img.height);
+  double mid = 0, across = 0, down = 0;
+  if (!chord(img, x, y, 1, 0, max_steps, thr, mid, across)) return false;
+  const double mx = x + mid;
+  x = px(mx, img.width);
+  if (!chord(img, x, y, 0, 1, max_steps, thr, mid, down)) return false;
+  const double my = y + mid;
+  y = px(my, img.height);
+  if (!chord(img, x, y, 1, 0, max_steps, thr, mid, across)) return false;
+  // Both chords now pass within half a pixel of the centre: both are diameters.
+  if (std::abs(across - down) > kFineRange) return false;
+  cx = x + mid;
+  cy = my;
+  r = 0.25 * (across + down);
+  return r >= config_.min_radius_px && r <= config_.max_radius_px;
+}
+
 void TargetRefiner::measure(const ImageView& img, double x0, double y0, double r0,
                             double background, bool predicted, TargetMeasurement& out) noexcept {
   out = TargetMeasurement{};
@@ -116,9 +171,12 @@ void TargetRefiner::measure(const ImageView& img, double x0, double y0, double r
     r = fit.r;
     return true;
   };
-  // Tracking: a prediction within a pixel or so needs one fine round. Otherwise (or when
-  // that fails) a coarse round with a fixed threshold first brings the centre there.
-  const bool tracked = predicted && round(kFineRange, kFineStep, true);
+  // Tracking: a prediction within a pixel or so needs one fine round, and so does a coarse
+  // position centred on the disc's chords. Otherwise (or when that fails) a coarse round
+  // with a fixed threshold first brings the centre there.
+  bool centred = predicted;
+  if (!predicted) centred = centre_on_chords(img, x0, y0, background, cx, cy, r);
+  const bool tracked = centred && round(kFineRange, kFineStep, true);
   if (!tracked) {
     cx = x0;
     cy = y0;

@@ -35,6 +35,10 @@ class TargetRefiner {
                bool predicted, TargetMeasurement& out) noexcept;
 
  private:
+  // Centre and radius from full-resolution chords through a coarse centre (acquisition);
+  // false when the chords do not describe one disc.
+  bool centre_on_chords(const ImageView& img, double x0, double y0, double background, double& cx,
+                        double& cy, double& r) const noexcept;
   // One round of radial edge searches; returns the number of edge points found.
   int search(const ImageView& img, double cx, double cy, double r, double range, double step,
              double background, bool local_threshold) noexcept;

@@ -61,10 +61,11 @@ bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, 
   const double h = half_width;
   const int n = std::min(kMaxSamples, static_cast<int>(2.0 * h / kSectionStep) + 1);
   double* p = profile_.data();
-  for (int j = 0; j < n; ++j) {
-    const double t = -h + j * kSectionStep;
-    if (!sample_bilinear(img, cx + nx * t, cy + ny * t, p[j])) return false;
-  }
+  // The image is convex: both ends inside means every sample is.
+  const double xa = cx - nx * h, ya = cy - ny * h;
+  const double tn = -h + (n - 1) * kSectionStep;
+  if (!img.contains(xa, ya) || !img.contains(cx + nx * tn, cy + ny * tn)) return false;
+  sample_line_inside(img, xa, ya, nx * kSectionStep, ny * kSectionStep, n, p);
   const int kmin = static_cast<int>(std::min_element(p, p + n) - p);
   if (p[kmin] > 0.5 * (dark + background)) return false;
   double l = 0, r = 0, out_l = background, out_r = background;

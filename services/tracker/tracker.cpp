@@ -1,5 +1,7 @@
 #include "services/tracker/tracker.hpp"
 
+#include <algorithm>
+
 #include "common/clock.hpp"
 #include "services/tracker/marker.hpp"
 
@@ -45,6 +47,20 @@ void Tracker::reset() noexcept {
   tip_track_ = Track{};
   target_filter_.reset();
   tip_filter_.reset();
+}
+
+double Tracker::target_reach(double radius) const noexcept {
+  // The rays' far end (target.cpp: search range plus the outside levels' 3 px).
+  return std::clamp(radius, config_.target.min_radius_px, config_.target.max_radius_px) +
+         config_.target.search_px + 4.0;
+}
+
+double Tracker::tip_reach() const noexcept {
+  // The cross-sections behind the tip and the axial search beyond it (tip.cpp).
+  const TipConfig& t = config_.tip;
+  const double behind = t.section_start_px + t.sections * t.section_spacing_px;
+  const double half = t.marker ? t.search_px + t.marker_max_radius_px : t.half_width_px;
+  return std::max(behind, t.search_px) + half;
 }
 
 void Tracker::miss(Track& t) noexcept {
@@ -104,17 +120,23 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t exposure_start_ns, 
   target_m_ = TargetMeasurement{};
   tip_m_ = TipMeasurement{};
 
-  // Tracking: measure around the filters' predictions for this frame's stamp.
+  // Tracking: measure around the filters' predictions for this frame's stamp (both
+  // regions asked for first, so their cache misses overlap).
+  double target_u = 0, target_v = 0, tip_u = 0, tip_v = 0;
   if (target_track_.tracking) {
-    double u = 0, v = 0;
-    target_filter_.predict(stamp_ns, u, v);
-    measure_target(img, u - ox, v - oy, radius_, true);
+    target_filter_.predict(stamp_ns, target_u, target_v);
+    prefetch_box(img, target_u - ox, target_v - oy, target_reach(radius_));
+  }
+  if (tip_track_.tracking) {
+    tip_filter_.predict(stamp_ns, tip_u, tip_v);
+    prefetch_box(img, tip_u - ox, tip_v - oy, tip_reach());
+  }
+  if (target_track_.tracking) {
+    measure_target(img, target_u - ox, target_v - oy, radius_, true);
     if (!target_m_.valid) miss(target_track_);
   }
   if (tip_track_.tracking) {
-    double u = 0, v = 0;
-    tip_filter_.predict(stamp_ns, u, v);
-    measure_tip(img, u - ox, v - oy, axis_x_, axis_y_, true);
+    measure_tip(img, tip_u - ox, tip_v - oy, axis_x_, axis_y_, true);
     if (!tip_m_.valid) miss(tip_track_);
   }
 
@@ -123,6 +145,12 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t exposure_start_ns, 
     acquirer_.run(img, acq_);
     out.acquisition_ran = true;
     background_ = acq_.background;
+    // The coarse positions are off by up to a scan step.
+    const double slack = config_.acquisition.subsample;
+    if (!target_track_.tracking && acq_.target.found)
+      prefetch_box(img, acq_.target.x, acq_.target.y, target_reach(acq_.target.radius) + slack);
+    if (!tip_track_.tracking && acq_.tweezers.found)
+      prefetch_box(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, tip_reach() + slack);
     if (!target_track_.tracking && acq_.target.found) {
       measure_target(img, acq_.target.x, acq_.target.y, acq_.target.radius, false);
       if (target_m_.valid) {

@@ -65,6 +65,9 @@ class Tracker {
   void measure_tip(const ImageView& img, double x, double y, double ax, double ay,
                    bool predicted) noexcept;
   void miss(Track& t) noexcept;
+  // Half-size of the square around a feature that its refiner reads.
+  double target_reach(double radius) const noexcept;
+  double tip_reach() const noexcept;
 
   const TrackerConfig config_;
   Acquirer acquirer_;

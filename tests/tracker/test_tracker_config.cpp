@@ -41,6 +41,17 @@ TEST(TrackerConfig, ReadsValues) {
   EXPECT_TRUE(parse("tip: {marker: {enabled: true}}\n").tip.marker);
 }
 
+TEST(TrackerConfig, TheScanStepFollowsTheSmallestTargetUnlessSet) {
+  EXPECT_EQ(scan_step_for(6.0, 24.0), 8);                                       // 6 * sqrt 2 = 8.49
+  EXPECT_EQ(parse("target: {min_radius_px: 14}\n").acquisition.subsample, 12);  // shaft 24 / 2
+  EXPECT_EQ(parse("target: {min_radius_px: 14}\ntip: {shaft_width_px: 60}\n").acquisition.subsample,
+            19);
+  EXPECT_EQ(parse("target: {min_radius_px: 2}\n").acquisition.subsample, 2);
+  EXPECT_EQ(parse("acquisition: {bright_delta: 50}\n").acquisition.subsample, 8);
+  EXPECT_EQ(
+      parse("acquisition: {subsample: 4}\ntarget: {min_radius_px: 14}\n").acquisition.subsample, 4);
+}
+
 TEST(TrackerConfig, RefusesUnknownKeysWithFileLineAndKey) {
   const std::string e = error_of("target:\n  rays: 48\n  raus: 3\n");
   EXPECT_NE(e.find("tracker.yaml:3"), std::string::npos) << e;
