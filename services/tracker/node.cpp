@@ -36,20 +36,38 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
       node.make_reader<msgs::FramePubSubType>(runtime::topics::kFrame, runtime::Role::kFrames);
   auto features = node.make_writer<msgs::FeaturesPubSubType>(runtime::topics::kFeatures,
                                                              runtime::Role::kFeatures);
+  // A trial's features must depend on its frames only, like the servo's state machine.
+  auto trials = node.make_reader<msgs::TrialControlPubSubType>(runtime::topics::kTrial,
+                                                               runtime::Role::kEvents);
   auto& bad_frames = node.counter("tracker.bad_frames");
   auto& acquisitions = node.counter("tracker.acquisitions");
   auto& target_missing = node.counter("tracker.target_missing");
   auto& tip_missing = node.counter("tracker.tip_missing");
   auto& write_failures = node.counter("tracker.write_failures");
+  auto& trial_resets = node.counter("tracker.trial_resets");
   node.start_diagnostics();
 
   Tracker tracker(config);
   TrackerOutput out;
   msgs::Features msg;
+  msgs::TrialControl trial;
   std::uint64_t seq = 0;
+  auto take_trials = [&] {
+    while (trials.take(trial)) {
+      if (trial.command() != msgs::TRIAL_START && trial.command() != msgs::TRIAL_STOP) continue;
+      tracker.reset();
+      trial_resets.add();
+      log.info("trial %llu %s: tracker reset", static_cast<unsigned long long>(trial.trial_id()),
+               trial.command() == msgs::TRIAL_START ? "start" : "stop");
+    }
+  };
   log.info("tracking camera/frame -> vision/features (domain %d)", node.options().domain_id);
   while (!shutdown.requested()) {
+    take_trials();
     if (!frames.wait(std::chrono::milliseconds(100))) continue;
+    // A start that came while waiting applies to this frame: the sim sends a trial's first
+    // frame only after the servo has answered the start, which the tracker heard too.
+    take_trials();
     frames.take_loaned([&](const msgs::Frame& f, const auto&) {
       const std::uint64_t received = common::monotonic_ns();
       const FrameGeometry g{f.width(), f.height(),       f.roi_x(),

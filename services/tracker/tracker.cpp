@@ -47,6 +47,16 @@ void Tracker::reset() noexcept {
   tip_track_ = Track{};
   target_filter_.reset();
   tip_filter_.reset();
+  // Everything a past frame left behind, so the next frames alone decide what comes out.
+  acq_ = AcquisitionResult{};
+  target_m_ = TargetMeasurement{};
+  tip_m_ = TipMeasurement{};
+  background_ = 0.0;
+  dark_ = 0.0;
+  radius_ = 0.0;
+  marker_radius_ = 0.0;
+  axis_x_ = 1.0;
+  axis_y_ = 0.0;
 }
 
 double Tracker::target_reach(double radius) const noexcept {

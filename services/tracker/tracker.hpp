@@ -52,7 +52,9 @@ class Tracker {
   // exposure time (Frame.exposure_us, 0 = unknown or negligible).
   StepStatus step(const ImageView& img, std::uint64_t exposure_start_ns, TrackerOutput& out,
                   std::uint32_t exposure_us = 0) noexcept;
-  // Forget both tracks: the next step acquires over the whole frame.
+  // Forget both tracks and every level, size and axis learnt from past frames (a new
+  // trial): the next step acquires over the whole frame, and from then on the output is
+  // what a new Tracker would give on the same frames.
   void reset() noexcept;
   const TrackerConfig& config() const noexcept { return config_; }
 

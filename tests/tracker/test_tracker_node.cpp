@@ -103,6 +103,31 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
     }
   }
   EXPECT_GE(valid, 20);
+
+  // A trial start on system/trial resets the tracker (its counter on system/diagnostics).
+  auto trial = node.make_writer<msgs::TrialControlPubSubType>(runtime::topics::kTrial,
+                                                              runtime::Role::kEvents);
+  auto diagnostics = node.make_reader<msgs::DiagnosticsPubSubType>(runtime::topics::kDiagnostics,
+                                                                   runtime::Role::kDiagnostics);
+  ASSERT_TRUE(trial.wait_for_matched(1, std::chrono::seconds(10)));
+  msgs::TrialControl start;
+  start.trial_id(7);
+  start.command(msgs::TRIAL_START);
+  start.scenario("plane_slide");
+  trial.write(start);
+  std::uint64_t resets = 0;
+  msgs::Diagnostics d;
+  const auto diag_end = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (resets == 0 && std::chrono::steady_clock::now() < diag_end) {
+    if (!diagnostics.wait(std::chrono::milliseconds(200))) continue;
+    while (diagnostics.take(d)) {
+      if (d.node().to_string() != "tracker") continue;
+      for (const auto& c : d.counters()) {
+        if (c.name().to_string() == "tracker.trial_resets") resets = c.value();
+      }
+    }
+  }
+  EXPECT_EQ(resets, 1U) << "the tracker did not report the reset of trial 7";
   std::remove(config.c_str());
 }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <string>
+#include <utility>
 
 #include "services/tracker/tracker.hpp"
 #include "tests/tracker/scene_helper.hpp"
@@ -217,6 +219,55 @@ TEST(TrackerTracking, MarkerModeReportsTheMarkersCentreAsTheTip) {
     EXPECT_FALSE(out.target.valid);  // a 4 px bead is no target
     if (k > 0) {
       EXPECT_FALSE(out.tip.acquired);
+    }
+  }
+}
+
+// A new trial (system/trial) resets the tracker: from then on it gives exactly what a new
+// tracker gives on the same frames, although the previous trial's motion goes on.
+TEST(TrackerTracking, ResetMakesTheOutputDependOnTheFollowingFramesOnly) {
+  sim_render::Renderer renderer(sensor(2.0));
+  TrackerConfig config;
+  Tracker used(config), carried(config), fresh(config);
+  TrackerOutput a, b, c;
+  auto frame = [&](int k) {
+    return render(renderer, scene(1000 - 2.0 * k, 400 + 0.5 * k, 22, 400 + 0.8 * k, 600, k));
+  };
+  for (int k = 0; k < 15; ++k) {
+    const auto f = frame(k);
+    ASSERT_EQ(used.step(f.view(), 5'000'000 + k * kPeriodNs, a), StepStatus::kOk);
+    ASSERT_EQ(carried.step(f.view(), 5'000'000 + k * kPeriodNs, c), StepStatus::kOk);
+  }
+  ASSERT_TRUE(a.target.valid && a.tip.valid);
+  used.reset();
+  for (int k = 15; k < 25; ++k) {
+    const auto f = frame(k);
+    const std::uint64_t stamp = 5'000'000 + k * kPeriodNs;
+    ASSERT_EQ(used.step(f.view(), stamp, a), StepStatus::kOk);
+    ASSERT_EQ(fresh.step(f.view(), stamp, b), StepStatus::kOk);
+    ASSERT_EQ(carried.step(f.view(), stamp, c), StepStatus::kOk);
+    SCOPED_TRACE("frame " + std::to_string(k));
+    for (const auto& [x, y] : {std::pair{a.target, b.target}, std::pair{a.tip, b.tip}}) {
+      EXPECT_EQ(x.valid, y.valid);
+      EXPECT_EQ(x.acquired, y.acquired);
+      EXPECT_EQ(x.quality, y.quality);
+      EXPECT_EQ(x.u, y.u);
+      EXPECT_EQ(x.v, y.v);
+      EXPECT_EQ(x.du, y.du);
+      EXPECT_EQ(x.dv, y.dv);
+      EXPECT_EQ(x.measured_u, y.measured_u);
+      EXPECT_EQ(x.measured_v, y.measured_v);
+    }
+    EXPECT_EQ(a.target_radius_px, b.target_radius_px);
+    EXPECT_EQ(a.tip_axis_u, b.tip_axis_u);
+    EXPECT_EQ(a.background, b.background);
+    EXPECT_EQ(a.acquisition_ran, b.acquisition_ran);
+    if (k == 15) {
+      // Without the reset the previous trial's track and velocity carry on.
+      EXPECT_TRUE(a.target.acquired);
+      EXPECT_EQ(a.target.du, 0.0);
+      EXPECT_FALSE(c.target.acquired);
+      EXPECT_LT(c.target.du, -1000.0);
     }
   }
 }
