@@ -169,12 +169,22 @@ int Acquirer::label_runs(int gw, int gh, double bright_thr, double dark_thr,
   int prev_begin = 0, prev_end = 0;
   for (int gy = 0; gy < gh; ++gy) {
     const std::uint8_t* g = grid_.data() + static_cast<std::ptrdiff_t>(gy) * gw;
-    // Branch-free, so the compiler vectorises it: most samples are background.
+    const int row_begin = runs;
+    // Most rows are all background: their range of levels says so without classifying
+    // each sample (both loops are branch-free, so the compiler vectorises them).
+    std::uint8_t row_min = 255, row_max = 0;
+    for (int gx = 0; gx < gw; ++gx) {
+      row_min = std::min(row_min, g[gx]);
+      row_max = std::max(row_max, g[gx]);
+    }
+    if ((dark_bit == kNone || row_min > lo) && (bright_bit == kNone || row_max < hi)) {
+      prev_begin = prev_end = runs;
+      continue;
+    }
     for (int gx = 0; gx < gw; ++gx) {
       const std::uint8_t v = g[gx];
       cls[gx] = static_cast<std::uint8_t>((v >= hi ? bright_bit : 0) | (v <= lo ? dark_bit : 0));
     }
-    const int row_begin = runs;
     std::uint8_t open = kNone;
     for (int gx = 0; gx < gw;) {
       // Eight background samples at a time.
@@ -367,8 +377,8 @@ void Acquirer::pick_tweezers(const ImageView& img, int runs, int blobs,
     py += ay;
     bool dark = false;
     for (int off = -kTipWalkHalfWidth; off <= kTipWalkHalfWidth && !dark; ++off) {
-      const int x = static_cast<int>(std::lround(px + nx * off));
-      const int y = static_cast<int>(std::lround(py + ny * off));
+      const int x = round_to_int(px + nx * off);
+      const int y = round_to_int(py + ny * off);
       if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
       dark = img.at(x, y) < dark_thr;
     }

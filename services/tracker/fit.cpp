@@ -38,6 +38,11 @@ double median_inplace(double* v, int n) noexcept {
 
 namespace {
 
+// Pixel distances need none of std::hypot's care for overflow, and it is a library call.
+double distance(double dx, double dy) noexcept {
+  return std::sqrt(dx * dx + dy * dy);
+}
+
 // Mean of the used points (mx, my); returns how many were used (0 leaves the means 0).
 int masked_mean(const double* x, const double* y, const bool* use, int n, double& mx,
                 double& my) noexcept {
@@ -96,7 +101,7 @@ double rms_residual(const CircleFit& f, const double* x, const double* y, const 
   int m = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
-    const double d = std::hypot(x[i] - f.cx, y[i] - f.cy) - f.r;
+    const double d = distance(x[i] - f.cx, y[i] - f.cy) - f.r;
     s += d * d;
     ++m;
   }
@@ -111,13 +116,13 @@ CircleFit fit_circle(const double* x, const double* y, bool* use, double* residu
   if (!f.ok) return f;
   int m = 0;
   for (int i = 0; i < n; ++i) {
-    if (use[i]) residual[m++] = std::abs(std::hypot(x[i] - f.cx, y[i] - f.cy) - f.r);
+    if (use[i]) residual[m++] = std::abs(distance(x[i] - f.cx, y[i] - f.cy) - f.r);
   }
   const double mad = median_inplace(residual, m);
   const double limit = std::max(3.0 * 1.4826 * mad, reject_floor);
   bool dropped = false;
   for (int i = 0; i < n; ++i) {
-    if (use[i] && std::abs(std::hypot(x[i] - f.cx, y[i] - f.cy) - f.r) > limit) {
+    if (use[i] && std::abs(distance(x[i] - f.cx, y[i] - f.cy) - f.r) > limit) {
       use[i] = false;
       dropped = true;
     }

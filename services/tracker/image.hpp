@@ -9,6 +9,12 @@
 
 namespace tweezers::tracker {
 
+// Nearest integer, halves away from zero, as std::lround for the pixel and sample
+// indices here (well inside int), but inline: lround is a library call.
+inline int round_to_int(double v) noexcept {
+  return static_cast<int>(v >= 0.0 ? v + 0.5 : v - 0.5);
+}
+
 struct ImageView {
   const std::uint8_t* data = nullptr;
   int width = 0;

@@ -81,7 +81,7 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
   const double tn = t0 + (n - 1) * step;
   const double fixed_thr = background + 0.5 * bright_delta_;
   double* p = profile_.data();
-  auto index_of = [&](double t) { return static_cast<int>(std::lround((t - t0) / step)); };
+  auto index_of = [&](double t) { return round_to_int((t - t0) / step); };
   int found = 0;
   for (std::size_t k = 0; k < cos_.size(); ++k) {
     use_[k] = false;

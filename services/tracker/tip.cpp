@@ -32,8 +32,8 @@ constexpr double kInsideMinWidth = 3.0;
 bool refined_crossing(const double* p, int n, int from, int dir, double step, double inside,
                       double guess_outside, double& pos, double* outside_out = nullptr) {
   if (!find_crossing(p, n, from, dir, 0.5 * (inside + guess_outside), pos)) return false;
-  const int near = static_cast<int>(std::lround(pos + dir * kLevelNear / step));
-  const int far = static_cast<int>(std::lround(pos + dir * kLevelFar / step));
+  const int near = round_to_int(pos + dir * kLevelNear / step);
+  const int far = round_to_int(pos + dir * kLevelFar / step);
   double outside = 0;
   if (!mean_range(p, n, std::min(near, far), std::max(near, far), outside)) return false;
   if (outside - inside < 0.25 * (guess_outside - inside)) return false;
@@ -78,7 +78,7 @@ bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, 
     // The dark area across the section: unlike the crossings, unbiased however narrow the
     // strip (a strip under ~3 px never reaches full darkness between bilinear samples).
     // Summed over the run plus the anti-aliasing ramps, against the levels just outside.
-    const int margin = static_cast<int>(std::lround(kAreaMargin / kSectionStep));
+    const int margin = round_to_int(kAreaMargin / kSectionStep);
     const int j0 = std::max(0, static_cast<int>(std::floor(l)) - margin);
     const int j1 = std::min(n - 1, static_cast<int>(std::ceil(r)) + margin);
     double area = 0;
@@ -213,8 +213,8 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
   double pos = 0;
   if (!refined_crossing(p, valid_n, 0, +1, kAxialStep, inside, background, pos)) return;
   // Re-read the inside level just behind the end: a narrow tip is not fully dark.
-  const int near = static_cast<int>(std::lround(pos - kLevelNear / kAxialStep));
-  const int far = static_cast<int>(std::lround(pos - kLevelFar / kAxialStep));
+  const int near = round_to_int(pos - kLevelNear / kAxialStep);
+  const int far = round_to_int(pos - kLevelFar / kAxialStep);
   double local_inside = inside;
   if (mean_range(p, valid_n, far, near, local_inside) && local_inside < inside + dark_delta_) {
     double refined = 0;
