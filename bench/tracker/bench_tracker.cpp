@@ -123,6 +123,36 @@ void BM_AcquisitionScanOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_AcquisitionScanOnly)->Unit(benchmark::kMicrosecond);
 
+// What the tracker does to acquire the target alone (the scan still labels the tweezers
+// too): the like-for-like comparison with vpDot2's search, which finds only the disc.
+void run_target_acquisition(benchmark::State& state, const tracker::TrackerConfig& c) {
+  const auto& f = frames();
+  tracker::Acquirer acq(c.acquisition, c.target, c.tip, 1280, 1024);
+  tracker::TargetRefiner refiner(c.target, c.acquisition.bright_delta);
+  tracker::AcquisitionResult r;
+  tracker::TargetMeasurement m;
+  Rms target;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Frame& fr = f[i++ % f.size()];
+    acq.run(fr.view(), r);
+    if (r.target.found) {
+      refiner.measure(fr.view(), r.target.x, r.target.y, r.target.radius, r.background, false, m);
+      if (m.valid) target.add(m.x - fr.target_u, m.y - fr.target_v);
+    }
+    benchmark::DoNotOptimize(m);
+  }
+  state.counters["target_rms_px"] = target.value();
+  state.counters["found_frac"] =
+      static_cast<double>(target.n) / static_cast<double>(state.iterations());
+  state.counters["scan_step_px"] = c.acquisition.subsample;
+}
+
+void BM_TargetAcquisition(benchmark::State& state) {
+  run_target_acquisition(state, tracker::TrackerConfig{});
+}
+BENCHMARK(BM_TargetAcquisition)->Unit(benchmark::kMicrosecond);
+
 // Tracking both features in their ROIs (one Tracker::step per frame, no acquisition).
 void BM_TrackerRoiTracking(benchmark::State& state) {
   const auto& f = frames();
@@ -215,6 +245,16 @@ void BM_TrackerAcquisitionSizeMatched(benchmark::State& state) {
   run_acquisition(state, config);
 }
 BENCHMARK(BM_TrackerAcquisitionSizeMatched)->Unit(benchmark::kMicrosecond);
+
+void BM_TargetAcquisitionSizeMatched(benchmark::State& state) {
+  bench::VispDot2 dot;
+  tracker::TrackerConfig config;
+  config.target.min_radius_px = dot.size_precision() * frames()[0].radius;
+  config.acquisition.subsample =
+      tracker::scan_step_for(config.target.min_radius_px, config.tip.shaft_width_px);
+  run_target_acquisition(state, config);
+}
+BENCHMARK(BM_TargetAcquisitionSizeMatched)->Unit(benchmark::kMicrosecond);
 
 // vpDot2 finding the disc over the whole frame (searchDotsInArea with a reference dot).
 void BM_VispDot2Acquisition(benchmark::State& state) {

@@ -4,6 +4,7 @@
 // coordinates (the OpenCV convention), so a feature at local (x, y) is reported at
 // (origin_x + x, origin_y + y) in full-sensor pixels.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -91,9 +92,15 @@ inline void sample_line_inside(const ImageView& img, double x0, double y0, doubl
   const int y_last = img.height - 2;
   const std::uint8_t* data = img.data;
   const std::ptrdiff_t stride = img.stride;
-  for (int j = 0; j < n; ++j) {
-    const double x = x0 + j * dx;
-    const double y = y0 + j * dy;
+  // Grey levels as doubles from a table: a load is cheaper than an int -> double conversion
+  // (and its dependency-breaking zeroing), and the values and differences are the same.
+  static constexpr auto kLevel = [] {
+    std::array<double, 256> t{};
+    for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = i;
+    return t;
+  }();
+  double x = x0, y = y0;
+  for (int j = 0; j < n; ++j, x += dx, y += dy) {
     int xi = static_cast<int>(x);
     int yi = static_cast<int>(y);
     xi = xi < x_last ? xi : x_last;
@@ -101,9 +108,9 @@ inline void sample_line_inside(const ImageView& img, double x0, double y0, doubl
     const double fx = x - xi;
     const double fy = y - yi;
     const std::uint8_t* p = data + static_cast<std::ptrdiff_t>(yi) * stride + xi;
-    const int a = p[0], c = p[stride];
-    const double top = a + fx * (p[1] - a);
-    const double bottom = c + fx * (p[stride + 1] - c);
+    const double a = kLevel[p[0]], c = kLevel[p[stride]];
+    const double top = a + fx * (kLevel[p[1]] - a);
+    const double bottom = c + fx * (kLevel[p[stride + 1]] - c);
     out[j] = top + fy * (bottom - top);
   }
 }
