@@ -98,6 +98,7 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
                        options_.participant_profile + "'");
   }
   pqos.name(options_.name);
+  apply_fault_transport(options_.fault, options_.name, pqos, log_);
   participant_ = factory->create_participant(options_.domain_id, pqos);
   if (participant_ == nullptr) {
     throw RuntimeError("cannot create a DDS participant on domain " +
@@ -136,6 +137,7 @@ DataWriterQos Node::writer_qos(Role role, const EntityOverrides& o) {
     throw RuntimeError("QoS profiles have no data_writer profile '" + writer_profile(role) + "'");
   }
   apply_overrides(qos, o);
+  apply_fault_writer_qos(options_.fault, qos);
   return qos;
 }
 

@@ -30,6 +30,7 @@
 
 #include "common/log.hpp"
 #include "services/runtime/deadlines.hpp"
+#include "services/runtime/fault_transport.hpp"
 #include "services/runtime/health.hpp"
 #include "services/runtime/reader.hpp"
 #include "services/runtime/role.hpp"
@@ -50,6 +51,7 @@ struct NodeOptions {
   // Deadlines of the periodic topics derive from this (deadlines.hpp); applied to
   // every writer and reader unless EntityOverrides::deadline says otherwise.
   DeadlinePolicy deadlines;
+  FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
 };
 
 // Per-entity changes on top of the role's XML profile.

@@ -41,6 +41,7 @@ NodeOptions node_options(const common::Cli& cli) {
   if (o.deadlines.camera_rate_hz < 0.0 || o.deadlines.camera_rate_hz > 100000.0) {
     throw common::CliError("--camera-rate must be 0 (no deadlines) or a rate up to 100000 Hz");
   }
+  o.fault = fault_options_from_env();
   return o;
 }
 
