@@ -25,6 +25,8 @@ std::string counters_json(const hw::emulator::Server& server) {
   j.key("replies").value(c.replies);
   j.key("dropped").value(c.dropped);
   j.key("silenced").value(c.silenced);
+  j.key("silent_motion").value(c.silent_motion);
+  j.key("silent_motion_window_us").value(c.silent_motion_window_ns / 1000);
   j.key("wrong_model").value(c.wrong_model);
   j.key("oversize").value(c.oversize);
   j.key("queue_full").value(c.queue_full);

@@ -40,7 +40,12 @@ void Server::handle(std::span<const std::uint8_t> datagram, const link::Endpoint
   }
   ++counters_.commands;
   if (faults_.silent_after != 0 && counters_.replies >= faults_.silent_after) {
+    if (counters_.silenced == 0) silent_since_ns_ = now_ns;
     ++counters_.silenced;
+    if (cmd_.mode != protocol::ControlMode::kHold) {
+      ++counters_.silent_motion;
+      counters_.silent_motion_window_ns = now_ns - silent_since_ns_;
+    }
     return;
   }
   if (faults_.drop_fraction > 0.0 && coin()) {

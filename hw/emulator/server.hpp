@@ -21,10 +21,14 @@ struct FaultConfig {
 };
 
 struct ServerCounters {
-  std::uint64_t commands = 0;     // valid commands applied
-  std::uint64_t replies = 0;      // states sent
-  std::uint64_t dropped = 0;      // replies dropped by drop_fraction
-  std::uint64_t silenced = 0;     // replies not sent after silent_after
+  std::uint64_t commands = 0;  // valid commands applied
+  std::uint64_t replies = 0;   // states sent
+  std::uint64_t dropped = 0;   // replies dropped by drop_fraction
+  std::uint64_t silenced = 0;  // replies not sent after silent_after
+  // Commands that asked for motion (not hold) while silent, and how long after the first
+  // silenced command the last of them came: how soon the other side stopped moving.
+  std::uint64_t silent_motion = 0;
+  std::uint64_t silent_motion_window_ns = 0;
   std::uint64_t wrong_model = 0;  // valid datagrams for another joint order
   std::uint64_t oversize = 0;
   std::uint64_t queue_full = 0;  // delayed replies that found the queue full
@@ -63,6 +67,7 @@ class Server {
   link::UdpSocket socket_;
   FaultConfig faults_;
   ServerCounters counters_;
+  std::uint64_t silent_since_ns_ = 0;
   std::mt19937_64 rng_;
   std::uint32_t seq_ = 1;
   bool stopped_ = false;
