@@ -29,6 +29,8 @@ SimConfig load_sim_config(const std::string& path) {
       root.number("lockstep_timeout_ms", {.min = 0.1, .max = 10000.0}) * 1e6);
   c.servo_ready_timeout_ns = static_cast<std::uint64_t>(
       root.number("servo_ready_timeout_ms", {.min = 1.0, .max = 60000.0}) * 1e6);
+  c.realtime_command_max_age_ns = static_cast<std::uint64_t>(
+      root.number_or("realtime_command_max_age_ms", 50.0, {.min = 0.1, .max = 10000.0}) * 1e6);
   c.world = load_world_params(root.map("world"));
   root.finish();
   return c;

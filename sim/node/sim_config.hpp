@@ -17,6 +17,8 @@ struct SimConfig {
   bool lockstep = true;
   std::uint64_t lockstep_timeout_ns = 50'000'000;
   std::uint64_t servo_ready_timeout_ns = 500'000'000;
+  // Real time: a command written longer ago than this is not applied (counted stale).
+  std::uint64_t realtime_command_max_age_ns = 50'000'000;
   WorldParams world;
 };
 

@@ -229,6 +229,14 @@ class SimNode {
     return true;
   }
 
+  // A command answering a frame older than the one last applied, or written too long
+  // ago, would move the hand toward where the grain was: under packet loss a reliable
+  // repair can arrive late, and a restarted servo may answer old frames.
+  bool stale_in_realtime(const msgs::JointCommand& c, std::uint64_t now_ns) const {
+    if (c.trace().frame_seq() < last_applied_.frame_seq()) return true;
+    return c.trace().command_pub_ns() + config_.realtime_command_max_age_ns < now_ns;
+  }
+
   double frame_time(std::uint64_t index) const {
     return static_cast<double>(index) / scenario_->fps;
   }
@@ -380,8 +388,14 @@ class SimNode {
     msgs::JointCommand& c = *command_;
     loop.run([&] { return running_ && !shutdown_.requested(); },
              [&](std::uint64_t) {
-               // Commands apply when they arrive: the newest one wins.
-               while (commands_.take(c)) apply(c);
+               // Commands apply when they arrive: the newest fresh one wins.
+               while (commands_.take(c)) {
+                 if (stale_in_realtime(c, monotonic_ns())) {
+                   stale_.add();
+                 } else {
+                   apply(c);
+                 }
+               }
                watch_servo_status();
                publish_frame();
                ++frame_index_;
