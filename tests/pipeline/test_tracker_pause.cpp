@@ -1,19 +1,15 @@
 // Real-time pipeline: the tracker process is paused (SIGSTOP) for 50 ms during a trial.
 // The monitor must count the missed vision/features deadlines, and the servo must
 // command zero velocity while no features come, rather than keep the last velocity.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <thread>
 
-#include "common/child_process.hpp"
 #include "common/clock.hpp"
+#include "launch_log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "run_tool.hpp"
 #include "services/runtime/node.hpp"
@@ -23,62 +19,16 @@ namespace msgs = tweezers::msgs;
 using namespace std::chrono_literals;
 using tweezers::common::monotonic_ns;
 
-namespace {
-
-// tweezers-launch as a child whose output goes to a file we can read for PIDs.
-class Launch {
- public:
-  Launch(const std::vector<std::string>& args, const std::string& log) : log_(log) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    try {
-      pid_ = tweezers::common::spawn_process(args, {.stdout_fd = fd, .stderr_fd = fd});
-    } catch (const std::exception&) {
-      pid_ = -1;
-    }
-    ::close(fd);
-  }
-  ~Launch() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      int status = 0;
-      waitpid(pid_, &status, 0);
-    }
-    std::system("fastdds shm clean >/dev/null 2>&1");
-  }
-  // The PID the launcher logged for a process ("started NAME (pid N)").
-  pid_t pid_of(const std::string& name, std::chrono::seconds timeout) const {
-    const std::regex re("started " + name + " \\(pid ([0-9]+)\\)");
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-      std::ifstream in(log_);
-      std::string line;
-      std::smatch m;
-      while (std::getline(in, line)) {
-        if (std::regex_search(line, m, re)) return static_cast<pid_t>(std::stol(m[1]));
-      }
-      std::this_thread::sleep_for(100ms);
-    }
-    return -1;
-  }
-  bool started() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-  std::string log_;
-};
-
-}  // namespace
-
 TEST(Pipeline, PausedTrackerIsCountedAndTheServoHolds) {
   const int domain = test_domain();
   const std::string dir = ::testing::TempDir();
   const std::string monitor_out = dir + "pause_monitor.jsonl";
   std::remove(monitor_out.c_str());
-  Launch launch({bin("tweezers-launch"), source("config/launch/sim.yaml"), "--exit-with-parent",
-                 "--domain", std::to_string(domain), "--qos", source("config/qos/tweezers.xml"),
-                 "--set", "sim.arg=--realtime", "--set", "monitor.arg=--json-out", "--set",
-                 "monitor.arg=" + monitor_out},
-                dir + "pause_launch.log");
+  LaunchLog launch({bin("tweezers-launch"), source("config/launch/sim.yaml"), "--exit-with-parent",
+                    "--domain", std::to_string(domain), "--qos", source("config/qos/tweezers.xml"),
+                    "--set", "sim.arg=--realtime", "--set", "monitor.arg=--json-out", "--set",
+                    "monitor.arg=" + monitor_out},
+                   dir + "pause_launch.log");
   ASSERT_TRUE(launch.started());
   const pid_t tracker = launch.pid_of("tracker", 20s);
   ASSERT_GT(tracker, 0) << "no tracker in the launch log";

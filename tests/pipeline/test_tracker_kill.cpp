@@ -1,0 +1,166 @@
+// Real-time pipeline: the tracker process is killed (SIGKILL) mid-trial. The servo must
+// hold (a zero-velocity command, no velocity command until features come again), every
+// reader of vision/features (the monitor's, and this test's own) must see the tracker's
+// liveliness lost within a few leases (0.5 s in config/qos/tweezers.xml, well before the
+// 2 s participant lease would remove it anyway), and tweezers-launch must restart the
+// tracker (restart: on-failure in config/launch/sim.yaml), after which features and
+// velocity commands resume. Prints the recovery figures.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cstdio>
+#include <thread>
+
+#include "common/clock.hpp"
+#include "launch_log.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "pipeline_probe.hpp"
+#include "run_tool.hpp"
+#include "services/runtime/node.hpp"
+
+namespace tr = tweezers::runtime;
+namespace msgs = tweezers::msgs;
+using namespace std::chrono_literals;
+using tweezers::common::monotonic_ns;
+
+namespace {
+
+double ms_since(std::uint64_t t0, std::uint64_t t) {
+  return static_cast<double>(t - t0) / 1e6;
+}
+
+}  // namespace
+
+TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
+  const int domain = test_domain();
+  const std::string dir = ::testing::TempDir();
+  const std::string monitor_out = dir + "kill_monitor.jsonl";
+  std::remove(monitor_out.c_str());
+  LaunchLog launch({bin("tweezers-launch"), source("config/launch/sim.yaml"), "--exit-with-parent",
+                    "--domain", std::to_string(domain), "--qos", source("config/qos/tweezers.xml"),
+                    "--set", "sim.arg=--realtime", "--set", "monitor.arg=--json-out", "--set",
+                    "monitor.arg=" + monitor_out},
+                   dir + "kill_launch.log");
+  ASSERT_TRUE(launch.started());
+  const pid_t tracker = launch.pid_of("tracker", 20s);
+  ASSERT_GT(tracker, 0) << "no tracker in " << launch.path();
+
+  tweezers::common::Logger log("test");
+  tr::Node node(
+      {.name = "kill-test", .domain_id = domain, .qos_file = source("config/qos/tweezers.xml")},
+      log);
+  auto trial =
+      node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents);
+  auto commands = node.make_reader<msgs::JointCommandPubSubType>(
+      tr::topics::kJointCommand, tr::Role::kCommand, {.depth = 4096});
+  // No requested deadline: this reader only watches, whatever rate the pipeline runs at.
+  auto features = node.make_reader<msgs::FeaturesPubSubType>(
+      tr::topics::kFeatures, tr::Role::kFeatures, {.deadline = 0ns, .depth = 64});
+  DiagnosticsProbe diag(node);
+  ASSERT_TRUE(trial.wait_for_matched(2, 60s)) << "sim and servo did not come up";
+  ASSERT_TRUE(commands.wait_for_matched(1, 30s));
+  ASSERT_TRUE(features.wait_for_matched(1, 30s)) << "no tracker matched vision/features";
+  std::this_thread::sleep_for(500ms);
+
+  // Trials are started back to back (a plane_slide trial lasts at most 0.8 s), so frames
+  // flow whenever the restarted tracker is ready for them.
+  std::uint64_t trial_id = 100;
+  std::uint64_t trial_started = 0;
+  auto keep_trials_running = [&](std::uint64_t now) {
+    if (trial_started != 0 && now - trial_started < 700'000'000ULL) return;
+    msgs::TrialControl start;
+    start.trial_id(++trial_id);
+    start.command(msgs::TRIAL_START);
+    start.scenario("plane_slide");
+    start.seed(trial_id);
+    trial.write(start);
+    trial_started = now;
+  };
+
+  msgs::JointCommand c;
+  msgs::Features f;
+  int before = 0;
+  const std::uint64_t t_run = monotonic_ns() + 10'000'000'000ULL;
+  while (monotonic_ns() < t_run && before < 10) {
+    keep_trials_running(monotonic_ns());
+    commands.wait(5ms);
+    while (commands.take(c)) before += c.mode() == msgs::COMMAND_VELOCITY;
+    while (features.take(f)) {
+    }
+  }
+  ASSERT_GE(before, 10) << "the servo sent no velocity commands before the kill";
+  const std::uint64_t lost_before = features.health().liveliness_lost.load();
+
+  const std::uint64_t t_kill = monotonic_ns();
+  ASSERT_EQ(kill(tracker, SIGKILL), 0);
+  bool held = false;
+  int velocity_while_dead = 0;
+  std::uint64_t t_lost = 0, t_restarted = 0, t_features = 0, t_velocity = 0;
+  pid_t restarted = -1;
+  const std::uint64_t t_give_up = t_kill + 40'000'000'000ULL;
+  while (monotonic_ns() < t_give_up && t_velocity == 0) {
+    const std::uint64_t now = monotonic_ns();
+    keep_trials_running(now);
+    commands.wait(2ms);
+    if (t_lost == 0 && features.health().liveliness_lost.load() > lost_before) t_lost = now;
+    if (restarted < 0) {
+      const auto pids = launch.pids_of("tracker");
+      if (pids.size() >= 2) {
+        restarted = pids[1];
+        t_restarted = monotonic_ns();
+      }
+    }
+    // Features taken before the restart are the killed tracker's last, in flight.
+    while (features.take(f)) {
+      if (restarted > 0 && t_features == 0) t_features = monotonic_ns();
+    }
+    while (commands.take(c)) {
+      if (c.mode() == msgs::COMMAND_HOLD) {
+        bool zero = true;
+        for (std::size_t i = 0; i < c.count(); ++i) zero = zero && c.qdot_d()[i] == 0.0;
+        held = held || zero;
+      } else if (c.mode() == msgs::COMMAND_VELOCITY) {
+        if (t_features != 0) {
+          t_velocity = monotonic_ns();
+        } else if (monotonic_ns() - t_kill > 20'000'000ULL) {
+          ++velocity_while_dead;  // older frames' commands may still arrive at first
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(held) << "no zero-velocity command after the tracker was killed";
+  EXPECT_EQ(velocity_while_dead, 0) << "velocity commands while no tracker ran";
+  ASSERT_GT(restarted, 0) << "tweezers-launch did not restart the tracker";
+  EXPECT_NE(restarted, tracker);
+  ASSERT_NE(t_lost, 0u) << "this test's features reader saw no liveliness lost";
+  // Generous: the lease is 0.5 s; below the 2 s participant lease it is liveliness,
+  // not the participant's removal, that told.
+  EXPECT_LT(ms_since(t_kill, t_lost), 1900.0);
+  ASSERT_NE(t_features, 0u) << "no features from the restarted tracker";
+  ASSERT_NE(t_velocity, 0u) << "the servo did not resume after the restart";
+  EXPECT_LT(ms_since(t_kill, t_velocity), 30000.0);
+
+  // The monitor's 1 s reports carry the liveliness loss on vision/features.
+  std::uint64_t t_monitor = 0;
+  const std::uint64_t t_report = monotonic_ns() + 5'000'000'000ULL;
+  while (monotonic_ns() < t_report && t_monitor == 0) {
+    std::this_thread::sleep_for(200ms);
+    t_monitor = monitor_first_stamp(monitor_out, "vision/features", "liveliness_lost", 1);
+  }
+  ASSERT_NE(t_monitor, 0u) << "the monitor reported no liveliness lost on vision/features";
+  EXPECT_GT(t_monitor, t_kill);
+  EXPECT_EQ(launch.count_lines("restart 1 of"), 1) << "only the killed tracker restarts";
+
+  // The sim applied nothing it should not have.
+  std::this_thread::sleep_for(1200ms);  // one more diagnostics report
+  EXPECT_EQ(diag.counter_or_zero("sim", "sim.commands_rejected"), 0u);
+  std::printf(
+      "kill -> liveliness lost (test reader) %.0f ms, -> monitor report %.0f ms, -> tracker "
+      "restarted %.0f ms, -> first features %.0f ms, -> first velocity command %.0f ms; "
+      "servo features_missing %llu, sim commands_stale %llu\n",
+      ms_since(t_kill, t_lost), ms_since(t_kill, t_monitor), ms_since(t_kill, t_restarted),
+      ms_since(t_kill, t_features), ms_since(t_kill, t_velocity),
+      static_cast<unsigned long long>(diag.counter_or_zero("servo", "features_missing")),
+      static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_stale")));
+  RecordProperty("recovery_to_velocity_ms", static_cast<int>(ms_since(t_kill, t_velocity)));
+}
