@@ -68,7 +68,14 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- vision/features: only the latest features matter -->
+    <!-- vision/features: only the latest features matter.
+         Liveliness MANUAL_BY_PARTICIPANT (the tracker asserts it by writing, and while idle),
+         not AUTOMATIC: Fast DDS 2.9 lets any participant's AUTOMATIC liveliness message
+         assert every remote AUTOMATIC writer, whoever owns it (eProsima/Fast-DDS#4373,
+         fixed by #4501 in 2.10.4/2.13, not in Debian 12's 2.9), so a killed tracker's
+         writer stayed alive until its participant's 2 s lease instead of this 0.5 s one
+         (tests/pipeline/test_tracker_kill.cpp). No other writer uses this kind, so only
+         the tracker's own participant asserts it. -->
     <data_writer profile_name="features_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -76,14 +83,14 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period></liveliness>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
-    <!-- vision/features: only the latest features matter -->
+    <!-- vision/features: only the latest features matter; liveliness as the writer's -->
     <data_reader profile_name="features_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -91,7 +98,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration></liveliness>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>

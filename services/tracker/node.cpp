@@ -49,7 +49,12 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
   std::uint64_t seq = 0;
   log.info("tracking camera/frame -> vision/features (domain %d)", node.options().domain_id);
   while (!shutdown.requested()) {
-    if (!frames.wait(std::chrono::milliseconds(100))) continue;
+    if (!frames.wait(std::chrono::milliseconds(100))) {
+      // vision/features' liveliness is manual (config/qos/tweezers.xml): writes assert
+      // it, and this does while no frames come, so an idle tracker is not reported lost.
+      features.native()->assert_liveliness();
+      continue;
+    }
     frames.take_loaned([&](const msgs::Frame& f, const auto&) {
       const std::uint64_t received = common::monotonic_ns();
       const FrameGeometry g{f.width(), f.height(),       f.roi_x(),

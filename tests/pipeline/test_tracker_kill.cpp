@@ -25,8 +25,9 @@ using tweezers::common::monotonic_ns;
 
 namespace {
 
+// -1 for an event that did not happen.
 double ms_since(std::uint64_t t0, std::uint64_t t) {
-  return static_cast<double>(t - t0) / 1e6;
+  return t == 0 ? -1.0 : static_cast<double>(t - t0) / 1e6;
 }
 
 }  // namespace
@@ -98,7 +99,10 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   std::uint64_t t_lost = 0, t_restarted = 0, t_features = 0, t_velocity = 0;
   pid_t restarted = -1;
   const std::uint64_t t_give_up = t_kill + 40'000'000'000ULL;
-  while (monotonic_ns() < t_give_up && t_velocity == 0) {
+  // Until the pipeline resumed and the loss of the old writer was seen (a quick restart
+  // can resume it within the lease).
+  while (monotonic_ns() < t_give_up &&
+         (t_velocity == 0 || (t_lost == 0 && monotonic_ns() - t_kill < 5'000'000'000ULL))) {
     const std::uint64_t now = monotonic_ns();
     keep_trials_running(now);
     commands.wait(2ms);
@@ -121,21 +125,27 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
         held = held || zero;
       } else if (c.mode() == msgs::COMMAND_VELOCITY) {
         if (t_features != 0) {
-          t_velocity = monotonic_ns();
+          if (t_velocity == 0) t_velocity = monotonic_ns();
         } else if (monotonic_ns() - t_kill > 20'000'000ULL) {
           ++velocity_while_dead;  // older frames' commands may still arrive at first
         }
       }
     }
   }
+  std::printf(
+      "kill -> liveliness lost (test reader) %.0f ms, -> tracker restarted %.0f ms, -> first "
+      "features %.0f ms, -> first velocity command %.0f ms\n",
+      ms_since(t_kill, t_lost), ms_since(t_kill, t_restarted), ms_since(t_kill, t_features),
+      ms_since(t_kill, t_velocity));
   EXPECT_TRUE(held) << "no zero-velocity command after the tracker was killed";
   EXPECT_EQ(velocity_while_dead, 0) << "velocity commands while no tracker ran";
   ASSERT_GT(restarted, 0) << "tweezers-launch did not restart the tracker";
   EXPECT_NE(restarted, tracker);
   ASSERT_NE(t_lost, 0u) << "this test's features reader saw no liveliness lost";
-  // Generous: the lease is 0.5 s; below the 2 s participant lease it is liveliness,
-  // not the participant's removal, that told.
-  EXPECT_LT(ms_since(t_kill, t_lost), 1900.0);
+  // The lease is 0.5 s (499 ms measured); the bound is generous, but below the 2 s
+  // participant lease, which is all that told before vision/features' liveliness became
+  // manual (config/qos/tweezers.xml).
+  EXPECT_LT(ms_since(t_kill, t_lost), 1500.0);
   ASSERT_NE(t_features, 0u) << "no features from the restarted tracker";
   ASSERT_NE(t_velocity, 0u) << "the servo did not resume after the restart";
   EXPECT_LT(ms_since(t_kill, t_velocity), 30000.0);
@@ -155,11 +165,9 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   std::this_thread::sleep_for(1200ms);  // one more diagnostics report
   EXPECT_EQ(diag.counter_or_zero("sim", "sim.commands_rejected"), 0u);
   std::printf(
-      "kill -> liveliness lost (test reader) %.0f ms, -> monitor report %.0f ms, -> tracker "
-      "restarted %.0f ms, -> first features %.0f ms, -> first velocity command %.0f ms; "
-      "servo features_missing %llu, sim commands_stale %llu\n",
-      ms_since(t_kill, t_lost), ms_since(t_kill, t_monitor), ms_since(t_kill, t_restarted),
-      ms_since(t_kill, t_features), ms_since(t_kill, t_velocity),
+      "kill -> monitor report of liveliness lost %.0f ms; servo features_missing %llu, sim "
+      "commands_stale %llu\n",
+      ms_since(t_kill, t_monitor),
       static_cast<unsigned long long>(diag.counter_or_zero("servo", "features_missing")),
       static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_stale")));
   RecordProperty("recovery_to_velocity_ms", static_cast<int>(ms_since(t_kill, t_velocity)));
