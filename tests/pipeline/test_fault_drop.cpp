@@ -36,6 +36,9 @@ struct AppliedWatch {
   std::atomic<int> too_old{0};    // applied more than the max age after it was written
   std::atomic<int> backwards{0};  // applied after a command for a later frame
   std::atomic<std::uint64_t> worst_age_ns{0};
+  // Most frames between the frames two successive applied commands answer: how long the
+  // sim went on with an older command.
+  std::atomic<std::uint64_t> longest_gap_frames{0};
 };
 
 }  // namespace
@@ -76,6 +79,11 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
         if (a.applied_ns() == 0 || a.applied_ns() == last_applied_ns) continue;
         // Frame seqs grow across trials (the sim numbers frames once per run).
         if (a.frame_seq() < last_seq) ++watch.backwards;
+        // In frames, not time: no frames flow between trials.
+        if (last_seq != 0 && a.frame_seq() > last_seq &&
+            a.frame_seq() - last_seq > watch.longest_gap_frames.load()) {
+          watch.longest_gap_frames.store(a.frame_seq() - last_seq);
+        }
         last_seq = a.frame_seq();
         last_applied_ns = a.applied_ns();
         ++watch.applied;
@@ -127,7 +135,8 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
       "10%% drop on tracker+servo: %d trials, grasped %d, outcomes %s; monitor: features lost "
       "%llu, features deadline misses %llu, gap misses %llu, command deadline misses %llu; "
       "servo features_missing %llu, stale_features %llu; sim commands_stale (not applied) "
-      "%llu, rejected %llu; applied %d, worst applied age %.1f ms, stale applied %d\n",
+      "%llu, rejected %llu; applied %d, worst applied age %.1f ms, most frames between "
+      "applied commands %llu, stale applied %d\n",
       s["trials"].get<int>(), s["grasped"].get<int>(), outcomes.dump().c_str(),
       static_cast<unsigned long long>(monitor_lost),
       static_cast<unsigned long long>(
@@ -141,5 +150,6 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
       static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_stale")),
       static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_rejected")),
       watch.applied.load(), static_cast<double>(watch.worst_age_ns.load()) / 1e6,
+      static_cast<unsigned long long>(watch.longest_gap_frames.load()),
       watch.too_old.load() + watch.backwards.load());
 }
