@@ -30,6 +30,7 @@
 
 #include "common/log.hpp"
 #include "services/runtime/deadlines.hpp"
+#include "services/runtime/fault_transport.hpp"
 #include "services/runtime/health.hpp"
 #include "services/runtime/reader.hpp"
 #include "services/runtime/role.hpp"
@@ -51,6 +52,7 @@ struct NodeOptions {
   // every writer and reader unless EntityOverrides::deadline says otherwise.
   DeadlinePolicy deadlines;
   bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
+  FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
 };
 
 // Per-entity changes on top of the role's XML profile.

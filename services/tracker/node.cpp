@@ -64,7 +64,12 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
   log.info("tracking camera/frame -> vision/features (domain %d)", node.options().domain_id);
   while (!shutdown.requested()) {
     take_trials();
-    if (!frames.wait(std::chrono::milliseconds(100))) continue;
+    if (!frames.wait(std::chrono::milliseconds(100))) {
+      // vision/features' liveliness is manual (config/qos/tweezers.xml): writes assert
+      // it, and this does while no frames come, so an idle tracker is not reported lost.
+      features.native()->assert_liveliness();
+      continue;
+    }
     // A start that came while waiting applies to this frame: the sim sends a trial's first
     // frame only after the servo has answered the start, which the tracker heard too.
     take_trials();

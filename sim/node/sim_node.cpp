@@ -273,6 +273,14 @@ class SimNode {
     return true;
   }
 
+  // A command answering a frame older than the one last applied, or written too long
+  // ago, would move the hand toward where the grain was: under packet loss a reliable
+  // repair can arrive late, and a restarted servo may answer old frames.
+  bool stale_in_realtime(const msgs::JointCommand& c, std::uint64_t now_ns) const {
+    if (c.trace().frame_seq() < last_applied_.frame_seq()) return true;
+    return c.trace().command_pub_ns() + config_.realtime_command_max_age_ns < now_ns;
+  }
+
   double frame_time(std::uint64_t index) const { return static_cast<double>(index) / fps_; }
 
   // Renders and publishes the frame of the world's current state, with its joint state
@@ -463,6 +471,10 @@ class SimNode {
         while (commands_.take(c)) {
           if (!running_) continue;
           const double at_s = static_cast<double>(monotonic_ns() - trial_start_ns) / 1e9;
+          if (stale_in_realtime(c, monotonic_ns())) {
+            stale_.add();
+            continue;
+          }
           world_.run_until(std::min(at_s, static_cast<double>(tick) * tick_s));
           apply(c);
         }
