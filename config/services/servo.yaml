@@ -56,6 +56,11 @@ strategy:
   detect_frames: 3            # valid target frames the image speed is measured over
   vertical_speed_px_s: 600.0  # |mean dv| above this is flight (0.25 m/s at 0.5 m)
   phase2_speed_px_s: 1200.0   # upward: phase I -> II once the grain is slower (0.5 m/s)
+  # A grain slower than vertical_speed_px_s is the plane case only on the table's row (its
+  # centre one radius above z = 0, by the camera model at the tips' depth). This far
+  # above that it is hanging in the air at rest, i.e. just released: the downward case
+  # (0 turns this off). 1 cm is ~47 px, well above the row's noise.
+  table_clearance_m: 0.01
 
 plane:                        # Eq. 10: k -> k + a (b - |dxi/dx|)
   a: 0.01                     # [1/s per px/m]
@@ -80,10 +85,27 @@ downward:
   # tip more vertically). Tuned in the in-process loop (tests/servo/servo_sim_lab): over
   # seeds 1-10 the smallest grain-to-tips speed within 8 mm of the tip was 0.76 m/s (rise
   # 100 px, 30 m/s^2, 2 m/s), against 1.10 m/s for the exponential chase and 1.2-1.4 m/s
-  # without the rise; the capture needs <= 0.3 m/s (notes/issue-8-downward.md).
-  tip_accel_m_s2: 30.0
+  # without the rise; the capture needs <= 0.3 m/s (notes/issue-8-downward.md). For the
+  # 6 cm drop (downward.yaml, detected from the images 3 frames in) with the close ahead
+  # below, 22 m/s^2 and 100 px sit in the middle of the plateau (seeds 1-30, 0.3 px noise:
+  # 30/30 at 20-25 m/s^2 and 100 px; 24-26/30 at 30 m/s^2 or 120 px; 0/30 without rise).
+  tip_accel_m_s2: 22.0
   tip_speed_m_s: 2.0
   rise_px: 100.0
+  # Closing ahead of the meeting: the arms touch the grain once the squeeze has closed the
+  # tip gap to the grain's diameter, (squeeze_for_opening(d) - air grip) / squeeze rate
+  # after "close" (~5 ms from the 6.65 N air grip: 7 N preload + 250 N/m * 5 mm = 8.25 N at
+  # 300 N/s), plus the frame the command takes to apply. The servo closes when the tip is
+  # predicted on the grain and slow relative to it that much later, not when it is now.
+  squeeze_rate_n_s: 300.0     # the thumbs' squeeze rate (sim.yaml's; the hand's spec)
+  grain_diameter_m: 0.010     # paper Sec. IV-B: 5 mm radius
+  # The grain is aimed this far behind the tip point along the jaws: the capture zone runs
+  # from the tip point back, and the grain still gains on the tips a little as they close
+  # (lab, forced downward, seeds 1-30: 0 mm 23/30, 1-2 mm 29/30, 3 mm 12/30, dropped).
+  jaw_point_m: 0.002
+  # Closes when the tip is predicted this near the grain at the touch (~2.5 mm: the jaws
+  # hold within 3 mm of their line; 6 px, the grasp's own, closed too late: 0-6/20).
+  close_within_px: 12.0
   # Exponential law (Eq. 8 with k = ln(e0 / tol) / T, the slowest gain that still closes).
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close
   k_min: 10.0

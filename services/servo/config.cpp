@@ -80,6 +80,7 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.freshness.max_joint_age_ns = ms_to_ns(fr.number("max_joint_age_ms", kPositive));
 
   const ConfigMap st = root.map("strategy");
+  c.strategy_table_clearance_m = st.number("table_clearance_m", kNonNegative);
   c.strategy.fixed = parse_strategy(st.choice("mode", {"auto", "plane", "upward", "downward"}));
   c.strategy.detect_frames = static_cast<int>(st.integer("detect_frames", {.min = 1, .max = 100}));
   c.strategy.vertical_speed = st.number("vertical_speed_px_s", kPositive);
@@ -107,6 +108,10 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.downward_tip_accel = dn.number("tip_accel_m_s2", kPositive);
   c.downward_tip_speed = dn.number("tip_speed_m_s", kPositive);
   c.downward_rise_px = dn.number("rise_px", kNonNegative);
+  c.downward_squeeze_rate = dn.number("squeeze_rate_n_s", kPositive);
+  c.downward_grain_diameter = dn.number("grain_diameter_m", kPositive);
+  c.downward_jaw_point_m = dn.number("jaw_point_m", kNonNegative);
+  c.downward_close_within_px = dn.number("close_within_px", kPositive);
 
   const ConfigMap gr = root.map("grasp");
   c.grasp.timeout_s = gr.number("timeout_s", kPositive);

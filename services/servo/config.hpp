@@ -59,7 +59,10 @@ struct ServoConfig {
   double touch_height_m = 0.0;  // plane: tip height under which the grip lightens to point contact
 
   FreshnessParams freshness;
-  StrategyParams strategy;
+  StrategyParams strategy;  // air_row_px is set by the Controller (camera model)
+  // A slow grain whose centre is this far above resting on the table (z = grain radius)
+  // is in the air: the downward case (0: off).
+  double strategy_table_clearance_m = 0.0;
   Eq10Params plane;
   RateEstimatorParams rate;
   double downward_closing_s = 0.0;  // time reserved at the end of the budget to close
@@ -69,6 +72,12 @@ struct ServoConfig {
   double downward_tip_accel = 0.0;       // [m/s^2]: the tip's acceleration the plan counts on
   double downward_tip_speed = 0.0;       // [m/s]: and its top downward speed
   double downward_rise_px = 0.0;         // [px]: the tips first rise this far
+  // Closing ahead of the meeting: the thumbs' squeeze rate and the grain's size give the
+  // time from "close" to the arms touching the grain.
+  double downward_squeeze_rate = 0.0;     // [N/s]
+  double downward_grain_diameter = 0.0;   // [m]
+  double downward_close_within_px = 0.0;  // [px]: closes when predicted this near at touch
+  double downward_jaw_point_m = 0.0;      // [m]: the grain is aimed this far behind the tip point
   GraspParams grasp;
   GripParams grip;
   double contact_angle_tol = 0.0;  // [rad]: passive-angle change that means point contact

@@ -48,6 +48,22 @@ InterceptParams intercept_params(const ServoConfig& c, const model::Camera& came
   return p;
 }
 
+// The strategy's air row: a grain resting on the table (centre at z = radius) plus the
+// clearance, projected at the tip's home (the grains start near the tweezers' plane).
+StrategyParams strategy_params(const ServoConfig& c, const model::Camera& camera,
+                               const model::RobotModel& robot, model::KinematicsWorkspace& ws,
+                               model::LinkIndex tip, const model::GripModel& grip) {
+  StrategyParams p = c.strategy;
+  if (c.strategy_table_clearance_m > 0.0) {
+    const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
+    Eigen::Vector3d x =
+        model::link_position(robot, ws, home, {0.0, grip.spring.max_opening()}, tip);
+    x.z() = 0.5 * c.downward_grain_diameter + c.strategy_table_clearance_m;
+    p.air_row_px = camera.project(x).y();
+  }
+  return p;
+}
+
 bool finite_state(const JointStateIn& s, int n) noexcept {
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(s.q[static_cast<std::size_t>(i)]) ||
@@ -71,13 +87,14 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
       camera_(camera),
       ws_(robot),
       tip_(robot.link_index(config.tip_link)),
+      tool_(robot.link_index(config.tool_link)),
       n_(robot.num_actuated()),
       forces_(servo::grip_forces(grip, tool_geometry(robot, ws_, config.tool_link, tip_, grip),
                                  config.grip)),
       limiter_(robot, robot.link_index(config.tool_link),
                model::tool_inertia(robot, config.tool_link), grip, config.grip_moment_fraction),
       dt_(config.frame_period_s),
-      strategy_(config.strategy),
+      strategy_(strategy_params(config, camera, robot, ws_, tip_, grip)),
       grasp_(config.grasp),
       freshness_(config.freshness),
       rate_(config.rate),
@@ -119,6 +136,12 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
     }
     rest_(*index) = p.value;
   }
+  // The command applies from the next frame; then the squeeze climbs from the air grip
+  // at the thumbs' rate until the tip gap is the grain's diameter and an arm touches it.
+  close_lead_s_ =
+      dt_ +
+      std::max(0.0, grip.spring.squeeze_for_opening(cfg_.downward_grain_diameter) - forces_.air) /
+          cfg_.downward_squeeze_rate;
   q_ = Eigen::VectorXd::Zero(n_);
   j2_ = Eigen::Matrix2Xd::Zero(2, n_);
   j_ = TaskMat::Zero(2, n_);
@@ -261,7 +284,42 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   const double err = std::hypot(f.target.u - xi_u, f.target.v - xi_v);
   error_u_ = f.target.u - xi_u;
   error_v_ = f.target.v - xi_v;
-  const double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
+  double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
+  // Downward: the grain is aimed at a point jaw_point_m behind the tip point along the
+  // jaws, not at the tip point, so a grain still overtaking the tips a little when the
+  // arms touch is between them (the capture zone runs from the tip point back).
+  double jaw_u = 0.0, jaw_v = 0.0;
+  if (strategy == Strategy::kDownward && cfg_.downward_jaw_point_m > 0.0) {
+    const Eigen::Isometry3d tool = model::link_pose(robot_, ws_, q_, passive, tool_);
+    const Eigen::Vector3d tip = model::link_position(robot_, ws_, q_, passive, tip_);
+    const Eigen::Vector2d a = camera_.project(tip);
+    const Eigen::Vector2d b =
+        camera_.project(Eigen::Vector3d(tip - cfg_.downward_jaw_point_m * tool.linear().col(0)));
+    if (a.allFinite() && b.allFinite()) {
+      jaw_u = a.x() - b.x();
+      jaw_v = a.y() - b.y();
+    }
+  }
+  double close_err = err;
+  double close_within = 0.0;  // the grasp's own tolerance
+  // Only while approaching: once closing, the held grain no longer falls as fitted.
+  if (strategy == Strategy::kDownward && cfg_.downward_meet_margin_px > 0.0 && f.target.valid &&
+      grasp_.state() == GraspState::kApproach) {
+    // Close ahead: what counts is where the tip and the grain are when the arms touch,
+    // close_lead_s_ from now. The grain by its fitted fall; the tip by the plan's motion
+    // over that time, from where it is. Measured now, a falling grain that the tip is
+    // catching up with is only "on the tip" once it is already passing it.
+    const double t = plan_time(f), t1 = t + close_lead_s_;
+    const double v0 = tip_v0_ - cfg_.downward_rise_px;
+    const InterceptRef r0 = intercept_.reference(t, v0);
+    const InterceptRef r1 = intercept_.reference(t1, v0);
+    double gu = 0.0, gv = 0.0, gdu = 0.0, gdv = 0.0;
+    if (r0.valid && r1.valid && intercept_.predict(t1, gu, gv, gdu, gdv)) {
+      close_within = cfg_.downward_close_within_px;
+      close_err = std::hypot(gu + jaw_u - (xi_u + r1.u - r0.u), gv + jaw_v - (xi_v + r1.v - r0.v));
+      rel_speed = std::hypot(gdu - (tip_du + r1.du - r0.du), gdv - (tip_dv + r1.dv - r0.dv));
+    }
+  }
   // The grasp's clock is the camera's frame count: the 200 ms count from when the vision
   // sensor saw the grain (Sec. IV-C), and a simulation that runs slower or faster than
   // the wall clock (whose stamps must then be moved up now and then to stay fresh) keeps
@@ -269,7 +327,8 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   const std::uint64_t image_ns = image_time_ns(f);
   const GraspState g = grasp_.update({.now_ns = image_ns,
                                       .target_valid = f.target.valid,
-                                      .error_px = err,
+                                      .error_px = close_err,
+                                      .on_target_px = close_within,
                                       .relative_speed = rel_speed,
                                       .may_close = strategy_.may_close(),
                                       .grip_opening = js.grip_opening});
@@ -298,8 +357,8 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   } else if (strategy == Strategy::kDownward && cfg_.downward_meet_margin_px > 0.0) {
     const InterceptRef ref = intercept_.reference(plan_time(f), tip_v0_ - cfg_.downward_rise_px);
     if (ref.valid) {
-      e_u = ref.u - xi_u;
-      e_v = ref.v - xi_v;
+      e_u = ref.u + jaw_u - xi_u;
+      e_v = ref.v + jaw_v - xi_v;
       ff_u = ref.du;
       ff_v = ref.dv;
     }

@@ -67,6 +67,7 @@ class Controller {
   const model::Camera& camera_;
   model::KinematicsWorkspace ws_;
   model::LinkIndex tip_;
+  model::LinkIndex tool_;
   int n_;
   GripForces forces_;
   GripAccelLimiter limiter_;
@@ -97,7 +98,8 @@ class Controller {
   double down_gain_ = 0.0;
   bool have_first_ = false;  // downward: the first frame of the grain, the plan's t = 0
   std::uint64_t first_ns_ = 0;
-  double tip_v0_ = 0.0;  // the tip's image row then (where it waits)
+  double tip_v0_ = 0.0;        // the tip's image row then (where it waits)
+  double close_lead_s_ = 0.0;  // downward: from "close" to the arms touching the grain
 
   // Last cycle's outcome, for the status.
   Contact contact_ = Contact::kSoftFinger;

@@ -48,7 +48,8 @@ GraspState GraspMachine::update(const GraspInput& in) noexcept {
         fail("target lost");
       } else if (since_seen(in.now_ns) > p_.timeout_s) {
         fail("timeout");
-      } else if (in.target_valid && in.may_close && in.error_px < p_.on_target_px &&
+      } else if (in.target_valid && in.may_close &&
+                 in.error_px < (in.on_target_px > 0.0 ? in.on_target_px : p_.on_target_px) &&
                  in.relative_speed < p_.relative_speed_px_s) {
         state_ = GraspState::kClose;
         entered_ns_ = in.now_ns;

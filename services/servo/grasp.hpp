@@ -33,6 +33,7 @@ struct GraspInput {
   std::uint64_t now_ns = 0;
   bool target_valid = false;
   double error_px = 0.0;        // |xi_d - xi|
+  double on_target_px = 0.0;    // > 0: closing tolerance for this frame instead of the configured
   double relative_speed = 0.0;  // |xidot_target - xidot_tip| [px/s]
   bool may_close = false;
   double grip_opening = 0.0;  // [m]

@@ -30,6 +30,8 @@ Strategy StrategyLogic::update(const ImagePoint& target, std::uint64_t stamp_ns)
       strategy_ = Strategy::kUpward;
     } else if (dv > p_.vertical_speed) {
       strategy_ = Strategy::kDownward;
+    } else if (p_.air_row_px > 0.0 && b.v < p_.air_row_px) {
+      strategy_ = Strategy::kDownward;
     } else {
       strategy_ = Strategy::kPlane;
     }

@@ -4,9 +4,10 @@
 // Chosen by configuration, or detected from the target's first frames: a grain that
 // rises in the image (v decreasing: v grows downward) is the upward case, one that
 // falls is the downward case, one whose vertical image speed stays small is sliding on
-// the table. The upward case has two phases: phase I servoes u only while the grain is
-// fast; phase II (u and v) starts once its image speed falls below a threshold, and
-// stays (no switching back and forth on a noisy speed).
+// the table if it is on the table's row, and else falling from rest (downward): nothing
+// holds a slow grain up in the air, so it is about to accelerate down. The upward case has two
+// phases: phase I servoes u only while the grain is fast; phase II (u and v) starts once its image
+// speed falls below a threshold, and stays (no switching back and forth on a noisy speed).
 //
 // Both decisions read the image speed from the target's positions over the last
 // detect_frames frames (exposure stamps), not from the tracker's velocity: its filter
@@ -25,6 +26,10 @@ struct StrategyParams {
   int detect_frames = 1;             // valid target frames the speed is measured over (<= 100)
   double vertical_speed = 0.0;       // [px/s]: |mean dv| above this is flight
   double phase2_speed = 0.0;         // [px/s]: upward phase I -> II below this
+  // Image row above which (v smaller) a grain is clear of the table: one that is slow
+  // there is not sliding on the table but about to fall (released from rest in view).
+  // <= 0: every slow grain is the plane case.
+  double air_row_px = 0.0;
 };
 
 class StrategyLogic {
