@@ -317,7 +317,14 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     if (r0.valid && r1.valid && intercept_.predict(t1, gu, gv, gdu, gdv)) {
       close_within = cfg_.downward_close_within_px;
       close_err = std::hypot(gu + jaw_u - (xi_u + r1.u - r0.u), gv + jaw_v - (xi_v + r1.v - r0.v));
-      rel_speed = std::hypot(gdu - (tip_du + r1.du - r0.du), gdv - (tip_dv + r1.dv - r0.dv));
+      // The tip's velocity from the measured joint speeds: the tracker's lags while the
+      // tip accelerates down (its filter), which read as a grain still passing.
+      double jdu = 0.0, jdv = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        jdu += j2_(0, i) * js.qdot[static_cast<std::size_t>(i)];
+        jdv += j2_(1, i) * js.qdot[static_cast<std::size_t>(i)];
+      }
+      rel_speed = std::hypot(gdu - (jdu + r1.du - r0.du), gdv - (jdv + r1.dv - r0.dv));
     }
   }
   // The grasp's clock is the camera's frame count: the 200 ms count from when the vision

@@ -62,6 +62,24 @@ TEST(Grasp, DoesNotCloseWhileTheStrategyForbidsOrTheSpeedIsHigh) {
   EXPECT_EQ(g.update(in), GraspState::kApproach);
 }
 
+// The downward case closes ahead with its own tolerance for that frame (the error then
+// is the one predicted at the arms' touch).
+TEST(Grasp, AFrameMayCarryItsOwnClosingTolerance) {
+  GraspMachine g(params());
+  std::uint64_t t = 1000 * kMs;
+  GraspInput in = on_target(t, 0.015);
+  g.update(in);
+  in.error_px = 9.0;  // outside the configured 5 px
+  in.now_ns = t += 2 * kMs;
+  EXPECT_EQ(g.update(in), GraspState::kApproach);
+  in.on_target_px = 8.0;  // still outside
+  in.now_ns = t += 2 * kMs;
+  EXPECT_EQ(g.update(in), GraspState::kApproach);
+  in.on_target_px = 10.0;
+  in.now_ns = t += 2 * kMs;
+  EXPECT_EQ(g.update(in), GraspState::kClose);
+}
+
 TEST(Grasp, FailsAfterTheTimeoutFromFirstSight) {
   GraspMachine g(params());
   std::uint64_t t = 1000 * kMs;

@@ -43,6 +43,21 @@ TEST(SimLoop, UpwardGraspsAtLeastNineOfTen) {
   EXPECT_GE(grasps(loop, Strategy::kUpward, 10), 9);
 }
 
+// The paper's 1.1 m/s at the tips (a 6.2 cm drop from rest, in view from the release):
+// detected from the images as downward (slow, but clear of the table), met by the planned
+// intercept and closed ahead of the meeting.
+TEST(SimLoop, DownwardGraspsAtLeastNineOfTen) {
+  SimLoop loop = loop_for("downward");
+  EXPECT_GE(grasps(loop, Strategy::kDownward, 10), 9);
+}
+
+// Without the table check, the same slow grain in the air is taken for the plane case
+// and not caught.
+TEST(SimLoop, DownwardFromRestIsMissedWithoutTheAirRow) {
+  SimLoop loop = loop_for("downward", [](ServoConfig& c) { c.strategy_table_clearance_m = 0.0; });
+  EXPECT_EQ(grasps(loop, Strategy::kPlane, 3), 0);
+}
+
 // The planned intercept: the tips rise a little, wait, then go down with the grain, so
 // it passes them slower than under Eq. 8's chase (the exponential law, meet_margin_px 0).
 // This checks that purpose, not a grasp: at 20 cm from rest the grain passes the tips at
@@ -50,8 +65,12 @@ TEST(SimLoop, UpwardGraspsAtLeastNineOfTen) {
 TEST(SimLoop, DownwardInterceptMeetsTheGrainSlowerThanTheChase) {
   const ServoConfig shipped = load_servo_config_file(source_dir() + "/config/services/servo.yaml");
   ASSERT_GT(shipped.downward_meet_margin_px, 0.0);  // the shipped config plans
-  SimLoop intercept = loop_for("downward");
-  SimLoop chase = loop_for("downward", [](ServoConfig& c) { c.downward_meet_margin_px = 0.0; });
+  // At the first pass's tuning for this drop (30 m/s^2); the shipped 22 m/s^2 is tuned
+  // for the 6 cm drop, where it catches, and brings the 20 cm grain by at ~0.9 m/s.
+  SimLoop intercept =
+      loop_for("downward_20cm", [](ServoConfig& c) { c.downward_tip_accel = 30.0; });
+  SimLoop chase =
+      loop_for("downward_20cm", [](ServoConfig& c) { c.downward_meet_margin_px = 0.0; });
   double sum_planned = 0.0, sum_chase = 0.0;
   for (int seed = 1; seed <= 10; ++seed) {
     const SimTrial planned = intercept.run(static_cast<std::uint64_t>(seed), 0.3);

@@ -28,6 +28,30 @@ StrategyParams detect() {
       .fixed = Strategy::kNone, .detect_frames = 3, .vertical_speed = 200.0, .phase2_speed = 300.0};
 }
 
+// A grain released from rest in view: slow in its first frames, like one sliding on the
+// table, but far above the table's row, so it is about to fall (the downward case).
+TEST(Strategy, ASlowGrainClearOfTheTableIsFalling) {
+  StrategyParams p = detect();
+  p.air_row_px = 800.0;  // the tracks start at v = 500: above it
+  StrategyLogic air(p);
+  Track t;
+  Strategy s = Strategy::kNone;
+  for (int i = 0; i < 3; ++i) s = air.update(t.next(-10.0, 60.0), t.ns());
+  EXPECT_EQ(s, Strategy::kDownward);
+  // The same slow grain on the table's row (below the air row) slides: plane.
+  p.air_row_px = 400.0;
+  StrategyLogic table(p);
+  Track t2;
+  for (int i = 0; i < 3; ++i) s = table.update(t2.next(-10.0, 60.0), t2.ns());
+  EXPECT_EQ(s, Strategy::kPlane);
+  // Fast ones are decided by their speed wherever they are.
+  p.air_row_px = 800.0;
+  StrategyLogic up(p);
+  Track t3;
+  for (int i = 0; i < 3; ++i) s = up.update(t3.next(0.0, -2000.0), t3.ns());
+  EXPECT_EQ(s, Strategy::kUpward);
+}
+
 TEST(Strategy, DetectsTheCaseFromTheFirstFrames) {
   StrategyLogic up(detect()), down(detect()), plane(detect());
   Track tu, td, tp;
