@@ -14,12 +14,6 @@ foreach(scenario plane_slide upward downward)
   set_tests_properties(test_pipeline_trials_${scenario} PROPERTIES TIMEOUT 400 LABELS integration
     RUN_SERIAL TRUE ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};TWEEZERS_TRIAL_SCENARIO=${scenario};${pipeline_env}")
 endforeach()
-# The downward case does not reach 8 of 10 (0 of 30, also with the servo's planned
-# intercept): dropped 20 cm from rest the grain passes the tips at ~2 m/s, while this hand
-# (no vertical axis: the tips go down only by pitching the tweezers) brings them down at
-# <= ~1 m/s within the grip's held moment, and the capture rule needs <= 0.3 m/s relative
-# (notes/issue-8-downward.md). It stays in the suite, reported by ctest as disabled.
-set_tests_properties(test_pipeline_trials_downward PROPERTIES DISABLED TRUE)
 tweezers_take_domain(domain)
 add_test(NAME test_pipeline_determinism
          COMMAND test_pipeline_trials_bin --gtest_filter=Pipeline.SameSeed*)
