@@ -104,7 +104,7 @@ downward:
   # (lab, forced downward, seeds 1-30: 0 mm 23/30, 1-2 mm 29/30, 3 mm 12/30, dropped).
   jaw_point_m: 0.002
   # Closes when the tip is predicted this near the grain at the touch (~2.5 mm: the jaws
-  # hold within 3 mm of their line; 6 px, the grasp's own, closed too late: 0-6/20).
+  # hold within 3 mm of their line; 6 px, the grasp's own, closed too late: 0-3/20).
   close_within_px: 12.0
   # Exponential law (Eq. 8 with k = ln(e0 / tol) / T, the slowest gain that still closes).
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close
