@@ -1,5 +1,7 @@
 #include "common/cli.hpp"
 
+#include "common/clock.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -132,6 +134,15 @@ std::optional<int> Cli::parse(int argc, const char* const* argv) {
     std::fputs(usage().c_str(), stdout);
     return 0;
   }
+  // Every executable parses its command line first: the time base is fixed here, and a
+  // bad $TWEEZERS_CLOCK stops it at start-up, before any stamp is taken.
+  try {
+    (void)time_base_from_env();
+  } catch (const ClockError& e) {
+    std::fprintf(stderr, "%s: %s\n", program_.c_str(), e.what());
+    return 2;
+  }
+  (void)process_time_base();
   return std::nullopt;
 }
 

@@ -32,8 +32,9 @@ class Cli {
   // Extra text shown after the options (examples, exit codes).
   Cli& epilog(const std::string& text);
 
-  // Parses argv. Returns an exit code when the program should stop now (0 after --help,
-  // 2 after a usage error, already printed to stderr), nullopt to carry on.
+  // Parses argv and fixes the time base (clock.hpp). Returns an exit code when the
+  // program should stop now (0 after --help, 2 after a usage error or a bad
+  // $TWEEZERS_CLOCK, already printed to stderr), nullopt to carry on.
   std::optional<int> parse(int argc, const char* const* argv);
   // As parse(), but throws CliError instead of printing (for tests).
   void parse_or_throw(int argc, const char* const* argv);

@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
         report = builder.build(now, topics, stages, std::move(nodes), stop);
         stages.clear_period();
       });
+      report.time_base = common::time_base_name(common::process_time_base());
       if (metrics) metrics->publish(monitor::format_prometheus(report));
       if (json_out.is_open()) json_out << monitor::to_json(report) << '\n' << std::flush;
       if (live) {

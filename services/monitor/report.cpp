@@ -88,7 +88,11 @@ std::string to_json(const Report& r) {
   common::JsonWriter j;
   j.begin_object().key("stamp_ns").value(r.stamp_ns).key("uptime_s").value(r.uptime_s);
   j.key("period_s").value(r.period_s).key("final").value(r.final);
-  j.key("latency_note").value("stamps are CLOCK_MONOTONIC: valid on one host or under PTP");
+  j.key("time_base").value(r.time_base);
+  j.key("latency_note")
+      .value(
+          "stamps are on $TWEEZERS_CLOCK: monotonic compares on one host only, tai across "
+          "hosts under PTP");
   j.key("topics").begin_array();
   for (const auto& t : r.topics) {
     j.begin_object().key("topic").value(t.topic).key("deadline_ms").value(t.deadline_ms);

@@ -93,6 +93,9 @@ struct Report {
   double uptime_s = 0.0;
   double period_s = 0.0;
   bool final = false;
+  // The monitor's $TWEEZERS_CLOCK: cross-host stages are valid only when every host runs
+  // tai under PTP.
+  std::string time_base = "monotonic";
   std::vector<TopicReport> topics;
   std::vector<StageReport> stages;
   std::vector<NodeReport> nodes;

@@ -1,2 +1,2 @@
-tweezers_add_test(NAME test_common SOURCES test_config.cpp test_cli.cpp test_json.cpp
+tweezers_add_test(NAME test_common SOURCES test_config.cpp test_cli.cpp test_json.cpp test_clock.cpp
   DEPS tweezers::common LABELS unit)
