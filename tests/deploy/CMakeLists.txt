@@ -10,6 +10,16 @@ if(TARGET test_deploy_cross_host)
                    tweezers-servo tweezers-monitor tweezers-trials)
 endif()
 
+# Real time across hosts whose CLOCK_MONOTONIC differ: $TWEEZERS_CLOCK=tai keeps the
+# servo's features fresh (the default does not). Root, RUN_SERIAL, as above.
+tweezers_add_test(NAME test_deploy_cross_host_clock SOURCES test_cross_host_clock.cpp
+  DEPS tweezers::common nlohmann_json::nlohmann_json LABELS integration TIMEOUT 150)
+if(TARGET test_deploy_cross_host_clock)
+  set_tests_properties(test_deploy_cross_host_clock PROPERTIES RUN_SERIAL TRUE)
+  add_dependencies(test_deploy_cross_host_clock tweezers-launch tweezers-sim tweezers-tracker
+                   tweezers-servo tweezers-monitor tweezers-trials)
+endif()
+
 tweezers_add_test(NAME test_deploy_mlock DDS SOURCES test_mlock.cpp
   DEPS tweezers::runtime LABELS unit)
 
