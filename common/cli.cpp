@@ -1,12 +1,12 @@
 #include "common/cli.hpp"
 
-#include "common/clock.hpp"
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+
+#include "common/clock.hpp"
 
 namespace tweezers::common {
 
