@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "common/clock.hpp"
+
 namespace tweezers::common {
 
 double parse_double(const std::string& text, const std::string& what) {
@@ -132,6 +134,15 @@ std::optional<int> Cli::parse(int argc, const char* const* argv) {
     std::fputs(usage().c_str(), stdout);
     return 0;
   }
+  // Every executable parses its command line first: the time base is fixed here, and a
+  // bad $TWEEZERS_CLOCK stops it at start-up, before any stamp is taken.
+  try {
+    (void)time_base_from_env();
+  } catch (const ClockError& e) {
+    std::fprintf(stderr, "%s: %s\n", program_.c_str(), e.what());
+    return 2;
+  }
+  (void)process_time_base();
   return std::nullopt;
 }
 
