@@ -1,5 +1,5 @@
 tweezers_add_library(NAME runtime
-  SOURCES role.cpp deadlines.cpp health.cpp listeners.cpp node.cpp loop.cpp shutdown.cpp options.cpp
+  SOURCES role.cpp deadlines.cpp health.cpp listeners.cpp node.cpp loop.cpp shutdown.cpp options.cpp security.cpp
   PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads)
 
 tweezers_add_executable(NAME tweezers-roundtrip SOURCES tools/roundtrip_main.cpp

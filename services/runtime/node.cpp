@@ -98,6 +98,7 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
                        options_.participant_profile + "'");
   }
   pqos.name(options_.name);
+  apply_security(pqos, options_.security, options_.name, log_);
   participant_ = factory->create_participant(options_.domain_id, pqos);
   if (participant_ == nullptr) {
     throw RuntimeError("cannot create a DDS participant on domain " +

@@ -33,6 +33,7 @@
 #include "services/runtime/health.hpp"
 #include "services/runtime/reader.hpp"
 #include "services/runtime/role.hpp"
+#include "services/runtime/security.hpp"
 #include "services/runtime/writer.hpp"
 
 namespace tweezers::runtime {
@@ -50,6 +51,7 @@ struct NodeOptions {
   // Deadlines of the periodic topics derive from this (deadlines.hpp); applied to
   // every writer and reader unless EntityOverrides::deadline says otherwise.
   DeadlinePolicy deadlines;
+  SecurityOptions security;  // DDS Security (security.hpp); off unless a directory is given
 };
 
 // Per-entity changes on top of the role's XML profile.

@@ -18,6 +18,7 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
   cli.option("camera-rate", "HZ",
              "camera rate the topic deadlines derive from; 0 disables them (default: "
              "$TWEEZERS_CAMERA_RATE_HZ or 1000)");
+  add_security_options(cli);
 }
 
 NodeOptions node_options(const common::Cli& cli) {
@@ -32,6 +33,7 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--domain " + std::to_string(o.domain_id) + " is out of range [0, 232]");
   }
   o.qos_file = cli.get_or("qos", "");
+  o.security = security_options(cli);
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
     o.deadlines.camera_rate_hz = cli.get_double("camera-rate");

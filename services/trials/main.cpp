@@ -372,6 +372,9 @@ int main(int argc, char** argv) {
   cli.option("domain", "ID", "DDS domain id of the pipeline", "0");
   cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
+  cli.option("security", "DIR",
+             "DDS Security for the runner and every process it launches, each under its node "
+             "name's identity (sets $TWEEZERS_SECURITY_DIR; config/security/README.md)");
   cli.epilog(
       "Exit status: 0 when every trial produced an outcome, 1 otherwise or on error, 2 on bad "
       "options.");
@@ -403,6 +406,10 @@ int main(int argc, char** argv) {
     o.ready_timeout_s = cli.get_double("ready-timeout");
     const int domain = static_cast<int>(cli.get_int("domain"));
     const std::string qos = tr::resolve_qos_file(cli.get_or("qos", ""));
+    if (cli.has("security")) {  // inherited by the launcher and, through it, every node
+      ::setenv("TWEEZERS_SECURITY_DIR", fs::absolute(cli.get("security")).c_str(), 1);
+      tr::resolve_security({}, "trials");  // a missing file is refused before anything starts
+    }
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
     if (ec) throw std::runtime_error("cannot create --out '" + o.out_dir + "': " + ec.message());
