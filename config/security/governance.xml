@@ -16,8 +16,11 @@
     payload and submessages are unprotected. Who may publish or read it is still decided
     by the permissions at discovery.
   - Every other topic (hand/joint_command, hand/joint_state, vision/features, status,
-    diagnostics, events) is encrypted and authenticated (AES-GCM) per submessage and per
-    payload, and access-controlled.
+    diagnostics, events) is access-controlled and encrypted and authenticated (AES-GCM)
+    per submessage, which covers the payload it carries. Payload protection on top
+    (data_protection_kind ENCRYPT) would only matter through a relay that forwards
+    submessages; there is none, and it doubled the cipher work: lockstep trials took
+    0.53 s instead of 0.34 s each (bench/README.md, "DDS Security").
 -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
@@ -48,7 +51,7 @@
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
+          <data_protection_kind>NONE</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>

@@ -106,47 +106,51 @@ TEST(Security, OnlyTheServoGetsCommandsToTheSim) {
   auto commands =
       sim.make_reader<msgs::JointCommandPubSubType>(tr::topics::kJointCommand, tr::Role::kCommand);
 
-  // Markers 1-5 tell whose command the sim's reader got.
-  Peer servo("servo", {"write-command", domain, dirs.legit, "servo", "1"});
-  Peer no_permission("monitor", {"write-command", domain, dirs.legit, "monitor", "2"});
-  Peer forged("forged_monitor", {"write-command", domain, dirs.forged, "monitor", "3"});
-  Peer other_ca("rogue_servo", {"write-command", domain, dirs.rogue, "servo", "4"});
-  Peer unsecured("unsecured", {"write-command", domain, "-", "intruder", "5"});
-  // And two that try to listen to the servo's commands (marker 1). They do get what
-  // their own kind writes: the rogue CA's servo, the unsecured intruder.
-  Peer listen_other_ca("rogue_sim", {"read-command", domain, dirs.rogue, "sim", "1"});
-  Peer listen_unsecured("eavesdropper", {"read-command", domain, "-", "eavesdropper", "1"});
-  std::vector<Peer*> writers = {&servo, &no_permission, &forged, &other_ca, &unsecured};
-  std::vector<Peer*> all = writers;
-  all.push_back(&listen_other_ca);
-  all.push_back(&listen_unsecured);
-
   std::map<unsigned long long, long long> received;  // marker -> commands
   msgs::JointCommand c;
   auto drain = [&](std::chrono::milliseconds for_at_most) {
     if (!commands.wait(for_at_most)) return;
     while (commands.take(c)) ++received[c.trace().frame_seq() / 1000000ULL];
   };
-  // Until every peer is up and the servo's commands arrive (handshakes take a while on a
-  // loaded machine), then 5 s more in which every intruder has had its chance too.
-  const auto give_up = std::chrono::steady_clock::now() + 90s;
+
+  // Markers 1-5 tell whose command the sim's reader got. The servo first, until its
+  // commands arrive (handshakes take a while on a loaded machine).
+  Peer servo("servo", {"write-command", domain, dirs.legit, "servo", "1"});
+  auto give_up = std::chrono::steady_clock::now() + 60s;
+  while (received[1] == 0 && std::chrono::steady_clock::now() < give_up) drain(100ms);
+  ASSERT_GT(received[1], 0) << "the servo's commands never reached the sim\n" << servo.output();
+
+  // Then the intruders, and two that try to listen to the servo's commands (they do get
+  // what their own kind writes: the rogue CA's servo, the unsecured intruder).
+  Peer no_permission("monitor", {"write-command", domain, dirs.legit, "monitor", "2"});
+  Peer forged("forged_monitor", {"write-command", domain, dirs.forged, "monitor", "3"});
+  Peer other_ca("rogue_servo", {"write-command", domain, dirs.rogue, "servo", "4"});
+  Peer unsecured("unsecured", {"write-command", domain, "-", "intruder", "5"});
+  Peer listen_other_ca("rogue_sim", {"read-command", domain, dirs.rogue, "sim", "1"});
+  Peer listen_unsecured("eavesdropper", {"read-command", domain, "-", "eavesdropper", "1"});
+  std::vector<Peer*> all = {&servo,     &no_permission,   &forged,          &other_ca,
+                            &unsecured, &listen_other_ca, &listen_unsecured};
   auto everyone_settled = [&] {
     for (const Peer* p : all)
       if (!p->settled()) return false;
     return true;
   };
-  while ((received[1] == 0 || !everyone_settled()) && std::chrono::steady_clock::now() < give_up)
-    drain(100ms);
-  ASSERT_GT(received[1], 0) << "the servo's commands never reached the sim\n" << servo.output();
+  give_up = std::chrono::steady_clock::now() + 60s;
+  while (!everyone_settled() && std::chrono::steady_clock::now() < give_up) drain(100ms);
+  // 5 s in which every intruder has its chance (unsecured discovery takes well under 1 s),
+  // while the servo's commands must keep arriving.
+  const long long servo_before = received[1];
   const auto window_end = std::chrono::steady_clock::now() + 5s;
   while (std::chrono::steady_clock::now() < window_end) drain(100ms);
+  EXPECT_GT(received[1], servo_before) << "the servo's commands stopped during the intrusions";
 
   for (Peer* p : all) p->stop();
   EXPECT_EQ(no_permission.stop(), 3)
       << "the monitor's writer on hand/joint_command must be refused\n"
       << no_permission.output();
   for (Peer* p : {&servo, &forged, &other_ca, &unsecured, &listen_other_ca, &listen_unsecured}) {
-    EXPECT_EQ(p->stop(), 0) << p->label() << ":\n" << p->output();
+    EXPECT_EQ(p->stop(), 0) << p->label() << (p->hung() ? " hung at SIGTERM" : "") << ":\n"
+                            << p->output();
   }
   EXPECT_EQ(received[2], 0);
   EXPECT_EQ(received[3], 0) << "forged permissions got commands through";
