@@ -52,6 +52,7 @@ struct NodeOptions {
   // every writer and reader unless EntityOverrides::deadline says otherwise.
   DeadlinePolicy deadlines;
   SecurityOptions security;  // DDS Security (security.hpp); off unless a directory is given
+  bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
 };
 
 // Per-entity changes on top of the role's XML profile.

@@ -16,9 +16,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "config/qos/tweezers.xml)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
   cli.option("camera-rate", "HZ",
-             "camera rate the topic deadlines derive from; 0 disables them (default: "
+             "the deployment's camera rate: topic deadlines derive from it, and the sim and "
+             "the servo run at it in real time; 0 = lockstep, no deadlines (default: "
              "$TWEEZERS_CAMERA_RATE_HZ or 1000)");
   add_security_options(cli);
+  cli.flag("mlock", "lock all memory (mlockall) so no page fault stalls the control path");
 }
 
 NodeOptions node_options(const common::Cli& cli) {
@@ -34,6 +36,7 @@ NodeOptions node_options(const common::Cli& cli) {
   }
   o.qos_file = cli.get_or("qos", "");
   o.security = security_options(cli);
+  o.lock_memory = cli.has("mlock");
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
     o.deadlines.camera_rate_hz = cli.get_double("camera-rate");
