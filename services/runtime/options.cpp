@@ -19,6 +19,7 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "the deployment's camera rate: topic deadlines derive from it, and the sim and "
              "the servo run at it in real time; 0 = lockstep, no deadlines (default: "
              "$TWEEZERS_CAMERA_RATE_HZ or 1000)");
+  add_security_options(cli);
   cli.flag("mlock", "lock all memory (mlockall) so no page fault stalls the control path");
 }
 
@@ -34,6 +35,7 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--domain " + std::to_string(o.domain_id) + " is out of range [0, 232]");
   }
   o.qos_file = cli.get_or("qos", "");
+  o.security = security_options(cli);
   o.lock_memory = cli.has("mlock");
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
