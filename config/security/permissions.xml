@@ -54,6 +54,7 @@
         </topics></publish>
         <subscribe><topics>
           <topic>camera/frame</topic>
+          <topic>system/trial</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

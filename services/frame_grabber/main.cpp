@@ -32,6 +32,7 @@ void fill_header(const frame_grabber::FrameInfo& info, std::uint64_t seq, std::u
   f.trace().exposure_ns(info.capture_ns > exposure_ns ? info.capture_ns - exposure_ns
                                                       : info.capture_ns);
   f.exposure_us(exposure_us);
+  f.trial_id(0);
   f.width(static_cast<std::uint16_t>(info.width));
   f.height(static_cast<std::uint16_t>(info.height));
   f.roi_x(static_cast<std::uint16_t>(info.roi_x));

@@ -52,9 +52,14 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
   msgs::Features msg;
   msgs::TrialControl trial;
   std::uint64_t seq = 0;
+  // Frames that carry their trial (the simulator's) reset the tracker when it changes, in
+  // frame order; system/trial resets it only for frames that do not (a camera's), since
+  // it may arrive after the trial's first frame and would make a seed's run differ.
+  std::uint64_t frame_trial = 0;
   auto take_trials = [&] {
     while (trials.take(trial)) {
       if (trial.command() != msgs::TRIAL_START && trial.command() != msgs::TRIAL_STOP) continue;
+      if (frame_trial != 0) continue;
       tracker.reset();
       trial_resets.add();
       log.info("trial %llu %s: tracker reset", static_cast<unsigned long long>(trial.trial_id()),
@@ -75,6 +80,13 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
     take_trials();
     frames.take_loaned([&](const msgs::Frame& f, const auto&) {
       const std::uint64_t received = common::monotonic_ns();
+      if (f.trial_id() != frame_trial) {
+        frame_trial = f.trial_id();
+        if (frame_trial != 0) {
+          tracker.reset();
+          trial_resets.add();
+        }
+      }
       const FrameGeometry g{f.width(), f.height(),       f.roi_x(),
                             f.roi_y(), f.sensor_width(), f.sensor_height()};
       if (const char* why = check_frame_geometry(g, f.data().size())) {

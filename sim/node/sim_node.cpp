@@ -316,6 +316,7 @@ class SimNode {
       frame->sensor_width(static_cast<std::uint16_t>(renderer_->sensor().width));
       frame->sensor_height(static_cast<std::uint16_t>(renderer_->sensor().height));
       frame->exposure_us(static_cast<std::uint32_t>(scenario_->exposure_us));
+      frame->trial_id(trial_id_);
       frame->trace() = msgs::Trace{};
       frame->trace().frame_seq(seq);
       frame->trace().exposure_ns(exposure);
