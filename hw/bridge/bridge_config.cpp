@@ -21,7 +21,10 @@ std::uint16_t port(const common::ConfigMap& map, const std::string& key) {
 }  // namespace
 
 BridgeConfig BridgeConfig::load(const std::string& path) {
-  const common::ConfigMap root = common::ConfigMap::load_file(path);
+  return parse(common::ConfigMap::load_file(path));
+}
+
+BridgeConfig BridgeConfig::parse(const common::ConfigMap& root) {
   BridgeConfig c;
   const std::filesystem::path urdf(root.string("urdf"));
   c.urdf = urdf.is_absolute() ? urdf.string()

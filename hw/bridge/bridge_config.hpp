@@ -7,6 +7,10 @@
 #include "hw/safety/limits.hpp"
 #include "hw/safety/supervisor.hpp"
 
+namespace tweezers::common {
+class ConfigMap;
+}
+
 namespace tweezers::hw::bridge {
 
 struct BridgeConfig {
@@ -28,6 +32,8 @@ struct BridgeConfig {
 
   // Throws common::ConfigError naming file, line and key.
   static BridgeConfig load(const std::string& path);
+  // The same from a map already read (relative paths against root.file()'s folder).
+  static BridgeConfig parse(const common::ConfigMap& root);
 };
 
 // The limits the supervisor enforces: position and velocity limits and model_hash from

@@ -17,7 +17,10 @@ std::string resolve(const common::ConfigMap& map, const std::string& path) {
 }  // namespace
 
 EmulatorConfig EmulatorConfig::load(const std::string& path) {
-  const common::ConfigMap root = common::ConfigMap::load_file(path);
+  return parse(common::ConfigMap::load_file(path));
+}
+
+EmulatorConfig EmulatorConfig::parse(const common::ConfigMap& root) {
   EmulatorConfig c;
   c.bind = root.string_or("bind", "127.0.0.1");
   c.port = static_cast<std::uint16_t>(root.integer("port", {.min = 0, .max = 65535}));

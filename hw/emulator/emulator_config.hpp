@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/config.hpp"
 #include "hw/emulator/plant.hpp"
 #include "hw/emulator/server.hpp"
 
@@ -19,6 +20,8 @@ struct EmulatorConfig {
 
   // Throws common::ConfigError.
   static EmulatorConfig load(const std::string& path);
+  // The same from a map already read (relative paths against root.file()'s folder).
+  static EmulatorConfig parse(const common::ConfigMap& root);
 };
 
 // The plant for a config: joint limits and model_hash from the URDF (model/), the spring

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -33,6 +35,8 @@ void process(Tracker& tracker, const cv::Mat& decoded, std::uint32_t exposure_us
     cv::cvtColor(decoded, gray, cv::COLOR_BGR2GRAY);
   } else if (decoded.channels() == 4) {
     cv::cvtColor(decoded, gray, cv::COLOR_BGRA2GRAY);
+  } else if (decoded.channels() == 2) {
+    cv::extractChannel(decoded, gray, 0);  // gray + alpha: the alpha plane is no image
   } else {
     gray = decoded;
   }
@@ -103,6 +107,29 @@ std::string to_text(const OfflineFrame& f) {
   return buf;
 }
 
+void process_encoded(Tracker& tracker, std::span<const std::uint8_t> bytes,
+                     std::uint32_t exposure_us, OfflineFrame& frame) {
+  if (bytes.empty()) {
+    frame.error = "empty file";
+    return;
+  }
+  cv::Mat decoded;
+  try {
+    // imdecode only reads the buffer; the Mat header needs a non-const pointer.
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
+                         const_cast<std::uint8_t*>(bytes.data()));
+    decoded = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    frame.error = std::string("cannot decode: ") + e.what();
+    return;
+  }
+  if (decoded.empty()) {
+    frame.error = "cannot decode (corrupt, truncated or not a PNG/PGM image)";
+    return;
+  }
+  process(tracker, decoded, exposure_us, frame);
+}
+
 OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& paths,
                           std::uint64_t period_ns,
                           const std::function<void(const OfflineFrame&)>& sink,
@@ -117,16 +144,13 @@ OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& path
     if (!std::filesystem::is_regular_file(paths[i], ec)) {
       frame.error = "no such file";
     } else {
-      cv::Mat decoded;
-      try {
-        decoded = cv::imread(paths[i], cv::IMREAD_UNCHANGED);
-      } catch (const cv::Exception& e) {
-        frame.error = std::string("cannot decode: ") + e.what();
-      }
-      if (frame.error.empty() && decoded.empty()) {
-        frame.error = "cannot decode (corrupt, truncated or not a PNG/PGM image)";
-      } else if (frame.error.empty()) {
-        process(tracker, decoded, exposure_us, frame);
+      std::ifstream in(paths[i], std::ios::binary);
+      const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                            std::istreambuf_iterator<char>()};
+      if (in.bad()) {
+        frame.error = "cannot read the file";
+      } else {
+        process_encoded(tracker, bytes, exposure_us, frame);
       }
     }
     // A gap in the sequence: the next frame must not be matched to stale tracks.

@@ -4,6 +4,7 @@
 // be decoded is reported (naming it) and skipped; the rest of the sequence still runs.
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct OfflineSummary {
   std::size_t frames = 0;
   std::size_t failed = 0;  // frames that could not be read
 };
+
+// Decodes one image file's bytes (PNG, PGM: OpenCV's decoders) and runs it through the
+// tracker, setting frame.ok or frame.error and the size. run_images reads each file and
+// calls this; the fuzz target fuzz/tracker_image feeds it raw bytes.
+void process_encoded(Tracker& tracker, std::span<const std::uint8_t> bytes,
+                     std::uint32_t exposure_us, OfflineFrame& frame);
 
 // Frame i's exposure starts at i * period_ns and lasts exposure_us (motion blur puts
 // measurements at mid-exposure). sink gets every frame in order.

@@ -18,7 +18,10 @@ std::string resolve(const common::ConfigMap& m, const std::string& key, bool dir
 }  // namespace
 
 SimConfig load_sim_config(const std::string& path) {
-  const auto root = common::ConfigMap::load_file(path);
+  return parse_sim_config(common::ConfigMap::load_file(path));
+}
+
+SimConfig parse_sim_config(const common::ConfigMap& root) {
   SimConfig c;
   c.robot_urdf = resolve(root, "robot_urdf", false);
   c.camera_yaml = resolve(root, "camera_yaml", false);

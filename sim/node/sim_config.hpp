@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/config.hpp"
 #include "sim/world/world_params.hpp"
 
 namespace tweezers::sim {
@@ -22,5 +23,7 @@ struct SimConfig {
 
 // Errors are common::ConfigError naming file, line and key.
 SimConfig load_sim_config(const std::string& path);
+// The same from a map already read (relative paths against root.file()'s folder).
+SimConfig parse_sim_config(const common::ConfigMap& root);
 
 }  // namespace tweezers::sim

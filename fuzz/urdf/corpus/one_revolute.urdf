@@ -1,0 +1,2 @@
+<robot name="r"><link name="a"/><link name="b"><inertial><mass value="0.1"/><origin xyz="0 0 0.01"/><inertia ixx="1e-5" ixy="0" ixz="0" iyy="1e-5" iyz="0" izz="1e-5"/></inertial><visual><geometry><sphere radius="0.01"/></geometry></visual></link>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="3" effort="2"/></joint></robot>

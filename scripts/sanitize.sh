@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Set-up, a build with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan, warnings
+# as errors, no benchmarks: they are not part of the suite), then the whole suite, the
+# libFuzzer targets included. Every process the tests start inherits the sanitizer options
+# below, so a report from a service started by an integration test is not lost in a pipe:
+# each goes to a file under $BUILD_DIR/sanitizer/, and the run fails if any was written.
+#
+#   scripts/sanitize.sh              everything
+#   scripts/sanitize.sh -L fuzz      extra arguments go to ctest
+#
+# Environment: BUILD_DIR (default: build-asan), JOBS (default: nproc),
+# TWEEZERS_TEST_DOMAIN_BASE (default 1; give another when a second suite runs at once).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root=$PWD
+build_dir=${BUILD_DIR:-build-asan}
+CMAKE_ARGS="-DTWEEZERS_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWEEZERS_WERROR=ON \
+-DTWEEZERS_BUILD_BENCH=OFF -DTWEEZERS_TEST_DOMAIN_BASE=${TWEEZERS_TEST_DOMAIN_BASE:-1} \
+${CMAKE_ARGS:-}" BUILD_DIR="$build_dir" scripts/setup.sh
+
+reports=$root/$build_dir/sanitizer
+rm -rf "$reports"
+mkdir -p "$reports"
+# halt_on_error: the first report ends the process, so a test cannot pass after one.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:\
+strict_init_order=1:check_initialization_order=1:log_path=$reports/asan"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
+fastdds shm clean >/dev/null 2>&1 || true
+status=0
+ctest --test-dir "$build_dir" -j "${JOBS:-$(nproc)}" --output-on-failure --timeout 600 "$@" ||
+  status=$?
+fastdds shm clean >/dev/null 2>&1 || true
+
+if compgen -G "$reports/*" >/dev/null; then
+  echo "sanitize: sanitizer reports (one file per process):" >&2
+  for f in "$reports"/*; do
+    echo "==== $f" >&2
+    head -60 "$f" >&2
+  done
+  status=1
+fi
+exit $status
