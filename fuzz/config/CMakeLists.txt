@@ -1,5 +1,5 @@
 # Every YAML loader; the archives are linked as a group, so only what they reach is pulled.
-tweezers_add_fuzzer(NAME fuzz_config SOURCES fuzz_config.cpp DICT yaml.dict
+tweezers_add_fuzzer(NAME fuzz_config SOURCES fuzz_config.cpp DICT yaml.dict TIME 20
   LIBS tweezers_servo tweezers_tracker tweezers_sim_frame tweezers_sim_world
        tweezers_sim_render_camera tweezers_sim_render tweezers_monitor tweezers_launch
        tweezers_frame_grabber tweezers_hw_bridge_config tweezers_hw_emulator tweezers_hw_link

@@ -25,10 +25,13 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept {
+// noinline: inlined into gtest's `new TestClass` (-O2 with the sanitizers), GCC 12 reports
+// free() of operator new's memory (-Wmismatched-new-delete), not seeing that the
+// replacement above allocates with malloc.
+[[gnu::noinline]] void operator delete(void* p) noexcept {
   std::free(p);
 }
-void operator delete(void* p, std::size_t) noexcept {
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
 
