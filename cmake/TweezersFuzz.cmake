@@ -26,6 +26,12 @@ function(tweezers_fuzz_library lib)
   set(defs "$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>")
   file(GENERATE OUTPUT ${rsp} CONTENT
        "$<$<BOOL:${incs}>:-I$<JOIN:${incs},\n-I>>\n$<$<BOOL:${defs}>:-D$<JOIN:${defs},\n-D>>\n")
+  # For the fuzzer's own source, compiled with -Werror: only the project root is -I, the
+  # rest (OpenCV, generated DDS types, ...) -isystem, as in the g++ build.
+  set(own "$<FILTER:${incs},INCLUDE,^${PROJECT_SOURCE_DIR}/?$>")
+  set(other "$<FILTER:${incs},EXCLUDE,^${PROJECT_SOURCE_DIR}/?$>")
+  file(GENERATE OUTPUT ${out_dir}/${lib}.fuzzer.rsp CONTENT
+       "$<$<BOOL:${own}>:-I$<JOIN:${own},\n-I>>\n$<$<BOOL:${other}>:-isystem$<JOIN:${other},\n-isystem>>\n$<$<BOOL:${defs}>:-D$<JOIN:${defs},\n-D>>\n")
   set(objects "")
   foreach(src IN LISTS sources)
     if(NOT src MATCHES "\\.(cpp|cxx|cc)$")
@@ -78,12 +84,14 @@ function(tweezers_add_fuzzer)
   set(archives "")
   set(lib_targets "")
   set(rsp_flags "")
+  set(rsp_files "")
   foreach(lib IN LISTS A_LIBS)
     tweezers_fuzz_library(${lib})
     get_target_property(archive fuzz_lib_${lib} ARCHIVE)
     list(APPEND archives ${archive})
     list(APPEND lib_targets fuzz_lib_${lib})
-    list(APPEND rsp_flags @${PROJECT_BINARY_DIR}/fuzz/lib/${lib}.rsp)
+    list(APPEND rsp_flags @${PROJECT_BINARY_DIR}/fuzz/lib/${lib}.fuzzer.rsp)
+    list(APPEND rsp_files ${PROJECT_BINARY_DIR}/fuzz/lib/${lib}.fuzzer.rsp)
   endforeach()
   set(system "")
   foreach(s IN LISTS A_SYSTEM)
@@ -107,7 +115,7 @@ function(tweezers_add_fuzzer)
     COMMAND ${TWEEZERS_CLANGXX} ${rsp_flags} -I${PROJECT_SOURCE_DIR} ${defines}
             ${TWEEZERS_FUZZ_FLAGS} -fsanitize=fuzzer -Wall -Wextra -Werror ${sources}
             -Wl,--start-group ${archives} -Wl,--end-group ${system} -lpthread -o ${exe}
-    DEPENDS ${sources} ${archives}
+    DEPENDS ${sources} ${archives} ${rsp_files}
     COMMENT "clang++ libFuzzer: ${A_NAME}"
     VERBATIM)
   add_custom_target(${A_NAME} ALL DEPENDS ${exe})
