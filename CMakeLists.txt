@@ -25,6 +25,9 @@ target_compile_options(tweezers_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 if(TWEEZERS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 with ASan reports libstdc++'s own std::regex/std::function internals as maybe
+  # uninitialized (GCC bug 105562); it stays a warning there, an error in the normal build.
+  target_compile_options(tweezers_warnings INTERFACE -Wno-error=maybe-uninitialized)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
