@@ -74,12 +74,12 @@ endfunction()
 
 # tweezers_add_fuzzer(NAME <fuzz_x> SOURCES ... [LIBS <project libraries>]
 #                     [SYSTEM <imported targets or -l flags>] [CORPUS <dir>] [DICT <file>]
-#                     [TIME <s>] [DEFINES ...])
+#                     [TIME <s>] [DEFINES ...] [ENV VAR=value ...])
 # Builds the fuzzer (in ALL) and, with tests, a ctest entry (label fuzz) that runs it for
 # TIME seconds on the committed CORPUS (default ./corpus) plus a scratch corpus in the
 # build tree, where the inputs it discovers go; crashes are written next to the binary.
 function(tweezers_add_fuzzer)
-  cmake_parse_arguments(A "" "NAME;CORPUS;DICT;TIME" "SOURCES;LIBS;SYSTEM;DEFINES" ${ARGN})
+  cmake_parse_arguments(A "" "NAME;CORPUS;DICT;TIME" "SOURCES;LIBS;SYSTEM;DEFINES;ENV" ${ARGN})
   set(exe ${CMAKE_CURRENT_BINARY_DIR}/${A_NAME})
   set(archives "")
   set(lib_targets "")
@@ -143,5 +143,5 @@ function(tweezers_add_fuzzer)
             ${scratch} ${A_CORPUS})
   math(EXPR timeout "${A_TIME} * 4 + 60")
   set_tests_properties(${A_NAME} PROPERTIES TIMEOUT ${timeout} LABELS fuzz
-    ENVIRONMENT "TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR};${A_ENV}")
 endfunction()
