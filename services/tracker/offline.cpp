@@ -1,5 +1,7 @@
 #include "services/tracker/offline.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,10 +109,29 @@ std::string to_text(const OfflineFrame& f) {
   return buf;
 }
 
+namespace {
+
+// PNG or PGM by their signatures, before any decoder sees the bytes: OpenCV would try
+// every format it knows, and some of its decoders crash on crafted input (fuzz_tracker_image
+// found a DICOM one), so only the two formats the tool reads reach it.
+bool png_or_pgm(std::span<const std::uint8_t> b) {
+  static constexpr std::uint8_t kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() >= sizeof kPng && std::equal(std::begin(kPng), std::end(kPng), b.begin()))
+    return true;
+  return b.size() >= 3 && b[0] == 'P' && (b[1] == '2' || b[1] == '5') &&
+         (b[2] == ' ' || b[2] == '\t' || b[2] == '\n' || b[2] == '\r' || b[2] == '#');
+}
+
+}  // namespace
+
 void process_encoded(Tracker& tracker, std::span<const std::uint8_t> bytes,
                      std::uint32_t exposure_us, OfflineFrame& frame) {
   if (bytes.empty()) {
     frame.error = "empty file";
+    return;
+  }
+  if (!png_or_pgm(bytes)) {
+    frame.error = "not a PNG or PGM image (no PNG signature or P2/P5 header)";
     return;
   }
   cv::Mat decoded;

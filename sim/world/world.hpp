@@ -111,8 +111,6 @@ class World {
   model::ToolInertia tool_;
   std::vector<ActuatorLimit> limits_;
   std::vector<double> inertia_;  // reflected, per actuated joint
-  double passive_lower_ = -1.0;
-  double passive_upper_ = 1.0;
 
   Scenario scenario_;
   TrialDraw draw_;
