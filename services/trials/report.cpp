@@ -48,7 +48,8 @@ std::string format_table(const std::vector<ScenarioSummary>& summaries) {
                 s.e2e_latency_us.p99);
   }
   for (const auto& s : summaries) {
-    if (s.frames_published == 0) continue;
+    // Real time only: lockstep has no deadlines.
+    if (s.frames_published == 0 || s.lockstep_cycle.cycle_us.count > 0) continue;
     std::string readers;
     for (const auto& [reader, n] : s.misses_by_reader) {
       if (!readers.empty()) readers.append(", ");
