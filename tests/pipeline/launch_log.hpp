@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/child_process.hpp"
+#include "run_tool.hpp"
 
 class LaunchLog {
  public:
@@ -76,3 +77,24 @@ class LaunchLog {
   pid_t pid_ = -1;
   std::string log_;
 };
+
+// The sim pipeline in real time under tweezers-launch on `domain`, the monitor writing its
+// JSON lines to monitor_out; `extra` adds launch arguments (e.g. "--set", "NAME.env.X=Y").
+inline std::vector<std::string> realtime_pipeline_args(int domain, const std::string& monitor_out,
+                                                       const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {bin("tweezers-launch"),
+                                   source("config/launch/sim.yaml"),
+                                   "--exit-with-parent",
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--qos",
+                                   source("config/qos/tweezers.xml"),
+                                   "--set",
+                                   "sim.arg=--realtime",
+                                   "--set",
+                                   "monitor.arg=--json-out",
+                                   "--set",
+                                   "monitor.arg=" + monitor_out};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}

@@ -48,13 +48,10 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
   const std::string dir = ::testing::TempDir();
   const std::string monitor_out = dir + "drop_monitor.jsonl";
   std::remove(monitor_out.c_str());
-  LaunchLog launch(
-      {bin("tweezers-launch"), source("config/launch/sim.yaml"), "--exit-with-parent", "--domain",
-       std::to_string(domain), "--qos", source("config/qos/tweezers.xml"), "--set",
-       "sim.arg=--realtime", "--set", "monitor.arg=--json-out", "--set",
-       "monitor.arg=" + monitor_out, "--set", "tracker.env.TWEEZERS_FAULT_DROP_PERCENT=10", "--set",
-       "servo.env.TWEEZERS_FAULT_DROP_PERCENT=10"},
-      dir + "drop_launch.log");
+  LaunchLog launch(realtime_pipeline_args(domain, monitor_out,
+                                          {"--set", "tracker.env.TWEEZERS_FAULT_DROP_PERCENT=10",
+                                           "--set", "servo.env.TWEEZERS_FAULT_DROP_PERCENT=10"}),
+                   dir + "drop_launch.log");
   ASSERT_TRUE(launch.started());
   ASSERT_GT(launch.pid_of("servo", 20s), 0) << "no servo in " << launch.path();
 

@@ -37,11 +37,7 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   const std::string dir = ::testing::TempDir();
   const std::string monitor_out = dir + "kill_monitor.jsonl";
   std::remove(monitor_out.c_str());
-  LaunchLog launch({bin("tweezers-launch"), source("config/launch/sim.yaml"), "--exit-with-parent",
-                    "--domain", std::to_string(domain), "--qos", source("config/qos/tweezers.xml"),
-                    "--set", "sim.arg=--realtime", "--set", "monitor.arg=--json-out", "--set",
-                    "monitor.arg=" + monitor_out},
-                   dir + "kill_launch.log");
+  LaunchLog launch(realtime_pipeline_args(domain, monitor_out), dir + "kill_launch.log");
   ASSERT_TRUE(launch.started());
   const pid_t tracker = launch.pid_of("tracker", 20s);
   ASSERT_GT(tracker, 0) << "no tracker in " << launch.path();
