@@ -59,20 +59,48 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t* p = data + 1;
   const std::size_t n = size - 1;
   switch (data[0] % 14) {
-    case 0: try_type<msgs::Trace, msgs::TracePubSubType>(p, n); break;
-    case 1: try_type<msgs::Frame, msgs::FramePubSubType>(p, n); break;
-    case 2: try_type<msgs::ImagePoint, msgs::ImagePointPubSubType>(p, n); break;
-    case 3: try_type<msgs::Features, msgs::FeaturesPubSubType>(p, n); break;
-    case 4: try_type<msgs::JointState, msgs::JointStatePubSubType>(p, n); break;
-    case 5: try_type<msgs::JointCommand, msgs::JointCommandPubSubType>(p, n); break;
-    case 6: try_type<msgs::ServoStatus, msgs::ServoStatusPubSubType>(p, n); break;
-    case 7: try_type<msgs::Vec3, msgs::Vec3PubSubType>(p, n); break;
-    case 8: try_type<msgs::GroundTruth, msgs::GroundTruthPubSubType>(p, n); break;
-    case 9: try_type<msgs::TopicHealth, msgs::TopicHealthPubSubType>(p, n); break;
-    case 10: try_type<msgs::Counter, msgs::CounterPubSubType>(p, n); break;
-    case 11: try_type<msgs::Diagnostics, msgs::DiagnosticsPubSubType>(p, n); break;
-    case 12: try_type<msgs::TrialControl, msgs::TrialControlPubSubType>(p, n); break;
-    default: try_type<msgs::EStop, msgs::EStopPubSubType>(p, n); break;
+    case 0:
+      try_type<msgs::Trace, msgs::TracePubSubType>(p, n);
+      break;
+    case 1:
+      try_type<msgs::Frame, msgs::FramePubSubType>(p, n);
+      break;
+    case 2:
+      try_type<msgs::ImagePoint, msgs::ImagePointPubSubType>(p, n);
+      break;
+    case 3:
+      try_type<msgs::Features, msgs::FeaturesPubSubType>(p, n);
+      break;
+    case 4:
+      try_type<msgs::JointState, msgs::JointStatePubSubType>(p, n);
+      break;
+    case 5:
+      try_type<msgs::JointCommand, msgs::JointCommandPubSubType>(p, n);
+      break;
+    case 6:
+      try_type<msgs::ServoStatus, msgs::ServoStatusPubSubType>(p, n);
+      break;
+    case 7:
+      try_type<msgs::Vec3, msgs::Vec3PubSubType>(p, n);
+      break;
+    case 8:
+      try_type<msgs::GroundTruth, msgs::GroundTruthPubSubType>(p, n);
+      break;
+    case 9:
+      try_type<msgs::TopicHealth, msgs::TopicHealthPubSubType>(p, n);
+      break;
+    case 10:
+      try_type<msgs::Counter, msgs::CounterPubSubType>(p, n);
+      break;
+    case 11:
+      try_type<msgs::Diagnostics, msgs::DiagnosticsPubSubType>(p, n);
+      break;
+    case 12:
+      try_type<msgs::TrialControl, msgs::TrialControlPubSubType>(p, n);
+      break;
+    default:
+      try_type<msgs::EStop, msgs::EStopPubSubType>(p, n);
+      break;
   }
   return 0;
 }

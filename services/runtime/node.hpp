@@ -54,7 +54,7 @@ struct NodeOptions {
   DeadlinePolicy deadlines;
   SecurityOptions security;  // DDS Security (security.hpp); off unless a directory is given
   bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
-  FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
+  FaultOptions fault;        // fault injection (tests only): fault_transport.hpp
 };
 
 // Per-entity changes on top of the role's XML profile.
