@@ -31,15 +31,7 @@ const std::vector<std::string> kHosts = {"camera_pc", "control_pc@1000", "runner
 
 std::vector<std::string> host_launch(const std::string& layout) {
   // --camera-rate 0: lockstep, as tweezers-trials asks of a pipeline it launches.
-  return {bin_path("tweezers-launch"),
-          source_path("config/launch/sim_hosts/" + layout),
-          "--exit-with-parent",
-          "--domain",
-          std::to_string(kDomain),
-          "--camera-rate",
-          "0",
-          "--qos",
-          source_path("config/qos/tweezers.xml")};
+  return tweezers::test::host_launch_argv(layout, kDomain, {"--camera-rate", "0"});
 }
 
 std::vector<std::string> trials_cmd(const std::string& out, int trials, int ready_timeout_s) {

@@ -15,6 +15,7 @@
 namespace {
 
 using tweezers::test::bin_path;
+using tweezers::test::host_launch_argv;
 using tweezers::test::HostProcess;
 using tweezers::test::slurp;
 using tweezers::test::source_path;
@@ -24,19 +25,6 @@ namespace fs = std::filesystem;
 constexpr int kDomain = 0;  // inside the test's own namespaces: nothing else is there
 constexpr int kTrials = 2;
 const std::vector<std::string> kHosts = {"camera_pc@1000", "control_pc", "runner"};
-
-std::vector<std::string> launch_cmd(const std::string& layout,
-                                    const std::vector<std::string>& extra) {
-  std::vector<std::string> argv = {bin_path("tweezers-launch"),
-                                   source_path("config/launch/sim_hosts/" + layout),
-                                   "--exit-with-parent",
-                                   "--domain",
-                                   std::to_string(kDomain),
-                                   "--qos",
-                                   source_path("config/qos/tweezers.xml")};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
-}
 
 struct RunResult {
   int trials_status = -1;
@@ -57,12 +45,13 @@ RunResult run_real_time(const std::string& dir, const std::vector<std::string>& 
   }
   const std::string monitor_json = dir + "/monitor.jsonl";
   {
-    HostProcess camera(cell.prefix(), "camera_pc",
-                       launch_cmd("camera_pc.yaml",
-                                  {"--set", "sim.arg=--realtime", "--set", "monitor.arg=--json-out",
-                                   "--set", "monitor.arg=" + monitor_json}),
-                       dir + "/camera_pc.log", env);
-    HostProcess control(cell.prefix(), "control_pc", launch_cmd("control_pc.yaml", {}),
+    HostProcess camera(
+        cell.prefix(), "camera_pc",
+        host_launch_argv("camera_pc.yaml", kDomain,
+                         {"--set", "sim.arg=--realtime", "--set", "monitor.arg=--json-out", "--set",
+                          "monitor.arg=" + monitor_json}),
+        dir + "/camera_pc.log", env);
+    HostProcess control(cell.prefix(), "control_pc", host_launch_argv("control_pc.yaml", kDomain),
                         dir + "/control_pc.log", env);
     {
       HostProcess trials(

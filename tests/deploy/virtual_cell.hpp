@@ -32,6 +32,21 @@ inline std::string source_path(const std::string& p) {
 inline std::string bin_path(const std::string& name) {
   return env_or("TWEEZERS_BIN_DIR", "build/bin") + "/" + name;
 }
+
+// tweezers-launch of one host's layout (config/launch/sim_hosts/LAYOUT) on `domain`, with
+// the project's QoS file; `extra` adds launch arguments.
+inline std::vector<std::string> host_launch_argv(const std::string& layout, int domain,
+                                                 const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv = {bin_path("tweezers-launch"),
+                                   source_path("config/launch/sim_hosts/" + layout),
+                                   "--exit-with-parent",
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--qos",
+                                   source_path("config/qos/tweezers.xml")};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
 inline std::string cell_script() {
   return source_path("scripts/netns_cell.sh");
 }
