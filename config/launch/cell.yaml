@@ -25,16 +25,19 @@ processes:
     required: true
   - name: frame-grabber
     executable: tweezers-frame-grabber
+    rt_priority: 90  # SCHED_FIFO, as its systemd unit
     config: ../services/frame_grabber.yaml
     required: true
   - name: tracker
     executable: tweezers-tracker
+    rt_priority: 80  # SCHED_FIFO, as its systemd unit
     config: ../services/tracker.yaml
     restart: on-failure
     max_restarts: 3
     restart_backoff_s: 0.2
   - name: servo
     executable: tweezers-servo
+    rt_priority: 85  # SCHED_FIFO, as its systemd unit
     config: ../services/servo.yaml
     restart: on-failure
     max_restarts: 3

@@ -11,6 +11,10 @@ qos: ../qos/tweezers.xml
 grace_period_s: 3
 startup_s: 1
 camera_rate_hz: 500  # the scenarios' 500 fps (paper Sec. IV-A); topic deadlines derive from it
+# rt_priority: the pipeline's processes run SCHED_FIFO (all their threads, Fast DDS's
+# receive threads included), so on a busy machine a frame's hop is not queued behind
+# other work; the monitor stays on normal scheduling. Where it is not permitted the
+# launcher warns and they run normally: --set NAME.rt_priority=0 turns it off.
 processes:
   # First, so it sees the first samples of every topic.
   - name: monitor
@@ -20,16 +24,19 @@ processes:
     max_restarts: 3
   - name: sim
     executable: tweezers-sim
+    rt_priority: 90  # SCHED_FIFO, as the frame grabber's unit (the sim is the camera here)
     config: ../services/sim.yaml
     required: true  # without the world there is nothing to run
   - name: tracker
     executable: tweezers-tracker
+    rt_priority: 80  # SCHED_FIFO, as its systemd unit
     config: ../services/tracker.yaml
     restart: on-failure
     max_restarts: 3
     restart_backoff_s: 0.2
   - name: servo
     executable: tweezers-servo
+    rt_priority: 85  # SCHED_FIFO, as its systemd unit
     config: ../services/servo.yaml
     restart: on-failure
     max_restarts: 3

@@ -50,6 +50,18 @@ std::vector<std::string> split_words(const std::string& text) {
   return out;
 }
 
+// A CPU id for sched_setaffinity: 0..1023 (CPU_SETSIZE).
+int parse_cpu(const std::string& text) {
+  long long n = 0;
+  try {
+    n = common::parse_int(text, "cpu");
+  } catch (const common::CliError&) {
+    throw std::invalid_argument("'" + text + "' is not a CPU number");
+  }
+  if (n < 0 || n > 1023) throw std::invalid_argument("CPU " + text + " is not in [0, 1023]");
+  return static_cast<int>(n);
+}
+
 bool parse_bool(const std::string& text, const std::string& what) {
   if (text == "true" || text == "yes" || text == "1") return true;
   if (text == "false" || text == "no" || text == "0") return false;
@@ -80,6 +92,16 @@ ProcessSpec parse_process(const common::ConfigMap& m, const std::string& dir) {
       m.number_or("ready_timeout_s", 10.0, {.min = 0.0, .max = 600.0, .min_exclusive = true});
   p.required = m.boolean_or("required", false);
   p.enabled = m.boolean_or("enabled", true);
+  p.rt_priority = static_cast<int>(m.integer_or("rt_priority", 0, {.min = 0, .max = 99}));
+  if (m.has("cpus")) {
+    for (const double c : m.numbers("cpus", 0, {.min = 0.0, .max = 1023.0})) {
+      if (c != static_cast<double>(static_cast<int>(c))) {
+        m.fail("cpus", "CPU numbers are whole numbers, not " + std::to_string(c));
+      }
+      p.cpus.push_back(static_cast<int>(c));
+    }
+    if (p.cpus.empty()) m.fail("cpus", "lists no CPU (leave the key out for any CPU)");
+  }
   if (auto env = m.map_if("env")) {
     for (const auto& key : env->keys()) p.env.emplace_back(key, env->string(key));
   }
@@ -189,13 +211,25 @@ void apply_override(LaunchSpec& spec, const std::string& assignment) {
       p->enabled = parse_bool(value, "value");
     } else if (key == "dds") {
       p->dds = parse_bool(value, "value");
+    } else if (key == "rt_priority") {
+      const long long n = common::parse_int(value, "value");
+      if (n < 0 || n > 99) throw std::invalid_argument("must be in [0, 99] (0: normal scheduling)");
+      p->rt_priority = static_cast<int>(n);
+    } else if (key == "cpus") {
+      p->cpus.clear();
+      std::string item;
+      std::istringstream in(value);
+      while (std::getline(in, item, ',')) {
+        if (!item.empty()) p->cpus.push_back(parse_cpu(item));
+      }
     } else if (key.rfind("env.", 0) == 0 && key.size() > 4) {
       p->env.emplace_back(key.substr(4), value);
     } else {
       throw std::invalid_argument(
           "unknown key '" + key +
           "' (known: executable, config, args, arg, restart, max_restarts, restart_backoff_s, "
-          "start_delay_s, ready_pattern, ready_timeout_s, required, enabled, dds, env.VAR)");
+          "start_delay_s, ready_pattern, ready_timeout_s, required, enabled, dds, rt_priority, "
+          "cpus, env.VAR)");
     }
   } catch (const common::CliError& e) {
     throw std::invalid_argument(what + ": " + e.what());

@@ -27,6 +27,10 @@ struct ProcessSpec {
   double ready_timeout_s = 10.0;
   bool required = false;  // when it ends for good, everything stops
   bool enabled = true;
+  // Real-time scheduling of the process, set between fork and exec so every thread it
+  // starts (Fast DDS's receive threads included) inherits it. 0 = normal scheduling.
+  int rt_priority = 0;    // SCHED_FIFO priority 1..99
+  std::vector<int> cpus;  // CPU affinity; empty = any CPU
   std::vector<std::pair<std::string, std::string>> env;
   std::string where;         // "FILE:LINE" of its entry, for messages
   std::string config_where;  // where its config was set
@@ -49,7 +53,8 @@ LaunchSpec parse_launch(const common::ConfigMap& root);
 
 // Applies "NAME.KEY=VALUE" (KEY: executable, config, args, arg (appends one), restart,
 // max_restarts, restart_backoff_s, start_delay_s, ready_pattern, ready_timeout_s,
-// required, enabled, dds, env.VAR). Throws std::invalid_argument naming what is wrong.
+// required, enabled, dds, rt_priority, cpus (comma-separated), env.VAR). Throws
+// std::invalid_argument naming what is wrong.
 void apply_override(LaunchSpec& spec, const std::string& assignment);
 // Checks a domain id (0..232) and sets it; throws std::invalid_argument.
 void set_domain(LaunchSpec& spec, long long domain);

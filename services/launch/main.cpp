@@ -38,11 +38,28 @@ void print_commands(const launch::LaunchSpec& spec, const std::vector<std::strin
     const auto argv = launch::command_line(spec, p, exes[i]);
     j.begin_object().key("name").value(p.name).key("argv").array(argv);
     j.key("restart").value(p.restart == launch::RestartPolicy::kOnFailure ? "on-failure" : "never");
-    j.key("required").value(p.required).end_object();
+    j.key("required").value(p.required).key("rt_priority").value(p.rt_priority);
+    j.key("cpus").begin_array();
+    for (const int c : p.cpus) j.value(c);
+    j.end_array().end_object();
     if (!json) {
       std::string cmd;
       for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
-      std::printf("%s: %s\n", p.name.c_str(), cmd.c_str());
+      std::string sched;
+      if (p.rt_priority > 0) {
+        sched += " [SCHED_FIFO ";
+        sched += std::to_string(p.rt_priority);
+        sched += ']';
+      }
+      if (!p.cpus.empty()) {
+        sched += " [cpus";
+        for (const int c : p.cpus) {
+          sched += ' ';
+          sched += std::to_string(c);
+        }
+        sched += ']';
+      }
+      std::printf("%s: %s%s\n", p.name.c_str(), cmd.c_str(), sched.c_str());
     }
   }
   j.end_array().end_object();

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/signalfd.h>
@@ -53,6 +54,22 @@ std::vector<std::string> make_environment(
   for (const auto& [k, v] : additions) env[k] = v;
   std::vector<std::string> out;
   for (const auto& [k, v] : env) out.push_back(k + "=" + v);
+  return out;
+}
+
+// What a child writes to the launcher between fork and exec (the pipe closes at exec).
+struct ChildReport {
+  enum What : int { kExec, kScheduler, kAffinity };
+  What what;
+  int error;
+};
+
+std::string cpu_list(const std::vector<int>& cpus) {
+  std::string out;
+  for (const int c : cpus) {
+    if (!out.empty()) out += ',';
+    out += std::to_string(c);
+  }
   return out;
 }
 
@@ -134,22 +151,57 @@ bool Supervisor::spawn(Instance& inst) {
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
     signal(SIGPIPE, SIG_DFL);
+    // Scheduling before exec, so every thread the process starts inherits it. Refused
+    // (no CAP_SYS_NICE, RT throttled cgroup): the parent is told and warns; it still runs.
+    if (!p.cpus.empty()) {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      for (const int c : p.cpus) CPU_SET(c, &set);
+      if (sched_setaffinity(0, sizeof set, &set) != 0) {
+        const ChildReport r{ChildReport::kAffinity, errno};
+        [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &r, sizeof r);
+      }
+    }
+    if (p.rt_priority > 0) {
+      sched_param param{};
+      param.sched_priority = p.rt_priority;
+      if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+        const ChildReport r{ChildReport::kScheduler, errno};
+        [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &r, sizeof r);
+      }
+    }
     execve(argv[0], argv.data(), envp.data());
-    const int e = errno;
-    [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &e, sizeof e);
+    const ChildReport r{ChildReport::kExec, errno};
+    [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &r, sizeof r);
     _exit(127);
   }
   setpgid(pid, pid);  // also from here, so the group exists before we ever signal it
   ::close(out[1]);
   ::close(err[1]);
   ::close(exec_err[1]);
+  // Reports until exec closes the pipe (CLOEXEC): warnings, or the exec failure.
   int child_errno = 0;
-  ssize_t n = 0;
-  do {
-    n = ::read(exec_err[0], &child_errno, sizeof child_errno);
-  } while (n < 0 && errno == EINTR);
+  bool exec_failed = false;
+  for (;;) {
+    ChildReport r{};
+    ssize_t n = 0;
+    do {
+      n = ::read(exec_err[0], &r, sizeof r);
+    } while (n < 0 && errno == EINTR);
+    if (n != static_cast<ssize_t>(sizeof r)) break;
+    if (r.what == ChildReport::kExec) {
+      exec_failed = true;
+      child_errno = r.error;
+    } else if (r.what == ChildReport::kScheduler) {
+      log_.warn("%s: SCHED_FIFO priority %d refused (%s); it runs with normal scheduling",
+                p.name.c_str(), p.rt_priority, std::strerror(r.error));
+    } else {
+      log_.warn("%s: CPU affinity %s refused (%s); it runs on any CPU", p.name.c_str(),
+                cpu_list(p.cpus).c_str(), std::strerror(r.error));
+    }
+  }
   ::close(exec_err[0]);
-  if (n == static_cast<ssize_t>(sizeof child_errno)) {
+  if (exec_failed) {
     int status = 0;
     waitpid(pid, &status, 0);
     ::close(out[0]);

@@ -4,6 +4,7 @@
 // launcher that was killed.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -371,6 +372,41 @@ TEST_F(LaunchProcesses, CheckPrintsTheCommandLines) {
                           "    config: svc.yaml\n    args: [\"--x\"]\n");
   ASSERT_EQ(run({file.string(), "--check", "--domain", "9"}), 0) << err_;
   EXPECT_EQ(out_, "node: /bin/true --config " + cfg.string() + " --domain 9 --x\n");
+}
+
+// Whether this process may make a thread SCHED_FIFO (root, CAP_SYS_NICE, an RT budget):
+// tried in a child, so the test itself keeps its scheduling.
+bool fifo_permitted() {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    sched_param param{};
+    param.sched_priority = 1;
+    _exit(sched_setscheduler(0, SCHED_FIFO, &param) == 0 ? 0 : 1);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+TEST_F(LaunchProcesses, RunsAProcessSchedFifoOnItsCpusOrWarnsWhereRefused) {
+  // The child reports its own policy and priority (/proc/PID/stat fields 41 and 40) and
+  // the CPUs it may run on, as the kernel sees them after exec.
+  const auto script = write("report.sh",
+                            "#!/bin/sh\n"
+                            "awk '{print \"policy\", $41, \"priority\", $40}' /proc/$$/stat\n"
+                            "grep Cpus_allowed_list /proc/$$/status\n");
+  chmod(script.c_str(), 0755);
+  const auto file = write("l.yaml", "processes:\n  - name: rt\n    executable: " + script.string() +
+                                        "\n    dds: false\n    rt_priority: 7\n    cpus: [0]\n");
+  ASSERT_EQ(run({file.string()}), 0) << err_;
+  if (fifo_permitted()) {
+    EXPECT_NE(out_.find("rt | policy 1 priority 7"), std::string::npos) << out_;  // SCHED_FIFO
+    EXPECT_NE(out_.find("Cpus_allowed_list:\t0\n"), std::string::npos) << out_;
+    EXPECT_EQ(err_.find("refused"), std::string::npos) << err_;
+  } else {
+    EXPECT_NE(out_.find("rt | policy 0"), std::string::npos) << out_;
+    EXPECT_NE(err_.find("rt: SCHED_FIFO priority 7 refused"), std::string::npos) << err_;
+  }
 }
 
 }  // namespace

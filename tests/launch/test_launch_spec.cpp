@@ -47,6 +47,8 @@ processes:
     restart: on-failure
     max_restarts: 4
     restart_backoff_s: 0.25
+    rt_priority: 80
+    cpus: [1, 0]
     env:
       OMP_NUM_THREADS: "1"
   - name: tool
@@ -71,6 +73,10 @@ TEST(LaunchSpec, ParsesEveryField) {
   EXPECT_EQ(tracker.restart, launch::RestartPolicy::kOnFailure);
   EXPECT_EQ(tracker.max_restarts, 4);
   EXPECT_DOUBLE_EQ(tracker.restart_backoff_s, 0.25);
+  EXPECT_EQ(tracker.rt_priority, 80);
+  EXPECT_EQ(tracker.cpus, (std::vector<int>{1, 0}));
+  EXPECT_EQ(sim.rt_priority, 0);  // normal scheduling unless asked
+  EXPECT_TRUE(sim.cpus.empty());
   // Relative to the launch file's folder ("" for a string-loaded file).
   EXPECT_EQ(tracker.config, "../services/tracker.yaml");
   ASSERT_EQ(tracker.env.size(), 1u);
@@ -106,6 +112,18 @@ TEST(LaunchSpec, RefusesBadValues) {
   EXPECT_NE(parse_error("processes:\n  - name: a\n    executable: x\n    max_restarts: -1\n")
                 .find("max_restarts"),
             std::string::npos);
+  EXPECT_NE(parse_error("processes:\n  - name: a\n    executable: x\n    rt_priority: 100\n")
+                .find("test.yaml:4: key 'processes[0].rt_priority'"),
+            std::string::npos);
+  EXPECT_NE(parse_error("processes:\n  - name: a\n    executable: x\n    cpus: [1.5]\n")
+                .find("whole numbers"),
+            std::string::npos);
+  EXPECT_NE(parse_error("processes:\n  - name: a\n    executable: x\n    cpus: [-1]\n")
+                .find("processes[0].cpus"),
+            std::string::npos);
+  EXPECT_NE(parse_error("processes:\n  - name: a\n    executable: x\n    cpus: []\n")
+                .find("lists no CPU"),
+            std::string::npos);
 }
 
 TEST(LaunchSpec, ConfigPathsAreRelativeToTheLaunchFile) {
@@ -138,6 +156,12 @@ TEST(LaunchSpec, OverridesApplyAndAreChecked) {
   launch::apply_override(spec, "tool.enabled=true");
   launch::apply_override(spec, "tool.args=-c true");
   launch::apply_override(spec, "sim.env.SEED=9");
+  launch::apply_override(spec, "sim.rt_priority=50");
+  launch::apply_override(spec, "sim.cpus=1,0");
+  launch::apply_override(spec, "tracker.rt_priority=0");
+  EXPECT_EQ(spec.processes[0].rt_priority, 50);
+  EXPECT_EQ(spec.processes[0].cpus, (std::vector<int>{1, 0}));
+  EXPECT_EQ(spec.processes[1].rt_priority, 0);
   EXPECT_EQ(spec.processes[0].args.back(), "--lockstep");
   EXPECT_EQ(spec.processes[0].env.back().second, "9");
   EXPECT_EQ(spec.processes[1].restart, launch::RestartPolicy::kNever);
@@ -158,6 +182,8 @@ TEST(LaunchSpec, OverridesApplyAndAreChecked) {
   EXPECT_NE(error_of("sim.max_restarts=many").find("not an integer"), std::string::npos);
   EXPECT_NE(error_of("sim.required=maybe").find("not true or false"), std::string::npos);
   EXPECT_NE(error_of("sim").find("NAME.KEY=VALUE"), std::string::npos);
+  EXPECT_NE(error_of("sim.rt_priority=120").find("[0, 99]"), std::string::npos);
+  EXPECT_NE(error_of("sim.cpus=0,x").find("not a CPU number"), std::string::npos);
   EXPECT_THROW(launch::set_domain(spec, 233), std::invalid_argument);
   launch::set_domain(spec, 42);
   EXPECT_EQ(spec.domain, 42);

@@ -9,10 +9,12 @@ grace_period_s: 3
 processes:
   - name: frame_grabber
     executable: tweezers-frame-grabber
+    rt_priority: 90  # SCHED_FIFO, as its systemd unit
     config: ../../services/frame_grabber.yaml
     required: true
   - name: tracker
     executable: tweezers-tracker
+    rt_priority: 80  # SCHED_FIFO, as its systemd unit
     config: ../../services/tracker.yaml
     restart: on-failure
     max_restarts: 10

@@ -13,5 +13,6 @@ processes:
   #   required: true  # its clients (every host) find each other only through it
   - name: servo
     executable: tweezers-servo
+    rt_priority: 85  # SCHED_FIFO, as its systemd unit
     config: ../../services/servo.yaml
     required: true

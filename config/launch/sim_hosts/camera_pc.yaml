@@ -17,10 +17,12 @@ processes:
     max_restarts: 3
   - name: sim
     executable: tweezers-sim
+    rt_priority: 90  # SCHED_FIFO, as the frame grabber's unit (the sim is the camera here)
     config: ../../services/sim.yaml
     required: true
   - name: tracker
     executable: tweezers-tracker
+    rt_priority: 80  # SCHED_FIFO, as its systemd unit
     config: ../../services/tracker.yaml
     restart: on-failure
     max_restarts: 3

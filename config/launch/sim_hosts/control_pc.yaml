@@ -10,6 +10,7 @@ camera_rate_hz: 500  # as sim.yaml; lockstep runs pass --camera-rate 0
 processes:
   - name: servo
     executable: tweezers-servo
+    rt_priority: 85  # SCHED_FIFO, as its systemd unit
     config: ../../services/servo.yaml
     restart: on-failure
     max_restarts: 3
