@@ -18,11 +18,6 @@ std::string_view stage_name(Stage s) noexcept {
   return "?";
 }
 
-std::optional<std::uint64_t> stamp_delta(std::uint64_t earlier, std::uint64_t later) noexcept {
-  if (earlier == 0 || later == 0 || later < earlier) return std::nullopt;
-  return later - earlier;
-}
-
 void StageLatencies::add(Stage s, std::uint64_t earlier, std::uint64_t later) noexcept {
   auto& h = stages_[static_cast<std::size_t>(s)];
   if (const auto d = stamp_delta(earlier, later)) {

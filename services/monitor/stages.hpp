@@ -9,19 +9,14 @@
 #include <optional>
 #include <string_view>
 
+#include "common/trace_stamps.hpp"
 #include "services/monitor/histogram.hpp"
 
 namespace tweezers::monitor {
 
-// The monitor's copy of msgs::Trace (this library has no DDS in it).
-struct TraceStamps {
-  std::uint64_t frame_seq = 0;
-  std::uint64_t exposure_ns = 0;
-  std::uint64_t frame_pub_ns = 0;
-  std::uint64_t features_pub_ns = 0;
-  std::uint64_t command_pub_ns = 0;
-  std::uint64_t applied_ns = 0;
-};
+// msgs::Trace as plain data (this library has no DDS in it), and the interval rule.
+using common::stamp_delta;
+using common::TraceStamps;
 
 enum class Stage : std::size_t {
   kExposureToFrame,    // camera/frame: exposure start -> frame published
@@ -32,9 +27,6 @@ enum class Stage : std::size_t {
 };
 inline constexpr std::size_t kStageCount = 5;
 std::string_view stage_name(Stage s) noexcept;
-
-// later - earlier when both are set and in order.
-std::optional<std::uint64_t> stamp_delta(std::uint64_t earlier, std::uint64_t later) noexcept;
 
 struct StageHistograms {
   LatencyHistogram period;  // since the last report

@@ -4,11 +4,8 @@ namespace tweezers::trials {
 
 namespace {
 
-// A stage whose stamps are missing or out of order (a clock step, a hold command
-// without a frame) says nothing about the stage: skipped, not counted as zero.
 void push_interval(std::vector<double>& out, std::uint64_t from, std::uint64_t to) {
-  if (from == 0 || to < from) return;
-  out.push_back(static_cast<double>(to - from) / 1e3);
+  if (const auto d = common::stamp_delta(from, to)) out.push_back(static_cast<double>(*d) / 1e3);
 }
 
 }  // namespace

@@ -2,21 +2,18 @@
 // Where a lockstep frame's wall time goes. In lockstep the sim waits for the command
 // answering each frame, so trials per second are set by the cycle frame -> features ->
 // command -> applied -> next frame; the stamps every message carries (msgs::Trace, read
-// back from hand/joint_state.last_applied) split it into stages. Plain data, no DDS.
+// back from hand/joint_state.last_applied) split it into stages, by the monitor's rule
+// (common/trace_stamps.hpp). Plain data, no DDS.
 #include <cstdint>
 #include <vector>
 
 #include "common/stats.hpp"
+#include "common/trace_stamps.hpp"
 
 namespace tweezers::trials {
 
-struct CycleStamps {
-  std::uint64_t frame_seq = 0;
-  std::uint64_t frame_pub_ns = 0;
-  std::uint64_t features_pub_ns = 0;
-  std::uint64_t command_pub_ns = 0;
-  std::uint64_t applied_ns = 0;
-};
+// One frame's trace, as hand/joint_state.last_applied carries it back.
+using CycleStamps = common::TraceStamps;
 
 struct CycleBreakdown {
   common::Summary tracker_us;  // frame written -> features written (transport + tracking)

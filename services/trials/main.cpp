@@ -287,8 +287,8 @@ class Runner {
         continue;
       last_applied_seq_ = a.frame_seq();
       if (!o_.realtime) {
-        cycle_.add({a.frame_seq(), a.frame_pub_ns(), a.features_pub_ns(), a.command_pub_ns(),
-                    a.applied_ns()},
+        cycle_.add({a.frame_seq(), a.exposure_ns(), a.frame_pub_ns(), a.features_pub_ns(),
+                    a.command_pub_ns(), a.applied_ns()},
                    std::exchange(chain_broken_, false));
       }
       // Lockstep stamps frames on the image clock, not the wall clock: no latency there.

@@ -8,7 +8,7 @@ namespace {
 // A frame written at t0 (us, > 0: a zero stamp means "not stamped"), its features +300,
 // command +400, applied +450.
 CycleStamps frame(std::uint64_t seq, std::uint64_t t0_us) {
-  return {seq, t0_us * 1000, (t0_us + 300) * 1000, (t0_us + 400) * 1000, (t0_us + 450) * 1000};
+  return {seq, 0, t0_us * 1000, (t0_us + 300) * 1000, (t0_us + 400) * 1000, (t0_us + 450) * 1000};
 }
 
 TEST(CycleStats, SplitsTheFrameCycleIntoStages) {
