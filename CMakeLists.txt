@@ -23,7 +23,13 @@ target_compile_options(tweezers_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
                        -Wno-missing-field-initializers
                        $<$<BOOL:${TWEEZERS_WERROR}>:-Werror>)
 if(TWEEZERS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize=alignment: Fast DDS 2.9.1 hands out zero-copy samples (writer loans,
+  # data-sharing takes) 4 bytes past an 8-byte boundary (the payload's 4-byte encapsulation
+  # header), so every node that touches a loaned Frame trips the check on uint64 stamps.
+  # x86-64 and AArch64 load misaligned scalars; the check stays on in the fuzz targets,
+  # which are where our own parsing of outside bytes is exercised.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 with ASan reports libstdc++'s own std::regex/std::function internals as maybe
   # uninitialized (GCC bug 105562); it stays a warning there, an error in the normal build.

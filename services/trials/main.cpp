@@ -17,6 +17,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/loop.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
@@ -109,6 +110,7 @@ struct Options {
   double ready_timeout_s = 60.0;
   double duration_s = 0.0;      // > 0: wall time per scenario instead of a trial count
   double camera_rate_hz = 0.0;  // > 0: real time at this rate instead of the launch file's
+  int floor_priority = 90;      // SCHED_FIFO of the timer-floor loop; 0 = normal
 };
 
 class Runner {
@@ -411,6 +413,11 @@ int main(int argc, char** argv) {
   cli.option("domain", "ID", "DDS domain id of the pipeline", "0");
   cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
+  cli.option("floor-priority", "P",
+             "real time: SCHED_FIFO priority of the timer-floor loop, the sim's in "
+             "config/launch/sim.yaml so the floor is what the pipeline's threads get; 0 = "
+             "normal scheduling",
+             "90");
   cli.option("security", "DIR",
              "DDS Security for the runner and every process it launches, each under its node "
              "name's identity (sets $TWEEZERS_SECURITY_DIR; config/security/README.md)");
@@ -454,6 +461,9 @@ int main(int argc, char** argv) {
       if (!(o.camera_rate_hz >= 1.0 && o.camera_rate_hz <= 10000.0))
         throw tweezers::common::CliError("--camera-rate must be 1..10000 Hz");
     }
+    o.floor_priority = static_cast<int>(cli.get_int("floor-priority"));
+    if (o.floor_priority < 0 || o.floor_priority > 99)
+      throw tweezers::common::CliError("--floor-priority must be 0..99");
     o.trial_timeout_s = cli.get_double("trial-timeout");
     o.ready_timeout_s = cli.get_double("ready-timeout");
     const int domain = static_cast<int>(cli.get_int("domain"));
@@ -504,9 +514,13 @@ int main(int argc, char** argv) {
     std::vector<double> floor_us;
     std::atomic<bool> trials_done{false};
     std::thread floor_thread;
+    std::atomic<int> floor_priority{0};
     if (o.realtime) {
       floor_us.reserve(1 << 20);
       floor_thread = std::thread([&] {
+        if (o.floor_priority > 0 && tr::apply_realtime({.fifo_priority = o.floor_priority}, log)) {
+          floor_priority.store(o.floor_priority);
+        }
         const std::uint64_t period = 1'000'000;
         std::uint64_t next = monotonic_ns() + period;
         while (!trials_done.load() && floor_us.size() < floor_us.capacity()) {
@@ -582,7 +596,8 @@ int main(int argc, char** argv) {
                  o.launch_file,
                  static_cast<double>(monotonic_ns() - run_t0) / 1e9,
                  o.realtime,
-                 tweezers::common::summarize(floor_us)};
+                 tweezers::common::summarize(floor_us),
+                 floor_priority.load()};
     const std::string json = format_json(info, summaries, all_records, plots);
     {
       std::ofstream f(o.out_dir + "/report.json");

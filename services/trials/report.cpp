@@ -80,10 +80,13 @@ std::string format_table(const std::vector<ScenarioSummary>& summaries) {
 
 std::string format_timer_floor(const RunInfo& info) {
   if (!info.timer_floor_measured) return "";
+  const std::string sched = info.timer_floor_priority > 0
+                                ? "SCHED_FIFO " + std::to_string(info.timer_floor_priority)
+                                : std::string("normal scheduling");
   return line(
-      "timer floor (plain 1 kHz sleep loop in the same run): lateness p50 %.0f us, "
+      "timer floor (plain 1 kHz sleep loop in the same run, %s): lateness p50 %.0f us, "
       "p99 %.0f us, max %.0f us over %zu wake-ups\n",
-      info.timer_floor_us.p50, info.timer_floor_us.p99, info.timer_floor_us.max,
+      sched.c_str(), info.timer_floor_us.p50, info.timer_floor_us.p99, info.timer_floor_us.max,
       info.timer_floor_us.count);
 }
 
@@ -98,6 +101,7 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
   if (info.timer_floor_measured) {
     j.key("timer_floor_lateness_us");
     summary_json(j, info.timer_floor_us);
+    j.key("timer_floor_fifo_priority").value(info.timer_floor_priority);
   }
   j.key("scenarios").begin_array();
   for (const auto& s : summaries) {

@@ -17,6 +17,9 @@ struct RunInfo {
   // machine's own timer floor, against which deadline misses are to be read.
   bool timer_floor_measured = false;
   common::Summary timer_floor_us;
+  // The loop's scheduling: SCHED_FIFO at this priority (the sim's, so the floor is what
+  // the pipeline's threads can expect), or 0 for normal scheduling (asked or refused).
+  int timer_floor_priority = 0;
 };
 
 std::string format_table(const std::vector<ScenarioSummary>& summaries);

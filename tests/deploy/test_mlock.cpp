@@ -48,6 +48,10 @@ TEST(Mlock, OptionReachesNodeOptions) {
 }
 
 TEST(Mlock, NodeLocksItsMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer maps terabytes of shadow memory: mlockall cannot lock it "
+                  "(the node warns and runs unlocked)";
+#endif
   rlimit lim{};
   getrlimit(RLIMIT_MEMLOCK, &lim);
   if (geteuid() != 0 && lim.rlim_cur != RLIM_INFINITY)
