@@ -3,6 +3,10 @@
 //                                           writes it back on echo/camera/frame by loan
 //   runtime_peer features DOMAIN N RATE_HZ  writes N features at RATE_HZ, then stays
 //                                           alive (silent) until SIGTERM
+#include <signal.h>
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +23,11 @@ namespace msgs = tweezers::msgs;
 
 int main(int argc, char** argv) {
   tr::ShutdownSignal shutdown;
+  // Ends with the test even when the test dies without its destructors (a sanitizer's
+  // halt, ctest's timeout kill): otherwise this peer outlives it on the test's domain.
+  const pid_t parent = getppid();
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) return 1;
   if (argc < 3) {
     std::fprintf(stderr, "usage: runtime_peer echo-frames|features DOMAIN [N RATE_HZ]\n");
     return 2;
