@@ -1,8 +1,12 @@
 #include "sim/node/sim_node.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -153,7 +157,7 @@ class SimNode {
       }
       scenario_ = &it->second;
       world_.reset(*scenario_, t.seed());
-      renderer_ = std::make_unique<sim_render::Renderer>(make_sensor(world_));
+      next_renderer_ = build_renderer(make_sensor(world_));
     } catch (const std::exception& e) {
       log_.error("trial %llu: cannot start scenario '%s': %s",
                  static_cast<unsigned long long>(t.trial_id()), name.c_str(), e.what());
@@ -188,11 +192,42 @@ class SimNode {
       return;
     }
     wait_for_servo();
+    if (!install_renderer()) return;
     // Frame 0 is stamped now, after the (variable) wait for the servo, so the first
     // frames are not behind the grid (which would move it up at a load-dependent frame).
     running_ = true;
     log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
                static_cast<unsigned long long>(seed_));
+  }
+
+  // A trial's renderer is built from its noise seed: 64k Gaussian samples, 2-4 ms here,
+  // which on the real-time loop would stall a frame and several joint states. It is
+  // built on a thread of normal scheduling while the servo resets (the sim's threads are
+  // SCHED_FIFO under launch, and a FIFO build would push the tracker off the other core),
+  // and installed when the trial's first frame is due. Same sensor, same images.
+  static std::future<std::unique_ptr<sim_render::Renderer>> build_renderer(
+      const sim_render::SensorConfig& sensor) {
+    return std::async(std::launch::async, [sensor] {
+      const sched_param normal{};
+      pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+      return std::make_unique<sim_render::Renderer>(sensor);
+    });
+  }
+
+  // False (logged, trial not started) when the renderer refused the sensor.
+  bool install_renderer() {
+    if (!next_renderer_.valid()) return renderer_ != nullptr;
+    try {
+      renderer_ = next_renderer_.get();
+      return true;
+    } catch (const std::exception& e) {
+      log_.error("trial %llu: cannot render scenario '%s': %s",
+                 static_cast<unsigned long long>(trial_id_), scenario_->name.c_str(), e.what());
+      renderer_.reset();
+      running_ = false;
+      starting_ = false;
+      return false;
+    }
   }
 
   // The servo resets on system/trial and says so on servo/status; frames before that
@@ -483,7 +518,7 @@ class SimNode {
       handle_trial_messages();
       if (starting_ && servo_ready_now()) {
         starting_ = false;
-        running_ = true;
+        running_ = install_renderer();
         tick = 0;
         trial_start_ns = monotonic_ns();
       }
@@ -548,6 +583,7 @@ class SimNode {
   std::map<std::string, Scenario> scenarios_;
   const Scenario* scenario_ = nullptr;
   std::unique_ptr<sim_render::Renderer> renderer_;
+  std::future<std::unique_ptr<sim_render::Renderer>> next_renderer_;
   HandCommand hand_;
   msgs::Trace last_applied_;
   bool running_ = false;
