@@ -14,6 +14,7 @@
 #include "model/robot_model.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/any_reader.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/role.hpp"
@@ -125,6 +126,9 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   // the one published with that frame, and a slow frame is the simulator's lockstep
   // timeout to count, not a reason to hold. The same seed then gives the same commands.
   const bool image_clock = options.deadlines.camera_rate_hz <= 0.0;
+  // Features or a trial message, whichever comes first: a trial's start heard only when
+  // the features wait ends would hold every lockstep trial back by that wait.
+  rt::AnyReader inputs(features, trials);
 
   while (!shutdown.requested()) {
     while (trials.take(trial)) {
@@ -148,7 +152,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     }
     if (joints.take_latest(js_msg)) have_joints = true;
 
-    if (!features.wait(wait)) {
+    if (!inputs.wait(wait)) {
       // The reset status may have gone out before the simulator's reader matched ours
       // (the first trial after start-up): say it again until the trial's frames come.
       if (awaiting_first_features && features.matched() > 0) {

@@ -8,6 +8,7 @@
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "peer_process.hpp"
+#include "services/runtime/any_reader.hpp"
 #include "services/runtime/node.hpp"
 
 namespace tr = tweezers::runtime;
@@ -140,4 +141,45 @@ TEST(TwoProcess, SilentWriterIsADeadlineMissCountedInDiagnostics) {
     }
   }
   EXPECT_TRUE(seen) << "deadline misses not reported on system/diagnostics";
+}
+
+// One WaitSet over two readers wakes for a sample on either, and times out when neither
+// has one (the servo waits on its features and system/trial this way).
+TEST(TwoProcess, AnyReaderWakesForEitherReader) {
+  const int domain = test_domain();
+  tweezers::common::Logger log("test");
+  tr::Node pub({.name = "any-pub", .domain_id = domain}, log);
+  tr::Node sub({.name = "any-sub", .domain_id = domain}, log);
+  auto features_out =
+      pub.make_writer<msgs::FeaturesPubSubType>("any/vision/features", tr::Role::kFeatures);
+  auto trial_out =
+      pub.make_writer<msgs::TrialControlPubSubType>("any/system/trial", tr::Role::kEvents);
+  auto features_in =
+      sub.make_reader<msgs::FeaturesPubSubType>("any/vision/features", tr::Role::kFeatures);
+  auto trial_in =
+      sub.make_reader<msgs::TrialControlPubSubType>("any/system/trial", tr::Role::kEvents);
+  ASSERT_TRUE(features_in.wait_for_matched(1, 20s));
+  ASSERT_TRUE(trial_in.wait_for_matched(1, 20s));
+  tr::AnyReader inputs(features_in, trial_in);
+
+  const std::uint64_t t0 = monotonic_ns();
+  EXPECT_FALSE(inputs.wait(50ms));
+  EXPECT_GE(monotonic_ns() - t0, 40'000'000ULL) << "returned before its timeout with no data";
+
+  msgs::TrialControl t;
+  t.trial_id(42);
+  ASSERT_TRUE(trial_out.write(t));
+  EXPECT_TRUE(inputs.wait(5s));
+  msgs::TrialControl got;
+  ASSERT_TRUE(trial_in.take(got));
+  EXPECT_EQ(got.trial_id(), 42u);
+  EXPECT_FALSE(inputs.wait(10ms)) << "still awake after the trial message was taken";
+
+  msgs::Features f;
+  f.tracker_seq(7);
+  ASSERT_TRUE(features_out.write(f));
+  EXPECT_TRUE(inputs.wait(5s));
+  msgs::Features got_f;
+  ASSERT_TRUE(features_in.take(got_f));
+  EXPECT_EQ(got_f.tracker_seq(), 7u);
 }
