@@ -1,7 +1,7 @@
 #include "services/tracker/offline.hpp"
 
 #include <algorithm>
-
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <utility>
 
 #include "common/json.hpp"
 
@@ -122,6 +123,41 @@ bool png_or_pgm(std::span<const std::uint8_t> b) {
          (b[2] == ' ' || b[2] == '\t' || b[2] == '\n' || b[2] == '\r' || b[2] == '#');
 }
 
+// Width and height as the header states them, before decoding: a PNG's IHDR (always the
+// first chunk) or a PGM's "P5 W H". Nothing (0, 0) when the header is too short or
+// malformed there, which the decoder then refuses. OpenCV would otherwise allocate for
+// whatever the header claims (up to 2^30 pixels) before the tracker could refuse it.
+std::pair<std::uint64_t, std::uint64_t> header_size(std::span<const std::uint8_t> b) {
+  if (b.size() >= 24 && b[0] == 0x89) {
+    const auto be32 = [&](std::size_t at) {
+      return (std::uint64_t{b[at]} << 24) | (std::uint64_t{b[at + 1]} << 16) |
+             (std::uint64_t{b[at + 2]} << 8) | std::uint64_t{b[at + 3]};
+    };
+    return {be32(16), be32(20)};
+  }
+  std::uint64_t values[2] = {0, 0};
+  std::size_t i = 2;
+  for (auto& v : values) {
+    // Whitespace and '#' comments to the end of their line, then a decimal number.
+    for (;;) {
+      while (i < b.size() && std::isspace(b[i])) ++i;
+      if (i < b.size() && b[i] == '#') {
+        while (i < b.size() && b[i] != '\n' && b[i] != '\r') ++i;
+        continue;
+      }
+      break;
+    }
+    int digits = 0;
+    while (i < b.size() && b[i] >= '0' && b[i] <= '9' && digits < 12) {
+      v = v * 10 + static_cast<std::uint64_t>(b[i] - '0');
+      ++i;
+      ++digits;
+    }
+    if (digits == 0) return {0, 0};
+  }
+  return {values[0], values[1]};
+}
+
 }  // namespace
 
 void process_encoded(Tracker& tracker, std::span<const std::uint8_t> bytes,
@@ -132,6 +168,14 @@ void process_encoded(Tracker& tracker, std::span<const std::uint8_t> bytes,
   }
   if (!png_or_pgm(bytes)) {
     frame.error = "not a PNG or PGM image (no PNG signature or P2/P5 header)";
+    return;
+  }
+  const auto [w, h] = header_size(bytes);
+  const TrackerConfig& c = tracker.config();
+  if (w > static_cast<std::uint64_t>(c.max_width) || h > static_cast<std::uint64_t>(c.max_height)) {
+    frame.error = "the header says " + std::to_string(w) + "x" + std::to_string(h) +
+                  ", larger than the tracker's max_width x max_height (" +
+                  std::to_string(c.max_width) + "x" + std::to_string(c.max_height) + ")";
     return;
   }
   cv::Mat decoded;

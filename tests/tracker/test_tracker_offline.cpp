@@ -129,6 +129,34 @@ TEST(TrackerOffline, CorruptAndTruncatedFilesAreRefusedAndTheRestIsProcessed) {
   EXPECT_NEAR(frames.back().output.target.measured_u, target_u(2), 0.15);
 }
 
+// A header claiming a huge image is refused before OpenCV allocates for it (it allows
+// 2^30 pixels by default): a 65535 x 65535 PNG header, a 100000 x 100000 PGM.
+TEST(TrackerOffline, OversizedHeadersAreRefusedBeforeDecoding) {
+  Tracker tracker(TrackerConfig{});
+  std::string png = read_bytes(data("seq_0.png"));
+  ASSERT_GE(png.size(), 24u);
+  for (int i = 16; i < 24; ++i) png[static_cast<std::size_t>(i)] = (i % 4 < 2) ? '\0' : '\xff';
+  OfflineFrame f;
+  const auto* p = reinterpret_cast<const std::uint8_t*>(png.data());
+  process_encoded(tracker, std::span<const std::uint8_t>(p, png.size()), 1000, f);
+  EXPECT_FALSE(f.ok);
+  EXPECT_NE(f.error.find("the header says 65535x65535"), std::string::npos) << f.error;
+
+  const std::string pgm = "P5\n# a comment\n100000 100000\n255\n" + std::string(64, 'x');
+  OfflineFrame g;
+  const auto* q = reinterpret_cast<const std::uint8_t*>(pgm.data());
+  process_encoded(tracker, std::span<const std::uint8_t>(q, pgm.size()), 1000, g);
+  EXPECT_FALSE(g.ok);
+  EXPECT_NE(g.error.find("100000x100000, larger than"), std::string::npos) << g.error;
+
+  // The committed frame (1280 x 1024) still passes the check and is tracked.
+  const std::string ok = read_bytes(data("seq_0.png"));
+  OfflineFrame h;
+  const auto* r = reinterpret_cast<const std::uint8_t*>(ok.data());
+  process_encoded(tracker, std::span<const std::uint8_t>(r, ok.size()), 1000, h);
+  EXPECT_TRUE(h.ok) << h.error;
+}
+
 TEST(TrackerOffline, VideoFileIsTrackedFrameByFrame) {
   TempDir dir;
   const std::string path = dir.file("clip.avi");
