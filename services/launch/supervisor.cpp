@@ -415,11 +415,14 @@ void Supervisor::stop_all() {
   const std::uint64_t deadline = monotonic_ns() + seconds_ns(spec_.grace_period_s);
   while (any_running() && !kill_now_ && monotonic_ns() < deadline) pump(deadline);
   for (auto& inst : instances_) {
-    if (inst.pid > 0) {
+    if (inst.pid <= 0) continue;
+    if (kill_now_) {
+      log_.warn("%s: killing it at once (a second interrupt)", inst.spec->name.c_str());
+    } else {
       log_.warn("%s did not stop within %.1f s of SIGTERM: killing it", inst.spec->name.c_str(),
                 spec_.grace_period_s);
-      kill(-inst.pid, SIGKILL);
     }
+    kill(-inst.pid, SIGKILL);
   }
   const std::uint64_t reap_deadline = monotonic_ns() + 5'000'000'000ULL;
   while (any_running() && monotonic_ns() < reap_deadline) pump(reap_deadline);

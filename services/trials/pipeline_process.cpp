@@ -49,8 +49,10 @@ bool PipelineProcess::running() {
 
 void PipelineProcess::stop() {
   if (pid_ <= 0) return;
+  // Once, to the launcher's group (it leads it; the nodes have groups of their own): a
+  // second SIGTERM is the launcher's "kill at once", which SIGKILLed every node and
+  // left their shared-memory segments behind whenever the two did not coalesce.
   kill(-pid_, SIGTERM);
-  kill(pid_, SIGTERM);
   for (int i = 0; i < 100; ++i) {  // the launcher's own grace period is a few seconds
     if (!running()) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "run_tool.hpp"
 
@@ -49,6 +51,18 @@ TEST(Pipeline, TenLockstepTrialsGraspAtLeastEight) {
   EXPECT_EQ(report["mode"], "lockstep");
   for (const auto& p : report["plots"]) {
     EXPECT_EQ(std::system(("test -s " + p.get<std::string>()).c_str()), 0) << p;
+  }
+  // The runner stops the pipeline with one SIGTERM and every node exits on it: none is
+  // SIGKILLed (which leaves its shared-memory segments behind).
+  std::ifstream log(::testing::TempDir() + "trials_" + scenario + "/pipeline.log");
+  std::stringstream text;
+  text << log.rdbuf();
+  EXPECT_EQ(text.str().find("killing it"), std::string::npos) << text.str();
+  for (const char* node : {"monitor", "sim", "tracker", "servo"}) {
+    EXPECT_NE(text.str().find(std::string("launch: ") + node + ": exited with status 0"),
+              std::string::npos)
+        << node << " did not exit cleanly:\n"
+        << text.str();
   }
 }
 
