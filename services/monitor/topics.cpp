@@ -50,6 +50,12 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   runtime::EntityOverrides o;
   o.deadline = std::chrono::nanoseconds(d != nullptr ? d->deadline_ns : 0);
   o.depth = depth;
+  // Fast DDS 2.9.1 unmaps a data-sharing writer's segment when the writer goes away, also
+  // under a take that is reading a sample from it: the sanitizer build caught the monitor
+  // reading a JointState there (SEGV) as the sim exited. The monitor outlives the nodes
+  // it watches and needs no zero copy for small messages, so those come by the transport
+  // into its own history; frames (1.3 MB) still come by data-sharing.
+  if (topic != topics::kFrame) o.data_sharing = false;
   auto reader = std::make_shared<runtime::Reader<PST>>(node.make_reader<PST>(topic, role, o));
   readers_.push_back(reader);
   auto w = std::make_unique<Watch>();

@@ -110,7 +110,10 @@ class BridgeNodeTest : public ::testing::Test {
 TEST_F(BridgeNodeTest, CommandsMoveTheJointAndStateCarriesTheAppliedTrace) {
   ASSERT_TRUE(commands_.wait_for_matched(1, std::chrono::seconds(10)));
   ASSERT_TRUE(states_.wait_for_matched(1, std::chrono::seconds(10)));
-  ASSERT_TRUE(drive_until([&] { return state_.q()[kWrist] > 0.05; }, 5000, 1.0));
+  // Until the joint has moved and states keep coming: how many states arrive while it
+  // moves 0.05 rad depends on the machine's pace (2 in the sanitizer build), not the bridge.
+  ASSERT_TRUE(
+      drive_until([&] { return state_.q()[kWrist] > 0.05 && states_seen_ > 10; }, 5000, 1.0));
   EXPECT_GT(states_seen_, 10);
   EXPECT_EQ(state_.model_hash(), kHash);
   EXPECT_EQ(state_.count(), 11);

@@ -95,6 +95,12 @@ inline std::vector<std::string> realtime_pipeline_args(int domain, const std::st
                                    "monitor.arg=--json-out",
                                    "--set",
                                    "monitor.arg=" + monitor_out};
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizer build runs every process several times slower: at the scenarios' 500 fps
+  // its pipeline falls behind and the trials time out. At 200 fps (deadlines, sim and
+  // servo all follow --camera-rate) the tests keep their meaning.
+  args.insert(args.end(), {"--camera-rate", "200"});
+#endif
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
