@@ -214,6 +214,11 @@ class SimNode {
     });
   }
 
+  bool renderer_ready() const {
+    return !next_renderer_.valid() ||
+           next_renderer_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  }
+
   // False (logged, trial not started) when the renderer refused the sensor.
   bool install_renderer() {
     if (!next_renderer_.valid()) return renderer_ != nullptr;
@@ -516,7 +521,9 @@ class SimNode {
         }
       }
       handle_trial_messages();
-      if (starting_ && servo_ready_now()) {
+      // Not before the trial's renderer is built: waiting for it here would stop the
+      // camera (and the joint states) until a normal-priority thread finishes.
+      if (starting_ && renderer_ready() && servo_ready_now()) {
         starting_ = false;
         running_ = install_renderer();
         tick = 0;
