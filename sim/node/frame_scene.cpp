@@ -1,6 +1,7 @@
 #include "sim/node/frame_scene.hpp"
 
 #include "sim/render/from_camera.hpp"
+#include "sim/render/noise_table.hpp"
 
 namespace tweezers::sim {
 
@@ -9,11 +10,20 @@ sim_render::SensorConfig make_sensor(const World& world) {
   s.width = world.camera().intrinsics().width;
   s.height = world.camera().intrinsics().height;
   s.noise_sigma = world.draw().noise_sigma;
-  s.noise_seed = world.draw().noise_seed;
+  s.noise_seed = kNoiseTableSeed;
   return s;
 }
 
-sim_render::Scene make_scene(const World& world, std::uint64_t frame_seed) {
+bool same_sensor(const sim_render::SensorConfig& a, const sim_render::SensorConfig& b) {
+  return a.width == b.width && a.height == b.height && a.noise_sigma == b.noise_sigma &&
+         a.noise_seed == b.noise_seed && a.background_grey == b.background_grey &&
+         a.table_grey == b.table_grey && a.blur_step_px == b.blur_step_px;
+}
+
+sim_render::Scene make_scene(const World& world, std::uint64_t frame_seq) {
+  // The trial's noise draw and the frame number through one splitmix64 round.
+  std::uint64_t mix = world.draw().noise_seed ^ (frame_seq * 0x9E3779B97F4A7C15ULL);
+  const std::uint64_t frame_seed = sim_render::splitmix64(mix);
   const Truth& t = world.truth();
   const model::Camera& camera = world.camera();
   sim_render::Scene scene;

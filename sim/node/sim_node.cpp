@@ -157,7 +157,10 @@ class SimNode {
       }
       scenario_ = &it->second;
       world_.reset(*scenario_, t.seed());
-      next_renderer_ = build_renderer(make_sensor(world_));
+      const sim_render::SensorConfig sensor = make_sensor(world_);
+      if (!renderer_ || !same_sensor(renderer_->sensor(), sensor)) {
+        next_renderer_ = build_renderer(sensor);
+      }
     } catch (const std::exception& e) {
       log_.error("trial %llu: cannot start scenario '%s': %s",
                  static_cast<unsigned long long>(t.trial_id()), name.c_str(), e.what());
@@ -200,16 +203,24 @@ class SimNode {
                static_cast<unsigned long long>(seed_));
   }
 
-  // A trial's renderer is built from its noise seed: 64k Gaussian samples, 2-4 ms here,
-  // which on the real-time loop would stall a frame and several joint states. It is
-  // built on a thread of normal scheduling while the servo resets (the sim's threads are
-  // SCHED_FIFO under launch, and a FIFO build would push the tracker off the other core),
-  // and installed when the trial's first frame is due. Same sensor, same images.
+  // A renderer is built for a new sensor only (the first trial; a scenario with another
+  // camera): its noise table is 64k Gaussian draws, 2-4 ms here, which on the real-time
+  // loop would stall a frame and several joint states. It is built on a thread of its
+  // own while the servo resets, below the pipeline's priorities (a build at the sim's
+  // priority would push the tracker off the other core), and installed when the trial's
+  // first frame is due.
   static std::future<std::unique_ptr<sim_render::Renderer>> build_renderer(
       const sim_render::SensorConfig& sensor) {
     return std::async(std::launch::async, [sensor] {
-      const sched_param normal{};
-      pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+      // Under SCHED_FIFO, the lowest FIFO priority: below every pipeline thread, above the
+      // monitor and the runner, so a busy machine (1000 fps) still lets it finish.
+      int policy = SCHED_OTHER;
+      sched_param param{};
+      pthread_getschedparam(pthread_self(), &policy, &param);
+      if (policy == SCHED_FIFO || policy == SCHED_RR) {
+        param.sched_priority = sched_get_priority_min(SCHED_FIFO);
+        pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+      }
       return std::make_unique<sim_render::Renderer>(sensor);
     });
   }
