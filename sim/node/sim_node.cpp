@@ -533,7 +533,7 @@ class SimNode {
       }
       handle_trial_messages();
       // Not before the trial's renderer is built: waiting for it here would stop the
-      // camera (and the joint states) until a normal-priority thread finishes.
+      // camera (and the joint states) until the build thread, below them, finishes.
       if (starting_ && renderer_ready() && servo_ready_now()) {
         starting_ = false;
         running_ = install_renderer();
