@@ -396,12 +396,21 @@ TEST_F(LaunchProcesses, RunsAProcessSchedFifoOnItsCpusOrWarnsWhereRefused) {
                             "awk '{print \"policy\", $41, \"priority\", $40}' /proc/$$/stat\n"
                             "grep Cpus_allowed_list /proc/$$/status\n");
   chmod(script.c_str(), 0755);
-  const auto file = write("l.yaml", "processes:\n  - name: rt\n    executable: " + script.string() +
-                                        "\n    dds: false\n    rt_priority: 7\n    cpus: [0]\n");
+  // A CPU this test may run on (a container's cpuset need not hold CPU 0).
+  cpu_set_t mine;
+  CPU_ZERO(&mine);
+  ASSERT_EQ(sched_getaffinity(0, sizeof mine, &mine), 0);
+  int cpu = 0;
+  while (cpu < CPU_SETSIZE && !CPU_ISSET(cpu, &mine)) ++cpu;
+  ASSERT_LT(cpu, CPU_SETSIZE);
+  const std::string cpu_text = std::to_string(cpu);
+  const auto file =
+      write("l.yaml", "processes:\n  - name: rt\n    executable: " + script.string() +
+                          "\n    dds: false\n    rt_priority: 7\n    cpus: [" + cpu_text + "]\n");
   ASSERT_EQ(run({file.string()}), 0) << err_;
   if (fifo_permitted()) {
     EXPECT_NE(out_.find("rt | policy 1 priority 7"), std::string::npos) << out_;  // SCHED_FIFO
-    EXPECT_NE(out_.find("Cpus_allowed_list:\t0\n"), std::string::npos) << out_;
+    EXPECT_NE(out_.find("Cpus_allowed_list:\t" + cpu_text + "\n"), std::string::npos) << out_;
     EXPECT_EQ(err_.find("refused"), std::string::npos) << err_;
   } else {
     EXPECT_NE(out_.find("rt | policy 0"), std::string::npos) << out_;
