@@ -227,7 +227,10 @@ TEST(Loopback, DroppedAndDelayedRepliesKeepTheFlow) {
                        static_cast<double>(b.link().counters().sent);
   EXPECT_GT(ratio, 0.5);
   EXPECT_LT(ratio, 0.85);
-  EXPECT_GE(min_rtt, 2'000'000U);  // every reply was held back 2 ms
+  // Every reply was held back 2 ms. The link stamps a reply with the tick's `now`, taken
+  // just before it reads the socket, so one arriving in between reads up to that gap
+  // short (7 us seen on a clean-clone CI run).
+  EXPECT_GE(min_rtt, 2'000'000U - 100'000U);
   const std::string final = emu.stop();
   EXPECT_GT(EmulatorProcess::field(final, "dropped"), 40);
 }

@@ -41,6 +41,10 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   ASSERT_TRUE(launch.started());
   const pid_t tracker = launch.pid_of("tracker", 20s);
   ASSERT_GT(tracker, 0) << "no tracker in " << launch.path();
+  // The launcher takes a process that dies within startup_s (1 s in sim.yaml) of its
+  // start for one that failed to start and stops everything: the kill must come later.
+  // A SCHED_FIFO pipeline reached the kill in 0.87 s on a clean-clone CI run.
+  const std::uint64_t tracker_killable = monotonic_ns() + 1'500'000'000ULL;
 
   tweezers::common::Logger log("test");
   tr::Node node(
@@ -78,7 +82,7 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   msgs::Features f;
   int before = 0;
   const std::uint64_t t_run = monotonic_ns() + 10'000'000'000ULL;
-  while (monotonic_ns() < t_run && before < 10) {
+  while (monotonic_ns() < t_run && (before < 10 || monotonic_ns() < tracker_killable)) {
     keep_trials_running(monotonic_ns());
     commands.wait(5ms);
     while (commands.take(c)) before += c.mode() == msgs::COMMAND_VELOCITY;
