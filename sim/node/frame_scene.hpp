@@ -13,14 +13,14 @@ namespace tweezers::sim {
 // frames pick their own rows of the sensor's noise table.
 sim_render::Scene make_scene(const World& world, std::uint64_t frame_seq);
 
-// The sensor: the camera's size and the noise level. Its noise table has one fixed seed,
-// so one renderer serves every trial with the same sensor: a table is 64k Gaussian draws
-// (2-4 ms here), which a table per trial cost every trial start, and at 1000 fps, where
-// the pipeline fills both cores, a build off the loop thread waited a third of a second.
+// The sensor: the camera's size and the trial's noise level. Its noise table has one
+// fixed seed, so one renderer serves every trial (Renderer::set_noise_sigma); the trial's
+// noise draw picks the table's rows through make_scene's frame seed.
 sim_render::SensorConfig make_sensor(const World& world);
 inline constexpr std::uint64_t kNoiseTableSeed = 0x7477656578657273ULL;
 
-// Equal sensors render alike: one renderer can stand in for the other.
-bool same_sensor(const sim_render::SensorConfig& a, const sim_render::SensorConfig& b);
+// Equal but for the noise level: a renderer for one serves the other after
+// set_noise_sigma.
+bool same_sensor_but_noise(const sim_render::SensorConfig& a, const sim_render::SensorConfig& b);
 
 }  // namespace tweezers::sim

@@ -1,12 +1,8 @@
 #include "sim/node/sim_node.hpp"
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -157,9 +153,15 @@ class SimNode {
       }
       scenario_ = &it->second;
       world_.reset(*scenario_, t.seed());
+      // One renderer for the node's life: a trial changes only the noise level (its noise
+      // draw goes into each frame's seed, make_scene). Building one is 2-4 ms of Gaussian
+      // draws, which on the real-time loop stalled the camera at every trial's start;
+      // only the first trial, before any frame flows, pays it now.
       const sim_render::SensorConfig sensor = make_sensor(world_);
-      if (!renderer_ || !same_sensor(renderer_->sensor(), sensor)) {
-        next_renderer_ = build_renderer(sensor);
+      if (renderer_ && same_sensor_but_noise(renderer_->sensor(), sensor)) {
+        renderer_->set_noise_sigma(sensor.noise_sigma);
+      } else {
+        renderer_ = std::make_unique<sim_render::Renderer>(sensor);
       }
     } catch (const std::exception& e) {
       log_.error("trial %llu: cannot start scenario '%s': %s",
@@ -195,55 +197,11 @@ class SimNode {
       return;
     }
     wait_for_servo();
-    if (!install_renderer()) return;
     // Frame 0 is stamped now, after the (variable) wait for the servo, so the first
     // frames are not behind the grid (which would move it up at a load-dependent frame).
     running_ = true;
     log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
                static_cast<unsigned long long>(seed_));
-  }
-
-  // A renderer is built for a new sensor only (the first trial; a scenario with another
-  // camera): its noise table is 64k Gaussian draws, 2-4 ms here, which on the real-time
-  // loop would stall a frame and several joint states. It is built on a thread of its
-  // own while the servo resets, below the pipeline's priorities (a build at the sim's
-  // priority would push the tracker off the other core), and installed when the trial's
-  // first frame is due.
-  static std::future<std::unique_ptr<sim_render::Renderer>> build_renderer(
-      const sim_render::SensorConfig& sensor) {
-    return std::async(std::launch::async, [sensor] {
-      // Under SCHED_FIFO, the lowest FIFO priority: below every pipeline thread, above the
-      // monitor and the runner, so a busy machine (1000 fps) still lets it finish.
-      int policy = SCHED_OTHER;
-      sched_param param{};
-      pthread_getschedparam(pthread_self(), &policy, &param);
-      if (policy == SCHED_FIFO || policy == SCHED_RR) {
-        param.sched_priority = sched_get_priority_min(SCHED_FIFO);
-        pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-      }
-      return std::make_unique<sim_render::Renderer>(sensor);
-    });
-  }
-
-  bool renderer_ready() const {
-    return !next_renderer_.valid() ||
-           next_renderer_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-  }
-
-  // False (logged, trial not started) when the renderer refused the sensor.
-  bool install_renderer() {
-    if (!next_renderer_.valid()) return renderer_ != nullptr;
-    try {
-      renderer_ = next_renderer_.get();
-      return true;
-    } catch (const std::exception& e) {
-      log_.error("trial %llu: cannot render scenario '%s': %s",
-                 static_cast<unsigned long long>(trial_id_), scenario_->name.c_str(), e.what());
-      renderer_.reset();
-      running_ = false;
-      starting_ = false;
-      return false;
-    }
   }
 
   // The servo resets on system/trial and says so on servo/status; frames before that
@@ -532,11 +490,9 @@ class SimNode {
         }
       }
       handle_trial_messages();
-      // Not before the trial's renderer is built: waiting for it here would stop the
-      // camera (and the joint states) until the build thread, below them, finishes.
-      if (starting_ && renderer_ready() && servo_ready_now()) {
+      if (starting_ && servo_ready_now()) {
         starting_ = false;
-        running_ = install_renderer();
+        running_ = true;
         tick = 0;
         trial_start_ns = monotonic_ns();
       }
@@ -601,7 +557,6 @@ class SimNode {
   std::map<std::string, Scenario> scenarios_;
   const Scenario* scenario_ = nullptr;
   std::unique_ptr<sim_render::Renderer> renderer_;
-  std::future<std::unique_ptr<sim_render::Renderer>> next_renderer_;
   HandCommand hand_;
   msgs::Trace last_applied_;
   bool running_ = false;

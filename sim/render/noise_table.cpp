@@ -14,7 +14,9 @@ std::uint64_t splitmix64(std::uint64_t& state) noexcept {
 }
 
 NoiseTable::NoiseTable(double sigma, std::uint64_t seed, int max_width)
-    : sigma_(sigma), samples_(kPeriod + static_cast<std::size_t>(std::max(0, max_width))) {
+    : sigma_(sigma),
+      unit_(kPeriod),
+      samples_(kPeriod + static_cast<std::size_t>(std::max(0, max_width))) {
   std::uint64_t state = seed;
   // Box-Muller on 53-bit uniforms; u1 in (0, 1] so the log is finite.
   const auto uniform = [&state] {
@@ -23,11 +25,17 @@ NoiseTable::NoiseTable(double sigma, std::uint64_t seed, int max_width)
   for (std::size_t i = 0; i < kPeriod; i += 2) {
     const double radius = std::sqrt(-2.0 * std::log(uniform()));
     const double angle = 2.0 * std::numbers::pi * uniform();
-    const double g[2] = {radius * std::cos(angle), radius * std::sin(angle)};
-    for (std::size_t j = 0; j < 2; ++j) {
-      const double value = std::clamp(std::round(sigma * g[j]), -255.0, 255.0);
-      samples_[i + j] = static_cast<std::int16_t>(value);
-    }
+    unit_[i] = radius * std::cos(angle);
+    unit_[i + 1] = radius * std::sin(angle);
+  }
+  set_sigma(sigma);
+}
+
+void NoiseTable::set_sigma(double sigma) {
+  sigma_ = sigma;
+  for (std::size_t i = 0; i < kPeriod; ++i) {
+    samples_[i] =
+        static_cast<std::int16_t>(std::clamp(std::round(sigma * unit_[i]), -255.0, 255.0));
   }
   std::copy_n(samples_.begin(), samples_.size() - kPeriod, samples_.begin() + kPeriod);
 }

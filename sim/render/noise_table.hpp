@@ -18,6 +18,11 @@ class NoiseTable {
   // sigma in grey levels (>= 0); the samples are rounded to whole grey levels.
   NoiseTable(double sigma, std::uint64_t seed, int max_width);
 
+  // Rescales the table to another sigma from the unit Gaussians drawn once (64 Ki
+  // multiplications, not 32 Ki logarithms and sines): a trial's noise level is drawn per
+  // trial, the draws behind it are not. Same values as a table built with that sigma.
+  void set_sigma(double sigma);
+
   // Offset of sensor row y in frame `frame_seed`, in [0, kPeriod).
   static std::uint32_t row_offset(std::uint64_t frame_seed, int y) noexcept;
 
@@ -30,6 +35,7 @@ class NoiseTable {
 
  private:
   double sigma_;
+  std::vector<double> unit_;  // kPeriod standard-normal draws
   std::vector<std::int16_t> samples_;
 };
 

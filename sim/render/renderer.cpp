@@ -190,6 +190,16 @@ Renderer::Renderer(const SensorConfig& sensor)
   noise_.fill_flat(sensor.table_grey, table_row_);
 }
 
+void Renderer::set_noise_sigma(double sigma) {
+  SensorConfig next = sensor_;
+  next.noise_sigma = sigma;
+  if (const std::string e = check_sensor(next); !e.empty()) throw RenderError(e);
+  sensor_ = next;
+  noise_.set_sigma(sigma);
+  noise_.fill_flat(sensor_.background_grey, background_row_);
+  noise_.fill_flat(sensor_.table_grey, table_row_);
+}
+
 void Renderer::prepare(const Scene& sc) {
   const double t_exp = sc.exposure_s;
   // Each layer gets as many samples as its own travel needs: a still hand costs one

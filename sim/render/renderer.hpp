@@ -34,6 +34,11 @@ class Renderer {
  public:
   explicit Renderer(const SensorConfig& sensor);  // throws RenderError
 
+  // Another noise level on the same sensor (a trial's draw): rescales the noise table,
+  // ~0.1 ms instead of the ~2.5 ms of building a renderer. Throws RenderError outside
+  // [0, 50] grey levels.
+  void set_noise_sigma(double sigma);
+
   // Throws RenderError (naming the field) when check_scene() refuses the scene or out is
   // smaller than roi.width * roi.height; writes exactly that many bytes otherwise.
   void render(const Scene& scene, std::span<std::uint8_t> out);

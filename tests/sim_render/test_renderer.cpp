@@ -190,6 +190,28 @@ TEST(Renderer, SameInputsAndSeedGiveTheSameBytes) {
   EXPECT_NE(first, render(a, sc));  // a new frame draws new noise
 }
 
+// A renderer moved to another noise level renders what one built at that level does
+// (the sim keeps one renderer and changes the level per trial).
+TEST(Renderer, ANewNoiseLevelRendersAsARendererBuiltWithIt) {
+  Scene sc = full_frame(small_sensor());
+  sc.disc = {true, 100.3, 80.6, 9.0, 3000.0, -1500.0};
+  sc.tweezers = typical_tweezers();
+  sc.exposure_s = 0.001;
+  sc.frame_seed = 42;
+  sc.table = {true, 0.0, 200.0, 319.0, 205.0};
+  Renderer moved(small_sensor(1.2));
+  const auto before = render(moved, sc);
+  moved.set_noise_sigma(3.7);
+  Renderer built(small_sensor(3.7));
+  const auto after = render(moved, sc);
+  EXPECT_EQ(after, render(built, sc));
+  EXPECT_NE(after, before);
+  EXPECT_DOUBLE_EQ(moved.sensor().noise_sigma, 3.7);
+  EXPECT_THROW(moved.set_noise_sigma(51.0), RenderError);
+  EXPECT_DOUBLE_EQ(moved.sensor().noise_sigma, 3.7);  // a refused level changes nothing
+  EXPECT_EQ(render(moved, sc), after);
+}
+
 TEST(Renderer, RoiIsTheCropOfTheFullFrame) {
   const SensorConfig sensor = small_sensor(4.0);
   Renderer renderer(sensor);
