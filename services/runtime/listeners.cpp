@@ -62,3 +62,17 @@ void ReaderHealthListener::on_requested_incompatible_qos(DataReader*,
 }
 
 }  // namespace tweezers::runtime
+
+namespace tweezers::runtime {
+
+void ReaderHealthListener::on_data_available(DataReader*) {
+  std::lock_guard lock(on_data_mutex_);
+  if (on_data_) on_data_();
+}
+
+void ReaderHealthListener::set_on_data(std::function<void()> fn) {
+  std::lock_guard lock(on_data_mutex_);
+  on_data_ = std::move(fn);
+}
+
+}  // namespace tweezers::runtime

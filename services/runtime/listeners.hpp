@@ -5,6 +5,9 @@
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
+#include <functional>
+#include <mutex>
+
 #include "common/log.hpp"
 #include "services/runtime/health.hpp"
 
@@ -44,10 +47,16 @@ class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
   void on_requested_incompatible_qos(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override;
+  // Runs fn in the thread that delivered the sample (Reader::on_data).
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override;
+  void set_on_data(std::function<void()> fn);
 
  private:
   TopicHealth& health_;
   common::Logger& log_;
+  // Held while fn runs, so clearing it waits for a call in progress.
+  std::mutex on_data_mutex_;
+  std::function<void()> on_data_;
 };
 
 }  // namespace tweezers::runtime

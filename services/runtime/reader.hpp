@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -130,6 +131,30 @@ class Reader {
     return reader_->get_unread_count() > 0;
   }
 
+  // Calls fn in Fast DDS's delivery thread (data-sharing listener or transport receive
+  // thread) whenever samples arrive, instead of a node thread waking at wait(): one
+  // context switch fewer per sample, which is most of a hop's cost on a small machine.
+  // fn takes the samples itself (take_loaned, take) and must not block.
+  //
+  // Lock order: Fast DDS holds this reader's mutex while it calls fn, so fn may take a
+  // node's state mutex inside, but no thread may call into this reader while holding
+  // that state mutex. fn therefore takes its samples before locking state (take_loaned
+  // calls its per-sample function outside the reader's mutex when run from a node
+  // thread). Samples already queued when fn is set raise no call of their own, so fn
+  // runs once here, in the caller's thread, for them.
+  //
+  // on_data({}) stops the calls and returns only once a call in progress has ended, so a
+  // node clears it before the state fn uses goes away.
+  void on_data(std::function<void()> fn) {
+    std::function<void()> first = fn;
+    const bool set = static_cast<bool>(fn);
+    listener_->set_on_data(std::move(fn));
+    auto mask = eprosima::fastdds::dds::StatusMask::all();
+    if (!set) mask = mask >> eprosima::fastdds::dds::StatusMask::data_available();
+    reader_->set_listener(listener_.get(), mask);
+    if (set && reader_->get_unread_count() > 0) first();
+  }
+
   int matched() const noexcept { return health_->matched.load(); }
   bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
     return wait_until_matched(*health_, n, timeout);
@@ -142,6 +167,7 @@ class Reader {
     if (reader_ != nullptr) {
       if (waitset_) waitset_->detach_condition(reader_->get_statuscondition());
       reader_->set_listener(nullptr);
+      listener_->set_on_data({});
       subscriber_->delete_datareader(reader_);
       reader_ = nullptr;
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <mutex>
 
 #include "common/cli.hpp"
 #include "common/clock.hpp"
@@ -14,7 +15,6 @@
 #include "model/robot_model.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/any_reader.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/role.hpp"
@@ -108,6 +108,10 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
            options.domain_id, ctl.num_joints(), ctl.grip_forces().air, ctl.grip_forces().plane,
            ctl.grip_forces().close);
 
+  // Guards the controller and the messages below: a features sample is answered in the
+  // thread that delivers it (Reader::on_data, a context switch less per frame than
+  // waking this one); this thread hears system/trial and holds when features stop.
+  std::mutex state_mutex;
   msgs::Features f_msg;
   msgs::JointState js_msg;
   msgs::TrialControl trial;
@@ -120,62 +124,52 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   bool acting = false;  // last command was a velocity command
   bool awaiting_first_features = false;
   std::uint64_t seq = 0;
-  const auto wait = std::chrono::nanoseconds(config.freshness.max_feature_age_ns);
+  const std::uint64_t wait_ns = config.freshness.max_feature_age_ns;
+  std::uint64_t last_input_ns = common::monotonic_ns();  // features or a trial message
   // --camera-rate 0 is lockstep simulation: time is the image clock (the frames' own
   // stamps), so freshness is judged against the frame being answered, the joint state is
   // the one published with that frame, and a slow frame is the simulator's lockstep
   // timeout to count, not a reason to hold. The same seed then gives the same commands.
   const bool image_clock = options.deadlines.camera_rate_hz <= 0.0;
-  // Features or a trial message, whichever comes first: a trial's start heard only when
-  // the features wait ends would hold every lockstep trial back by that wait.
-  rt::AnyReader inputs(features, trials);
 
-  while (!shutdown.requested()) {
+  // True when a trial message was taken. Both threads call it before anything else, so a
+  // trial's start is applied before the first features that follow it.
+  const auto take_trial_messages = [&] {
+    bool any = false;
     while (trials.take(trial)) {
-      if (trial.command() == msgs::TRIAL_START || trial.command() == msgs::TRIAL_STOP) {
-        ctl.reset(trial.trial_id());
-        resets.add();
-        acting = false;
-        log.info("trial %llu %s (%s): reset", static_cast<unsigned long long>(trial.trial_id()),
-                 trial.command() == msgs::TRIAL_START ? "start" : "stop", trial.scenario().c_str());
-        // Published at once so the simulator sees the reset before the first frame; in
-        // lockstep only once the tracker's features can reach us (the simulator starts
-        // the trial on this status, and a first frame whose features go nowhere costs a
-        // lockstep timeout).
-        ctl.missed_deadline(cmd, status);
-        if (!image_clock || features.matched() > 0) {
-          servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), common::monotonic_ns(), status_msg);
-          statuses.write(status_msg);
-        }
-        awaiting_first_features = trial.command() == msgs::TRIAL_START;
-      }
-    }
-    if (joints.take_latest(js_msg)) have_joints = true;
-
-    if (!inputs.wait(wait)) {
-      // The reset status may have gone out before the simulator's reader matched ours
-      // (the first trial after start-up): say it again until the trial's frames come.
-      if (awaiting_first_features && features.matched() > 0) {
+      any = true;
+      if (trial.command() != msgs::TRIAL_START && trial.command() != msgs::TRIAL_STOP) continue;
+      ctl.reset(trial.trial_id());
+      resets.add();
+      acting = false;
+      log.info("trial %llu %s (%s): reset", static_cast<unsigned long long>(trial.trial_id()),
+               trial.command() == msgs::TRIAL_START ? "start" : "stop", trial.scenario().c_str());
+      // Published at once so the simulator sees the reset before the first frame; in
+      // lockstep only once the tracker's features can reach us (the simulator starts
+      // the trial on this status, and a first frame whose features go nowhere costs a
+      // lockstep timeout).
+      ctl.missed_deadline(cmd, status);
+      if (!image_clock || features.matched() > 0) {
         servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), common::monotonic_ns(), status_msg);
         statuses.write(status_msg);
       }
-      // No features within the freshness age: stop rather than keep the last velocity.
-      if (acting && !image_clock) {
-        missing.add();
-        ctl.missed_deadline(cmd, status);
-        const std::uint64_t now = common::monotonic_ns();
-        servo::to_msg(cmd, last_trace, ++seq, robot.model_hash(), now, cmd_msg);
-        commands.write(cmd_msg);
-        servo::to_msg(status, last_trace, ctl.trial_id(), now, status_msg);
-        statuses.write(status_msg);
-        acting = false;
-      }
-      continue;
+      awaiting_first_features = trial.command() == msgs::TRIAL_START;
     }
-    if (!features.take_latest(f_msg)) continue;
+    return any;
+  };
+
+  const auto answer_features = [&] {
+    // Taken before the state is locked (lock order: see Reader::on_data).
+    msgs::Features f_taken;
+    if (!features.take_latest(f_taken)) return;
+    std::lock_guard lock(state_mutex);
+    f_msg = f_taken;
+    take_trial_messages();
+    last_input_ns = common::monotonic_ns();
     awaiting_first_features = false;
     if (joints.take_latest(js_msg)) have_joints = true;
     if (image_clock) {
+      // The sim publishes a frame's joint state before the frame, so this rarely waits.
       const std::uint64_t give_up = common::monotonic_ns() + 500'000'000ULL;
       while ((!have_joints || js_msg.stamp_ns() < f_msg.trace().exposure_ns()) &&
              common::monotonic_ns() < give_up && !shutdown.requested()) {
@@ -207,7 +201,46 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     commands.write(cmd_msg);
     servo::to_msg(status, cmd_msg.trace(), ctl.trial_id(), pub, status_msg);
     statuses.write(status_msg);
+  };
+
+  features.on_data(answer_features);
+  while (!shutdown.requested()) {
+    std::uint64_t due = 0;
+    {
+      std::lock_guard lock(state_mutex);
+      due = last_input_ns + wait_ns;
+    }
+    const std::uint64_t before = common::monotonic_ns();
+    if (before < due) trials.wait(std::chrono::nanoseconds(due - before));
+    std::lock_guard lock(state_mutex);
+    if (joints.take_latest(js_msg)) have_joints = true;
+    const std::uint64_t now = common::monotonic_ns();
+    if (take_trial_messages()) {
+      last_input_ns = now;
+      continue;
+    }
+    if (now < last_input_ns + wait_ns) continue;
+    // Neither features nor a trial message within the freshness age; look again one age
+    // later.
+    last_input_ns = now;
+    // The reset status may have gone out before the simulator's reader matched ours
+    // (the first trial after start-up): say it again until the trial's frames come.
+    if (awaiting_first_features && features.matched() > 0) {
+      servo::to_msg(status, msgs::Trace{}, ctl.trial_id(), now, status_msg);
+      statuses.write(status_msg);
+    }
+    // No features within the freshness age: stop rather than keep the last velocity.
+    if (acting && !image_clock) {
+      missing.add();
+      ctl.missed_deadline(cmd, status);
+      servo::to_msg(cmd, last_trace, ++seq, robot.model_hash(), now, cmd_msg);
+      commands.write(cmd_msg);
+      servo::to_msg(status, last_trace, ctl.trial_id(), now, status_msg);
+      statuses.write(status_msg);
+      acting = false;
+    }
   }
+  features.on_data({});
   node.publish_diagnostics();
   return 0;
 }

@@ -1,8 +1,10 @@
 #include "services/tracker/node.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <limits>
+#include <mutex>
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
@@ -29,6 +31,8 @@ void fill_point(const FeatureEstimate& e, msgs::ImagePoint& p) {
 int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger& log,
              runtime::ShutdownSignal& shutdown) {
   runtime::Node node(runtime::node_options(cli), log);
+  // Guards the tracker's state between the frame delivery thread and this one.
+  std::mutex state_mutex;
   // The frame deadline is the runtime's, from --camera-rate: the same value the frame
   // writer offers, so DDS matches them (a fixed value here would be refused whenever
   // it is shorter than the writer's).
@@ -66,55 +70,73 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
                trial.command() == msgs::TRIAL_START ? "start" : "stop");
     }
   };
+  // The frame's work runs in the thread that delivers it (Reader::on_data), not in a node
+  // thread woken by it: the hop costs a context switch less. This thread only keeps
+  // the writer alive while no frames come and applies system/trial to a camera's frames.
+  std::atomic<std::uint64_t> last_frame_ns{common::monotonic_ns()};
+  const auto process_frames = [&] {
+    frames.take_loaned(
+        [&](const msgs::Frame& f, const auto&) {
+          const std::uint64_t received = common::monotonic_ns();
+          std::lock_guard lock(state_mutex);  // after the take: see Reader::on_data
+          // A start that came before this frame applies to it: the sim sends a trial's
+          // first frame only after the servo has answered the start, which the tracker
+          // heard too.
+          take_trials();
+          last_frame_ns.store(received, std::memory_order_relaxed);
+          if (f.trial_id() != frame_trial) {
+            frame_trial = f.trial_id();
+            if (frame_trial != 0) {
+              tracker.reset();
+              trial_resets.add();
+            }
+          }
+          const FrameGeometry g{f.width(), f.height(),       f.roi_x(),
+                                f.roi_y(), f.sensor_width(), f.sensor_height()};
+          if (const char* why = check_frame_geometry(g, f.data().size())) {
+            bad_frames.add();
+            log.warn("frame %llu refused: %s",
+                     static_cast<unsigned long long>(f.trace().frame_seq()), why);
+            return;
+          }
+          const ImageView view{f.data().data(), f.width(), f.height(),
+                               f.width(),       f.roi_x(), f.roi_y()};
+          if (tracker.step(view, f.trace().exposure_ns(), out, f.exposure_us()) !=
+              StepStatus::kOk) {
+            bad_frames.add();
+            return;
+          }
+          if (out.acquisition_ran) acquisitions.add();
+          if (!out.target.valid) target_missing.add();
+          if (!out.tip.valid) tip_missing.add();
+          msg.trace(f.trace());
+          fill_point(out.target, msg.target());
+          fill_point(out.tip, msg.tip());
+          msg.target_radius_px(static_cast<float>(out.target_radius_px));
+          msg.tracker_seq(++seq);
+          const std::uint64_t done = common::monotonic_ns();
+          msg.processing_ns(static_cast<std::uint32_t>(
+              std::min<std::uint64_t>(done - received, std::numeric_limits<std::uint32_t>::max())));
+          msg.trace().features_pub_ns(done);
+          if (!features.write(msg)) write_failures.add();
+        },
+        4);
+  };
   log.info("tracking camera/frame -> vision/features (domain %d)", node.options().domain_id);
-  while (!shutdown.requested()) {
-    take_trials();
-    if (!frames.wait(std::chrono::milliseconds(100))) {
-      // vision/features' liveliness is manual (config/qos/tweezers.xml): writes assert
-      // it, and this does while no frames come, so an idle tracker is not reported lost.
-      features.native()->assert_liveliness();
-      continue;
+  frames.on_data(process_frames);
+  constexpr std::uint64_t kIdleNs = 100'000'000;
+  while (!shutdown.wait_for(std::chrono::milliseconds(100))) {
+    {
+      std::lock_guard lock(state_mutex);
+      take_trials();
     }
-    // A start that came while waiting applies to this frame: the sim sends a trial's first
-    // frame only after the servo has answered the start, which the tracker heard too.
-    take_trials();
-    frames.take_loaned([&](const msgs::Frame& f, const auto&) {
-      const std::uint64_t received = common::monotonic_ns();
-      if (f.trial_id() != frame_trial) {
-        frame_trial = f.trial_id();
-        if (frame_trial != 0) {
-          tracker.reset();
-          trial_resets.add();
-        }
-      }
-      const FrameGeometry g{f.width(), f.height(),       f.roi_x(),
-                            f.roi_y(), f.sensor_width(), f.sensor_height()};
-      if (const char* why = check_frame_geometry(g, f.data().size())) {
-        bad_frames.add();
-        log.warn("frame %llu refused: %s", static_cast<unsigned long long>(f.trace().frame_seq()),
-                 why);
-        return;
-      }
-      const ImageView view{f.data().data(), f.width(), f.height(), f.width(), f.roi_x(), f.roi_y()};
-      if (tracker.step(view, f.trace().exposure_ns(), out, f.exposure_us()) != StepStatus::kOk) {
-        bad_frames.add();
-        return;
-      }
-      if (out.acquisition_ran) acquisitions.add();
-      if (!out.target.valid) target_missing.add();
-      if (!out.tip.valid) tip_missing.add();
-      msg.trace(f.trace());
-      fill_point(out.target, msg.target());
-      fill_point(out.tip, msg.tip());
-      msg.target_radius_px(static_cast<float>(out.target_radius_px));
-      msg.tracker_seq(++seq);
-      const std::uint64_t done = common::monotonic_ns();
-      msg.processing_ns(static_cast<std::uint32_t>(
-          std::min<std::uint64_t>(done - received, std::numeric_limits<std::uint32_t>::max())));
-      msg.trace().features_pub_ns(done);
-      if (!features.write(msg)) write_failures.add();
-    });
+    // vision/features' liveliness is manual (config/qos/tweezers.xml): writes assert it,
+    // and this does while no frames come, so an idle tracker is not reported lost.
+    if (common::monotonic_ns() - last_frame_ns.load(std::memory_order_relaxed) > kIdleNs) {
+      features.native()->assert_liveliness();
+    }
   }
+  frames.on_data({});
   node.publish_diagnostics();
   return 0;
 }

@@ -1,14 +1,16 @@
 // Real writers and readers across two processes.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "peer_process.hpp"
-#include "services/runtime/any_reader.hpp"
 #include "services/runtime/node.hpp"
 
 namespace tr = tweezers::runtime;
@@ -143,43 +145,63 @@ TEST(TwoProcess, SilentWriterIsADeadlineMissCountedInDiagnostics) {
   EXPECT_TRUE(seen) << "deadline misses not reported on system/diagnostics";
 }
 
-// One WaitSet over two readers wakes for a sample on either, and times out when neither
-// has one (the servo waits on its features and system/trial this way).
-TEST(TwoProcess, AnyReaderWakesForEitherReader) {
-  const int domain = test_domain();
+// Reader::on_data: the callback runs in Fast DDS's delivery thread, not the test's, for
+// every sample of a peer process's stream; it may take the samples and lock state the
+// test thread also locks (the servo's pattern); on_data({}) stops the calls.
+TEST(TwoProcess, OnDataTakesEverySampleInTheDeliveryThread) {
+  const int domain = test_domain() + 2;
   tweezers::common::Logger log("test");
-  tr::Node pub({.name = "any-pub", .domain_id = domain}, log);
-  tr::Node sub({.name = "any-sub", .domain_id = domain}, log);
-  auto features_out =
-      pub.make_writer<msgs::FeaturesPubSubType>("any/vision/features", tr::Role::kFeatures);
-  auto trial_out =
-      pub.make_writer<msgs::TrialControlPubSubType>("any/system/trial", tr::Role::kEvents);
-  auto features_in =
-      sub.make_reader<msgs::FeaturesPubSubType>("any/vision/features", tr::Role::kFeatures);
-  auto trial_in =
-      sub.make_reader<msgs::TrialControlPubSubType>("any/system/trial", tr::Role::kEvents);
-  ASSERT_TRUE(features_in.wait_for_matched(1, 20s));
-  ASSERT_TRUE(trial_in.wait_for_matched(1, 20s));
-  tr::AnyReader inputs(features_in, trial_in);
+  tr::Node node({.name = "on-data-test", .domain_id = domain}, log);
+  auto in = node.make_reader<msgs::FeaturesPubSubType>(tr::topics::kFeatures, tr::Role::kFeatures,
+                                                       {.deadline = 100ms});
+  std::mutex state;
+  std::vector<std::uint64_t> seqs;
+  bool foreign_thread = true;
+  std::atomic<int> calls{0};
+  const auto test_thread = std::this_thread::get_id();
+  in.on_data([&] {
+    calls.fetch_add(1);
+    msgs::Features f;
+    while (in.take(f)) {
+      std::lock_guard lock(state);
+      seqs.push_back(f.trace().frame_seq());
+      foreign_thread = foreign_thread && std::this_thread::get_id() != test_thread;
+    }
+  });
 
-  const std::uint64_t t0 = monotonic_ns();
-  EXPECT_FALSE(inputs.wait(50ms));
-  EXPECT_GE(monotonic_ns() - t0, 40'000'000ULL) << "returned before its timeout with no data";
-
-  msgs::TrialControl t;
-  t.trial_id(42);
-  ASSERT_TRUE(trial_out.write(t));
-  EXPECT_TRUE(inputs.wait(5s));
-  msgs::TrialControl got;
-  ASSERT_TRUE(trial_in.take(got));
-  EXPECT_EQ(got.trial_id(), 42u);
-  EXPECT_FALSE(inputs.wait(10ms)) << "still awake after the trial message was taken";
-
-  msgs::Features f;
-  f.tracker_seq(7);
-  ASSERT_TRUE(features_out.write(f));
-  EXPECT_TRUE(inputs.wait(5s));
-  msgs::Features got_f;
-  ASSERT_TRUE(features_in.take(got_f));
-  EXPECT_EQ(got_f.tracker_seq(), 7u);
+  constexpr int kSamples = 400;
+  constexpr std::size_t kBeforeClear = 100;
+  PeerProcess peer(
+      {RUNTIME_PEER, "features", std::to_string(domain), std::to_string(kSamples), "500"});
+  ASSERT_TRUE(peer.started());
+  const std::uint64_t end = monotonic_ns() + 20'000'000'000ULL;
+  for (;;) {
+    {
+      std::lock_guard lock(state);  // the test thread holds the state, as a node's would
+      if (seqs.size() >= kBeforeClear || monotonic_ns() > end) break;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  in.on_data({});  // mid-stream: the peer goes on writing for ~0.6 s
+  const int calls_at_clear = calls.load();
+  std::size_t taken_at_clear = 0;
+  {
+    std::lock_guard lock(state);
+    taken_at_clear = seqs.size();
+    ASSERT_GE(taken_at_clear, kBeforeClear);
+    // In order (the first few may go before the peer's writer saw this reader match).
+    for (std::size_t i = 1; i < seqs.size(); ++i) {
+      EXPECT_GT(seqs[i], seqs[i - 1]) << "out of order at " << i;
+    }
+    EXPECT_TRUE(foreign_thread) << "the callback ran in the thread that set it";
+  }
+  std::this_thread::sleep_for(1500ms);  // the rest of the stream arrives, unread
+  EXPECT_EQ(calls.load(), calls_at_clear) << "called after on_data({}) returned";
+  {
+    std::lock_guard lock(state);
+    EXPECT_EQ(seqs.size(), taken_at_clear);
+  }
+  msgs::Features last;
+  ASSERT_TRUE(in.take(last)) << "samples after the clear must stay in the reader";
+  EXPECT_EQ(last.trace().frame_seq(), static_cast<std::uint64_t>(kSamples - 1));
 }
