@@ -16,12 +16,35 @@
 #include <functional>
 #include <memory>
 #include <thread>
+#include <utility>
 
 #include "services/runtime/health.hpp"
 #include "services/runtime/listeners.hpp"
 #include "services/runtime/validate.hpp"
 
 namespace tweezers::runtime {
+
+// Stops a Reader::on_data callback when destroyed or cleared. Move-only.
+class DataCallback {
+ public:
+  DataCallback() = default;
+  explicit DataCallback(std::function<void()> stop) : stop_(std::move(stop)) {}
+  DataCallback(DataCallback&& other) noexcept : stop_(std::exchange(other.stop_, {})) {}
+  DataCallback& operator=(DataCallback&& other) noexcept {
+    clear();
+    stop_ = std::exchange(other.stop_, {});
+    return *this;
+  }
+  DataCallback(const DataCallback&) = delete;
+  DataCallback& operator=(const DataCallback&) = delete;
+  ~DataCallback() { clear(); }
+  void clear() {
+    if (stop_) std::exchange(stop_, {})();
+  }
+
+ private:
+  std::function<void()> stop_;
+};
 
 template <class PubSubType>
 class Reader {
@@ -143,16 +166,14 @@ class Reader {
   // thread). Samples already queued when fn is set raise no call of their own, so fn
   // runs once here, in the caller's thread, for them.
   //
-  // on_data({}) stops the calls and returns only once a call in progress has ended, so a
-  // node clears it before the state fn uses goes away.
-  void on_data(std::function<void()> fn) {
+  // The calls stop when the returned DataCallback is destroyed or cleared, which waits
+  // for a call in progress: declare it after the state fn uses, so it goes first. It
+  // must not outlive this Reader.
+  [[nodiscard]] DataCallback on_data(std::function<void()> fn) {
     std::function<void()> first = fn;
-    const bool set = static_cast<bool>(fn);
-    listener_->set_on_data(std::move(fn));
-    auto mask = eprosima::fastdds::dds::StatusMask::all();
-    if (!set) mask = mask >> eprosima::fastdds::dds::StatusMask::data_available();
-    reader_->set_listener(listener_.get(), mask);
-    if (set && reader_->get_unread_count() > 0) first();
+    set_callback(std::move(fn));
+    if (reader_->get_unread_count() > 0) first();
+    return DataCallback([this] { set_callback({}); });
   }
 
   int matched() const noexcept { return health_->matched.load(); }
@@ -163,6 +184,13 @@ class Reader {
   eprosima::fastdds::dds::DataReader* native() noexcept { return reader_; }
 
  private:
+  void set_callback(std::function<void()> fn) {
+    const bool set = static_cast<bool>(fn);
+    listener_->set_on_data(std::move(fn));
+    auto mask = eprosima::fastdds::dds::StatusMask::all();
+    if (!set) mask = mask >> eprosima::fastdds::dds::StatusMask::data_available();
+    reader_->set_listener(listener_.get(), mask);
+  }
   void reset() noexcept {
     if (reader_ != nullptr) {
       if (waitset_) waitset_->detach_condition(reader_->get_statuscondition());

@@ -203,7 +203,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     statuses.write(status_msg);
   };
 
-  features.on_data(answer_features);
+  const auto answering = features.on_data(answer_features);
   while (!shutdown.requested()) {
     std::uint64_t due = 0;
     {
@@ -240,7 +240,6 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
       acting = false;
     }
   }
-  features.on_data({});
   node.publish_diagnostics();
   return 0;
 }

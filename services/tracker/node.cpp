@@ -123,7 +123,7 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
         4);
   };
   log.info("tracking camera/frame -> vision/features (domain %d)", node.options().domain_id);
-  frames.on_data(process_frames);
+  const auto answering = frames.on_data(process_frames);
   constexpr std::uint64_t kIdleNs = 100'000'000;
   while (!shutdown.wait_for(std::chrono::milliseconds(100))) {
     {
@@ -136,7 +136,6 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
       features.native()->assert_liveliness();
     }
   }
-  frames.on_data({});
   node.publish_diagnostics();
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -97,7 +98,6 @@ class SimNode {
         frames_published_(node_.counter("sim.frames_published")),
         ticks_skipped_(node_.counter("sim.realtime_ticks_skipped")),
         trials_run_(node_.counter("sim.trials")),
-        command_(std::make_unique<msgs::JointCommand>()),
         // Real time runs at the deployment's camera rate, the one every node's deadlines
         // come from (the paper's 500 fps when none is given).
         realtime_fps_(options.deadlines.camera_rate_hz > 0.0 ? options.deadlines.camera_rate_hz
@@ -115,17 +115,30 @@ class SimNode {
   }
 
   int run() {
+    // Commands are applied in the thread that delivers them (Reader::on_data): in
+    // lockstep the next frame is rendered and sent right there, a context switch less
+    // per frame than waking this thread; in real time the command takes effect at its
+    // arrival. This thread hears system/trial, keeps the lockstep timeout and, in real
+    // time, the camera's clock.
+    const auto answering = commands_.on_data([this] { on_commands(); });
     if (!config_.lockstep) {
       realtime_run();
-      return 0;
-    }
-    while (!shutdown_.requested()) {
-      if (!running_) {
-        if (trials_.wait(std::chrono::milliseconds(50))) handle_trial_messages();
-        continue;
+    } else {
+      while (!shutdown_.requested()) {
+        // The gate's timeout (lockstep_timeout_ms, 500 ms) needs no finer look than this;
+        // the frames' own pace is the command callback's.
+        trials_.wait(std::chrono::milliseconds(5));
+        std::lock_guard lock(state_mutex_);
+        handle_trial_messages();
+        if (!running_) continue;
+        if (publish_first_frame_) {
+          publish_first_frame_ = false;
+          first_frame_repeats_ = 0;
+          lockstep_publish();
+        } else {
+          check_lockstep_timeout();
+        }
       }
-      lockstep_frame();
-      handle_trial_messages();
     }
     return 0;
   }
@@ -197,9 +210,11 @@ class SimNode {
       return;
     }
     wait_for_servo();
-    // Frame 0 is stamped now, after the (variable) wait for the servo, so the first
-    // frames are not behind the grid (which would move it up at a load-dependent frame).
+    // Frame 0 is stamped when it is sent, after the (variable) wait for the servo, so the
+    // first frames are not behind the grid (which would move it up at a load-dependent
+    // frame). It is sent once the trial messages queued now are all handled.
     running_ = true;
+    publish_first_frame_ = true;
     log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
                static_cast<unsigned long long>(seed_));
   }
@@ -419,44 +434,71 @@ class SimNode {
     publish_truth(frame_seq_, undecided ? std::optional(msgs::OUTCOME_TIMEOUT) : std::nullopt);
   }
 
-  void lockstep_frame() {
-    const std::uint64_t seq = publish_frame();
-    gate_.frame_sent(seq, monotonic_ns());
-    msgs::JointCommand& c = *command_;
-    int repeats = 0;
-    for (;;) {
-      const auto state = gate_.poll(monotonic_ns());
-      if (state == LockstepGate::State::kTimedOut) {
-        // A trial's first frame can go unanswered only because a link of the pipeline was
-        // still matching (the first trial after start-up): the world has not moved yet,
-        // so the same frame again keeps the trial repeatable. Later frames count a miss.
-        if (frame_index_ == 0 && repeats < kFirstFrameRepeats) {
-          ++repeats;
-          publish_frame(FrameKind::kRepeat);
-          gate_.frame_sent(seq, monotonic_ns());
-          continue;
-        }
-        lockstep_misses_.add();
-        break;
+  // Each command sample, in the delivery thread (Reader::on_data). Taken before the
+  // state is locked: Fast DDS holds the reader's mutex around the callback.
+  void on_commands() {
+    msgs::JointCommand c;
+    while (commands_.take(c)) {
+      std::lock_guard lock(state_mutex_);
+      if (config_.lockstep) {
+        lockstep_command(c);
+      } else {
+        realtime_command(c);
       }
-      if (state == LockstepGate::State::kAnswered || shutdown_.requested()) break;
-      commands_.wait(std::chrono::nanoseconds(
-          std::max<std::uint64_t>(gate_.remaining_ns(monotonic_ns()), 100'000)));
-      bool answered = false;
-      while (commands_.take(c)) {
-        if (gate_.command_arrived(c.trace().frame_seq())) {
-          apply(c);
-          answered = true;
-        } else {
-          stale_.add();
-        }
-      }
-      if (answered) break;
     }
+  }
+
+  void lockstep_command(const msgs::JointCommand& c) {
+    // Outside a trial, or not answering the frame waited for: a late or early command.
+    if (!running_ || !gate_.command_arrived(c.trace().frame_seq())) {
+      stale_.add();
+      return;
+    }
+    apply(c);
+    lockstep_advance();
+  }
+
+  void lockstep_publish() { gate_.frame_sent(publish_frame(), monotonic_ns()); }
+
+  // The frame's command is in (or its wait timed out): the world moves one frame period
+  // and the next frame goes out, unless the trial is over.
+  void lockstep_advance() {
     watch_servo_status();
     ++frame_index_;
     world_.run_until(frame_time(frame_index_));
-    if (trial_over()) finish_trial();
+    if (trial_over()) {
+      finish_trial();
+      return;
+    }
+    lockstep_publish();
+  }
+
+  void check_lockstep_timeout() {
+    if (gate_.poll(monotonic_ns()) != LockstepGate::State::kTimedOut) return;
+    // A trial's first frame can go unanswered only because a link of the pipeline was
+    // still matching (the first trial after start-up): the world has not moved yet, so
+    // the same frame again keeps the trial repeatable. Later frames count a miss.
+    if (frame_index_ == 0 && first_frame_repeats_ < kFirstFrameRepeats) {
+      ++first_frame_repeats_;
+      gate_.frame_sent(publish_frame(FrameKind::kRepeat), monotonic_ns());
+      return;
+    }
+    lockstep_misses_.add();
+    lockstep_advance();
+  }
+
+  // Real time: a command applies the moment it arrives, as the bridge forwards it: the
+  // world is stepped lazily up to the wall-clock instant of arrival, then takes it.
+  void realtime_command(const msgs::JointCommand& c) {
+    if (!running_) return;
+    const std::uint64_t now = monotonic_ns();
+    if (stale_in_realtime(c, now)) {
+      stale_.add();
+      return;
+    }
+    const double at_s = static_cast<double>(now - trial_start_ns_) / 1e9;
+    world_.run_until(std::min(at_s, static_cast<double>(tick_) * tick_s_));
+    apply(c);
   }
 
   // One loop for the node's life, as the cell's devices stream: joint states at ~1 kHz
@@ -468,37 +510,23 @@ class SimNode {
   void realtime_run() {
     const int ticks_per_frame =
         std::max(1, static_cast<int>(std::lround(kStateRateHz / realtime_fps_)));
-    const double tick_s = 1.0 / (realtime_fps_ * ticks_per_frame);
-    const auto tick_ns = static_cast<std::uint64_t>(std::llround(tick_s * 1e9));
-    msgs::JointCommand& c = *command_;
-    log_.info("real time: %.0f fps, joint state every %.2f ms", realtime_fps_, tick_s * 1e3);
-    std::uint64_t tick = 0;
-    std::uint64_t trial_start_ns = 0;
+    tick_s_ = 1.0 / (realtime_fps_ * ticks_per_frame);
+    const auto tick_ns = static_cast<std::uint64_t>(std::llround(tick_s_ * 1e9));
+    log_.info("real time: %.0f fps, joint state every %.2f ms", realtime_fps_, tick_s_ * 1e3);
     std::uint64_t next = monotonic_ns();
     while (!shutdown_.requested()) {
-      for (std::uint64_t now = monotonic_ns(); now < next; now = monotonic_ns()) {
-        if (!commands_.wait(std::chrono::nanoseconds(next - now))) continue;
-        while (commands_.take(c)) {
-          if (!running_) continue;
-          const double at_s = static_cast<double>(monotonic_ns() - trial_start_ns) / 1e9;
-          if (stale_in_realtime(c, monotonic_ns())) {
-            stale_.add();
-            continue;
-          }
-          world_.run_until(std::min(at_s, static_cast<double>(tick) * tick_s));
-          apply(c);
-        }
-      }
+      common::sleep_until_ns(next);
+      std::lock_guard lock(state_mutex_);
       handle_trial_messages();
       if (starting_ && servo_ready_now()) {
         starting_ = false;
         running_ = true;
-        tick = 0;
-        trial_start_ns = monotonic_ns();
+        tick_ = 0;
+        trial_start_ns_ = monotonic_ns();
       }
-      const bool frame_tick = tick % static_cast<std::uint64_t>(ticks_per_frame) == 0;
+      const bool frame_tick = tick_ % static_cast<std::uint64_t>(ticks_per_frame) == 0;
       if (running_) {
-        world_.run_until(static_cast<double>(tick) * tick_s);
+        world_.run_until(static_cast<double>(tick_) * tick_s_);
         watch_servo_status();
         if (trial_over()) {
           finish_trial();
@@ -514,7 +542,7 @@ class SimNode {
           publish_state();
         }
       }
-      ++tick;
+      ++tick_;
       // Behind by more than a tick (the machine stalled us): skip the lost ticks rather
       // than publish a burst; the readers' deadlines count the gap.
       next += tick_ns;
@@ -522,7 +550,7 @@ class SimNode {
       if (now > next + tick_ns) {
         const std::uint64_t skipped = (now - next) / tick_ns;
         next += skipped * tick_ns;
-        if (running_) tick += skipped;
+        if (running_) tick_ += skipped;
         ticks_skipped_.add(skipped);
       }
     }
@@ -553,13 +581,20 @@ class SimNode {
   rt::NamedCounter& frames_published_;
   rt::NamedCounter& ticks_skipped_;
   rt::NamedCounter& trials_run_;
-  std::unique_ptr<msgs::JointCommand> command_;
   std::map<std::string, Scenario> scenarios_;
   const Scenario* scenario_ = nullptr;
   std::unique_ptr<sim_render::Renderer> renderer_;
   HandCommand hand_;
   msgs::Trace last_applied_;
+  // Guards everything below and the world: the command callback and this node's thread
+  // both act on it. Lock order: a thread holding it never calls into commands_.
+  std::mutex state_mutex_;
   bool running_ = false;
+  bool publish_first_frame_ = false;  // lockstep: a trial started, frame 0 not sent yet
+  int first_frame_repeats_ = 0;
+  std::uint64_t tick_ = 0;  // real time: ticks of the joint-state clock since the trial start
+  double tick_s_ = 0.001;
+  std::uint64_t trial_start_ns_ = 0;
   bool starting_ = false;  // real time: reset, waiting for the servo's reset status
   std::uint64_t start_deadline_ns_ = 0;
   double realtime_fps_;

@@ -147,7 +147,7 @@ TEST(TwoProcess, SilentWriterIsADeadlineMissCountedInDiagnostics) {
 
 // Reader::on_data: the callback runs in Fast DDS's delivery thread, not the test's, for
 // every sample of a peer process's stream; it may take the samples and lock state the
-// test thread also locks (the servo's pattern); on_data({}) stops the calls.
+// test thread also locks (the servo's pattern); clearing the callback stops the calls.
 TEST(TwoProcess, OnDataTakesEverySampleInTheDeliveryThread) {
   const int domain = test_domain() + 2;
   tweezers::common::Logger log("test");
@@ -159,7 +159,7 @@ TEST(TwoProcess, OnDataTakesEverySampleInTheDeliveryThread) {
   bool foreign_thread = true;
   std::atomic<int> calls{0};
   const auto test_thread = std::this_thread::get_id();
-  in.on_data([&] {
+  auto callback = in.on_data([&] {
     calls.fetch_add(1);
     msgs::Features f;
     while (in.take(f)) {
@@ -182,7 +182,7 @@ TEST(TwoProcess, OnDataTakesEverySampleInTheDeliveryThread) {
     }
     std::this_thread::sleep_for(1ms);
   }
-  in.on_data({});  // mid-stream: the peer goes on writing for ~0.6 s
+  callback.clear();  // mid-stream: the peer goes on writing for ~0.6 s
   const int calls_at_clear = calls.load();
   std::size_t taken_at_clear = 0;
   {
@@ -196,7 +196,7 @@ TEST(TwoProcess, OnDataTakesEverySampleInTheDeliveryThread) {
     EXPECT_TRUE(foreign_thread) << "the callback ran in the thread that set it";
   }
   std::this_thread::sleep_for(1500ms);  // the rest of the stream arrives, unread
-  EXPECT_EQ(calls.load(), calls_at_clear) << "called after on_data({}) returned";
+  EXPECT_EQ(calls.load(), calls_at_clear) << "called after the callback was cleared";
   {
     std::lock_guard lock(state);
     EXPECT_EQ(seqs.size(), taken_at_clear);
