@@ -56,6 +56,11 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   // it watches and needs no zero copy for small messages, so those come by the transport
   // into its own history; frames (1.3 MB) still come by data-sharing.
   if (topic != topics::kFrame) o.data_sharing = false;
+  // An observer reads best effort: a reliable reader would make the pipeline's reliable
+  // writers (commands, status) keep history, heartbeat and repair for the monitor. A gap
+  // is still counted (samples lost); diagnostics and events, rare and wanted whole,
+  // stay reliable.
+  if (role == Role::kCommand || role == Role::kStatus) o.reliable = false;
   auto reader = std::make_shared<runtime::Reader<PST>>(node.make_reader<PST>(topic, role, o));
   readers_.push_back(reader);
   auto w = std::make_unique<Watch>();
@@ -64,16 +69,17 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   w->gaps = GapTracker(d != nullptr ? d->deadline_ns : 0);
   Watch* raw = w.get();
   const int batch = depth.value_or(8);
-  w->pump = [this, reader, raw, on_sample, batch]() {
-    if (!reader->wait(std::chrono::milliseconds(100))) return false;
-    reader->take_loaned(
-        [&](const Sample& s, const auto&) {
-          arrived(*raw, common::monotonic_ns());
-          on_sample(s);
-        },
-        batch);
-    return true;
-  };
+  // Read in the delivery thread: one wake-up per sample instead of two (the monitor
+  // shares the pipeline's CPUs). Arrival is stamped as the sample is taken.
+  w->callback = reader->on_data([this, reader = reader.get(), raw, on_sample, batch] {
+    while (reader->take_loaned(
+               [&](const Sample& s, const auto&) {
+                 arrived(*raw, common::monotonic_ns());
+                 on_sample(s);
+               },
+               batch) == batch) {
+    }
+  });
   watches_.push_back(std::move(w));
 }
 
@@ -114,19 +120,10 @@ TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config) :
                                        std::lock_guard lock(nodes_mutex_);
                                        nodes_[n.node] = std::move(n);
                                      });
-  for (auto& w : watches_) {
-    Watch* raw = w.get();
-    raw->thread = std::thread([this, raw] {
-      while (!stop_.load(std::memory_order_relaxed)) raw->pump();
-    });
-  }
 }
 
 TopicWatchers::~TopicWatchers() {
-  stop_.store(true);
-  for (auto& w : watches_) {
-    if (w->thread.joinable()) w->thread.join();
-  }
+  for (auto& w : watches_) w->callback.clear();
 }
 
 void TopicWatchers::arrived(Watch& w, std::uint64_t now_ns) {

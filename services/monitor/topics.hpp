@@ -1,16 +1,14 @@
 #pragma once
-// The monitor's DDS shell: one reader per topic, each drained by its own thread as soon
-// as samples arrive (arrival times feed the gap tracker; stamps feed the stage
-// latencies; diagnostics are kept per node). Everything it records is plain data for
+// The monitor's DDS shell: one reader per topic, drained in Fast DDS's delivery thread as
+// samples arrive (Reader::on_data: arrival times feed the gap tracker; stamps feed the
+// stage latencies; diagnostics are kept per node). Everything it records is plain data for
 // the DDS-free statistics in this folder.
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "services/monitor/config.hpp"
@@ -39,8 +37,7 @@ class TopicWatchers {
     const runtime::TopicHealth* health = nullptr;
     std::mutex mutex;
     GapTracker gaps;
-    std::function<bool()> pump;  // waits briefly, takes what arrived; false when idle
-    std::thread thread;
+    runtime::DataCallback callback;  // declared last in Watch: stopped first
   };
   template <class PST, class OnSample>
   void watch(runtime::Node& node, const std::string& topic, runtime::Role role,
@@ -48,9 +45,9 @@ class TopicWatchers {
   void arrived(Watch& w, std::uint64_t now_ns);
 
   const MonitorConfig& config_;
-  std::atomic<bool> stop_{false};
-  std::vector<std::unique_ptr<Watch>> watches_;
   std::vector<std::shared_ptr<void>> readers_;  // type-erased runtime::Reader<...>
+  // After readers_, so the watches' callbacks stop before any reader goes.
+  std::vector<std::unique_ptr<Watch>> watches_;
   std::mutex stages_mutex_;
   StageLatencies stages_;
   std::mutex nodes_mutex_;

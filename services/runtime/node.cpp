@@ -23,7 +23,8 @@ eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds ns) {
                                         static_cast<uint32_t>((ns - secs).count()));
 }
 
-// The same overrides on writer and reader QoS (both have deadline, data_sharing, history).
+// The same overrides on writer and reader QoS (both have deadline, data_sharing, history,
+// reliability).
 template <class Qos>
 void apply_overrides(Qos& qos, const EntityOverrides& o) {
   if (o.deadline && o.deadline->count() > 0) qos.deadline().period = to_duration(*o.deadline);
@@ -35,6 +36,10 @@ void apply_overrides(Qos& qos, const EntityOverrides& o) {
     }
   }
   if (o.depth) qos.history().depth = *o.depth;
+  if (o.reliable) {
+    qos.reliability().kind = *o.reliable ? eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS
+                                         : eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
+  }
 }
 
 template <std::size_t N>

@@ -63,6 +63,9 @@ struct EntityOverrides {
   std::optional<std::chrono::nanoseconds> deadline;
   std::optional<bool> data_sharing;  // false: force the transports (fault tests)
   std::optional<int> depth;          // history depth
+  // false: best effort whatever the role's profile says (an observer's reader, which
+  // must not make the pipeline's reliable writers keep history or repair for it).
+  std::optional<bool> reliable;
 };
 
 class LoopStats;  // loop.hpp
