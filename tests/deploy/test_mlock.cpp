@@ -9,12 +9,15 @@
 #include <fstream>
 #include <string>
 
+#include "../test_env.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
 
 namespace rt = tweezers::runtime;
+
+using tweezers::test::test_domain;
 
 namespace {
 
@@ -25,11 +28,6 @@ long locked_kb() {
     if (line.rfind("VmLck:", 0) == 0) return std::atol(line.c_str() + 6);
   }
   return -1;
-}
-
-int test_domain() {
-  const char* d = std::getenv("TWEEZERS_TEST_DOMAIN");
-  return d ? std::atoi(d) : 0;
 }
 
 }  // namespace

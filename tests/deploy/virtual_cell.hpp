@@ -18,20 +18,10 @@
 #include <thread>
 #include <vector>
 
+#include "../test_env.hpp"
 #include "common/child_process.hpp"
 
 namespace tweezers::test {
-
-inline std::string env_or(const char* name, const char* fallback) {
-  const char* v = std::getenv(name);
-  return v && *v ? v : fallback;
-}
-inline std::string source_path(const std::string& p) {
-  return env_or("TWEEZERS_SOURCE_DIR", ".") + "/" + p;
-}
-inline std::string bin_path(const std::string& name) {
-  return env_or("TWEEZERS_BIN_DIR", "build/bin") + "/" + name;
-}
 
 // tweezers-launch of one host's layout (config/launch/sim_hosts/LAYOUT) on `domain`, with
 // the project's QoS file; `extra` adds launch arguments.

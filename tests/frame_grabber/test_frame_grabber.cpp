@@ -11,6 +11,7 @@
 #include <opencv2/videoio.hpp>
 #include <vector>
 
+#include "../test_env.hpp"
 #include "services/frame_grabber/config.hpp"
 #include "services/frame_grabber/opencv_sources.hpp"
 #include "services/frame_grabber/publisher.hpp"
@@ -173,9 +174,8 @@ TEST(FrameGrabberConfig, ParsesResolvesAndRefuses) {
   EXPECT_THROW(parse("source: {type: camera, location: '0'}\nroi: {width: 4000}\n"),
                common::ConfigError);
   EXPECT_THROW(parse("rate_hz: 5\n"), common::ConfigError);  // no source
-  const std::string dir =
-      std::getenv("TWEEZERS_SOURCE_DIR") ? std::getenv("TWEEZERS_SOURCE_DIR") : ".";
-  const auto shipped = load_frame_grabber_config(dir + "/config/services/frame_grabber.yaml");
+  const auto shipped =
+      load_frame_grabber_config(tweezers::test::source_path("config/services/frame_grabber.yaml"));
   EXPECT_EQ(shipped.source.type, SourceType::kImages);
   auto src = make_source(shipped.source);  // the shipped file points at real frames
   auto out = buffer(1280 * 1024);

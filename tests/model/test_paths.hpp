@@ -3,12 +3,10 @@
 // tweezers_add_test) so the tests run from any working directory.
 #include <cstdlib>
 #include <string>
+#include "../test_env.hpp"
 
 namespace tweezers::model::test {
 
-inline std::string source_path(const std::string& relative) {
-  const char* root = std::getenv("TWEEZERS_SOURCE_DIR");
-  return std::string(root != nullptr ? root : ".") + "/" + relative;
-}
+using tweezers::test::source_path;
 
 }  // namespace tweezers::model::test

@@ -17,10 +17,8 @@ struct Result {
 };
 
 Result run(const std::string& tool, const std::string& args) {
-  const char* bin = std::getenv("TWEEZERS_BIN_DIR");
   const std::string cmd = "cd '" + tweezers::model::test::source_path("") + "' && '" +
-                          std::string(bin != nullptr ? bin : ".") + "/" + tool + "' " + args +
-                          " 2>&1";
+                          tweezers::test::bin_path(tool) + "' " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;

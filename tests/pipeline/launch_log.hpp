@@ -82,13 +82,13 @@ class LaunchLog {
 // JSON lines to monitor_out; `extra` adds launch arguments (e.g. "--set", "NAME.env.X=Y").
 inline std::vector<std::string> realtime_pipeline_args(int domain, const std::string& monitor_out,
                                                        const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args = {bin("tweezers-launch"),
-                                   source("config/launch/sim.yaml"),
+  std::vector<std::string> args = {bin_path("tweezers-launch"),
+                                   source_path("config/launch/sim.yaml"),
                                    "--exit-with-parent",
                                    "--domain",
                                    std::to_string(domain),
                                    "--qos",
-                                   source("config/qos/tweezers.xml"),
+                                   source_path("config/qos/tweezers.xml"),
                                    "--set",
                                    "sim.arg=--realtime",
                                    "--set",

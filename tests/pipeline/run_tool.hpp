@@ -5,25 +5,16 @@
 #include <cstdlib>
 #include <string>
 
+#include "../test_env.hpp"
+
 struct ToolResult {
   int exit_code = -1;
   std::string out;
 };
 
-inline std::string bin(const std::string& name) {
-  const char* dir = std::getenv("TWEEZERS_BIN_DIR");
-  return std::string(dir ? dir : "build/bin") + "/" + name;
-}
-
-inline std::string source(const std::string& path) {
-  const char* dir = std::getenv("TWEEZERS_SOURCE_DIR");
-  return std::string(dir ? dir : ".") + "/" + path;
-}
-
-inline int test_domain() {
-  const char* d = std::getenv("TWEEZERS_TEST_DOMAIN");
-  return d ? std::atoi(d) : 11;
-}
+using tweezers::test::bin_path;
+using tweezers::test::source_path;
+using tweezers::test::test_domain;
 
 inline ToolResult run_tool(const std::string& command) {
   ToolResult r;

@@ -56,9 +56,10 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
   ASSERT_GT(launch.pid_of("servo", 20s), 0) << "no servo in " << launch.path();
 
   tweezers::common::Logger log("test");
-  tr::Node node(
-      {.name = "drop-test", .domain_id = domain, .qos_file = source("config/qos/tweezers.xml")},
-      log);
+  tr::Node node({.name = "drop-test",
+                 .domain_id = domain,
+                 .qos_file = source_path("config/qos/tweezers.xml")},
+                log);
   DiagnosticsProbe diag(node);
   auto states = node.make_reader<msgs::JointStatePubSubType>(
       tr::topics::kJointState, tr::Role::kState, {.deadline = 0ns, .depth = 256});
@@ -92,10 +93,11 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
     }
   });
 
-  const std::string cmd =
-      bin("tweezers-trials") + " --attach --realtime --json --scenario " + "plane_slide --trials " +
-      std::to_string(kTrials) + " --seed 3 --trial-timeout 20 --domain " + std::to_string(domain) +
-      " --out " + dir + "drop_trials --qos " + source("config/qos/tweezers.xml");
+  const std::string cmd = bin_path("tweezers-trials") + " --attach --realtime --json --scenario " +
+                          "plane_slide --trials " + std::to_string(kTrials) +
+                          " --seed 3 --trial-timeout 20 --domain " + std::to_string(domain) +
+                          " --out " + dir + "drop_trials --qos " +
+                          source_path("config/qos/tweezers.xml");
   const ToolResult r = run_tool(cmd);
   std::this_thread::sleep_for(1500ms);  // one more diagnostics report from every node
   done.store(true);

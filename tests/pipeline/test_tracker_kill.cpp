@@ -47,9 +47,10 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   const std::uint64_t tracker_killable = monotonic_ns() + 1'500'000'000ULL;
 
   tweezers::common::Logger log("test");
-  tr::Node node(
-      {.name = "kill-test", .domain_id = domain, .qos_file = source("config/qos/tweezers.xml")},
-      log);
+  tr::Node node({.name = "kill-test",
+                 .domain_id = domain,
+                 .qos_file = source_path("config/qos/tweezers.xml")},
+                log);
   auto trial =
       node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents);
   auto commands = node.make_reader<msgs::JointCommandPubSubType>(

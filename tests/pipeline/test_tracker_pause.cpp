@@ -30,9 +30,10 @@ TEST(Pipeline, PausedTrackerIsCountedAndTheServoHolds) {
   ASSERT_GT(tracker, 0) << "no tracker in the launch log";
 
   tweezers::common::Logger log("test");
-  tr::Node node(
-      {.name = "pause-test", .domain_id = domain, .qos_file = source("config/qos/tweezers.xml")},
-      log);
+  tr::Node node({.name = "pause-test",
+                 .domain_id = domain,
+                 .qos_file = source_path("config/qos/tweezers.xml")},
+                log);
   auto trial =
       node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents);
   auto commands = node.make_reader<msgs::JointCommandPubSubType>(

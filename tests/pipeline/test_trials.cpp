@@ -14,11 +14,11 @@ namespace {
 
 nlohmann::json run_trials(const std::string& scenario, int domain, const std::string& out_dir,
                           int trials, int seed) {
-  const std::string cmd = bin("tweezers-trials") + " --scenario " + scenario + " --json --trials " +
-                          std::to_string(trials) + " --seed " + std::to_string(seed) +
-                          " --domain " + std::to_string(domain) + " --out " + out_dir +
-                          " --launch " + source("config/launch/sim.yaml") + " --qos " +
-                          source("config/qos/tweezers.xml");
+  const std::string cmd = bin_path("tweezers-trials") + " --scenario " + scenario +
+                          " --json --trials " + std::to_string(trials) + " --seed " +
+                          std::to_string(seed) + " --domain " + std::to_string(domain) + " --out " +
+                          out_dir + " --launch " + source_path("config/launch/sim.yaml") +
+                          " --qos " + source_path("config/qos/tweezers.xml");
   const ToolResult r = run_tool(cmd);
   EXPECT_EQ(r.exit_code, 0) << cmd;
   try {

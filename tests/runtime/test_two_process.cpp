@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "../test_env.hpp"
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "peer_process.hpp"
@@ -18,12 +19,9 @@ namespace msgs = tweezers::msgs;
 using namespace std::chrono_literals;
 using tweezers::common::monotonic_ns;
 
-namespace {
+using tweezers::test::test_domain;
 
-int test_domain() {
-  const char* d = std::getenv("TWEEZERS_TEST_DOMAIN");
-  return d ? std::atoi(d) : 7;
-}
+namespace {
 
 std::uint8_t pattern(std::uint64_t seq, std::size_t i) {
   return static_cast<std::uint8_t>((i * 31u + seq * 7u) & 0xffu);

@@ -13,17 +13,12 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_env.hpp"
+
 namespace security_test {
 
-inline std::string source(const std::string& path) {
-  const char* dir = std::getenv("TWEEZERS_SOURCE_DIR");
-  return std::string(dir ? dir : ".") + "/" + path;
-}
-
-inline int test_domain() {
-  const char* d = std::getenv("TWEEZERS_TEST_DOMAIN");
-  return d ? std::atoi(d) : 156;
-}
+using tweezers::test::source_path;
+using tweezers::test::test_domain;
 
 // A fresh directory under the test's temp dir, unique per process.
 inline std::string fresh_dir(const std::string& name) {
@@ -35,7 +30,7 @@ inline std::string fresh_dir(const std::string& name) {
 
 inline void make_security(const std::string& dir, const std::string& extra = "") {
   const std::string cmd =
-      "bash " + source("scripts/make_security.sh") + " " + dir + " " + extra + " >/dev/null";
+      "bash " + source_path("scripts/make_security.sh") + " " + dir + " " + extra + " >/dev/null";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
 }
 

@@ -106,7 +106,7 @@ TEST(SecurityOptions, IdentityCannotLeaveTheDirectory) {
 TEST(SecurityOptions, NodeRefusesBeforeMakingAParticipant) {
   tweezers::common::Logger log("test_security");
   tr::NodeOptions o{.name = "servo", .domain_id = 0};
-  o.qos_file = security_test::source("config/qos/tweezers.xml");
+  o.qos_file = security_test::source_path("config/qos/tweezers.xml");
   o.security = {.dir = security_test::fresh_dir("absent")};
   EXPECT_THROW(tr::Node(o, log), tr::RuntimeError);
 }

@@ -25,11 +25,11 @@ struct TrialsRun {
 };
 
 TrialsRun run_secured(const std::string& dir, const std::string& out) {
-  const std::string cmd = bin("tweezers-trials") + " --security " + dir +
+  const std::string cmd = bin_path("tweezers-trials") + " --security " + dir +
                           " --scenario plane_slide --json --trials 4 --seed 7 --trial-timeout 10" +
                           " --domain " + std::to_string(test_domain()) + " --out " + out +
-                          " --launch " + source("config/launch/sim.yaml") + " --qos " +
-                          source("config/qos/tweezers.xml");
+                          " --launch " + source_path("config/launch/sim.yaml") + " --qos " +
+                          source_path("config/qos/tweezers.xml");
   const ToolResult r = run_tool(cmd);
   TrialsRun run;
   run.exit_code = r.exit_code;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "../test_env.hpp"
 #include "model/camera.hpp"
 #include "model/kinematics.hpp"
 #include "model/robot_model.hpp"
@@ -17,10 +18,7 @@
 
 namespace tweezers::servo::testing {
 
-inline std::string source_dir() {
-  const char* dir = std::getenv("TWEEZERS_SOURCE_DIR");
-  return dir != nullptr ? dir : TWEEZERS_SOURCE_DIR_FALLBACK;
-}
+using tweezers::test::source_dir;
 
 struct World {
   ServoConfig config;

@@ -2,16 +2,14 @@
 
 #include <string>
 
+#include "../test_env.hpp"
 #include "common/config.hpp"
 #include "services/servo/config.hpp"
 
 namespace tweezers::servo {
 namespace {
 
-std::string source_dir() {
-  const char* dir = std::getenv("TWEEZERS_SOURCE_DIR");
-  return dir != nullptr ? dir : TWEEZERS_SOURCE_DIR_FALLBACK;
-}
+using tweezers::test::source_dir;
 
 TEST(ServoConfig, LoadsTheShippedFile) {
   const ServoConfig c = load_servo_config_file(source_dir() + "/config/services/servo.yaml");

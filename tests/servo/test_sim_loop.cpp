@@ -6,15 +6,13 @@
 #include <cstdlib>
 #include <string>
 
+#include "../test_env.hpp"
 #include "tests/servo/sim_loop.hpp"
 
 namespace tweezers::servo::testing {
 namespace {
 
-std::string source_dir() {
-  const char* dir = std::getenv("TWEEZERS_SOURCE_DIR");
-  return dir != nullptr ? dir : TWEEZERS_SOURCE_DIR_FALLBACK;
-}
+using tweezers::test::source_dir;
 
 SimLoop loop_for(const std::string& scenario, void (*edit)(ServoConfig&) = nullptr) {
   const std::string src = source_dir();

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_env.hpp"
 #include "services/tracker/offline.hpp"
 #include "tests/tracker/scene_helper.hpp"
 
@@ -21,10 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string source_dir() {
-  const char* d = std::getenv("TWEEZERS_SOURCE_DIR");
-  return d != nullptr ? d : ".";
-}
+using tweezers::test::source_dir;
 std::string data(const std::string& name) {
   return source_dir() + "/tests/tracker/data/" + name;
 }
