@@ -16,6 +16,7 @@
 
 #include "common/cli.hpp"
 #include "common/clock.hpp"
+#include "common/trace_stamps.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/loop.hpp"
 #include "services/runtime/node.hpp"
@@ -207,7 +208,8 @@ class Runner {
     std::ofstream f(path);
     f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
          "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
-         "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip\n";
+         "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_hop_us,"
+         "tracker_processing_us\n";
     for (const auto& g : truth_rows_) {
       f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
         << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
@@ -226,7 +228,18 @@ class Runner {
         f << ',' << static_cast<int>(st.grasp()) << ',' << st.phase() << ',' << st.error_u() << ','
           << st.error_v() << ',' << st.gain() << ',' << st.grip_force();
       } else {
-        f << ",,,,,";
+        f << ",,,,,,";
+      }
+      // Frame written -> features written, and the tracker's own share of it (the rest is
+      // the frame's delivery): where a slow frame's time went.
+      if (auto it = features_by_frame_.find(g.frame_seq()); it != features_by_frame_.end()) {
+        const auto hop = tweezers::common::stamp_delta(it->second.trace().frame_pub_ns(),
+                                                       it->second.trace().features_pub_ns());
+        f << ',';
+        if (hop) f << static_cast<double>(*hop) / 1e3;
+        f << ',' << static_cast<double>(it->second.processing_ns()) / 1e3;
+      } else {
+        f << ",,";
       }
       f << '\n';
     }
