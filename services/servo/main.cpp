@@ -169,8 +169,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     awaiting_first_features = false;
     if (joints.take_latest(js_msg)) have_joints = true;
     if (image_clock) {
-      // The sim publishes a frame's joint state right after the frame, long before its
-      // features come, so this rarely waits.
+      // The sim publishes a frame's joint state before the frame, so this rarely waits.
       const std::uint64_t give_up = common::monotonic_ns() + 500'000'000ULL;
       while ((!have_joints || js_msg.stamp_ns() < f_msg.trace().exposure_ns()) &&
              common::monotonic_ns() < give_up && !shutdown.requested()) {

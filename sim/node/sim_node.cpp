@@ -320,12 +320,17 @@ class SimNode {
     // frame, across trials, whatever the pipeline's pace, so the tracker's velocities and
     // the servo's timing see the same numbers in every run of a seed. Real time stamps
     // the wall clock.
-    std::uint64_t exposure = repeat ? last_exposure_ns_ : monotonic_ns();
+    std::uint64_t exposure = last_exposure_ns_;
     if (config_.lockstep && !repeat) {
       exposure = image_clock_base_ns_ + image_time_ns_;
       image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
     }
     last_exposure_ns_ = exposure;
+    // The frame's joint state goes first: the servo's reader then wakes while the frame
+    // renders, not beside the tracker when the frame is out (on two cores it took the CPU
+    // the tracker was woken for: the frame's delivery to the tracker was 244 us p50).
+    publish_state();
+    if (!config_.lockstep && !repeat) last_exposure_ns_ = exposure = monotonic_ns();
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
@@ -348,7 +353,6 @@ class SimNode {
       frames_.publish_loan(frame);
       frames_published_.add();
     }
-    publish_state();
     if (kind == FrameKind::kTrial) publish_truth(seq);
     return seq;
   }
