@@ -23,6 +23,7 @@
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
 #include "services/trials/cycle_stats.hpp"
+#include "services/trials/floor_priority.hpp"
 #include "services/trials/outcome_stats.hpp"
 #include "services/trials/pipeline_process.hpp"
 #include "services/trials/plot.hpp"
@@ -111,7 +112,7 @@ struct Options {
   double ready_timeout_s = 60.0;
   double duration_s = 0.0;      // > 0: wall time per scenario instead of a trial count
   double camera_rate_hz = 0.0;  // > 0: real time at this rate instead of the launch file's
-  int floor_priority = 90;      // SCHED_FIFO of the timer-floor loop; 0 = normal
+  int floor_priority = 0;       // SCHED_FIFO of the timer-floor loop; 0 = normal
 };
 
 class Runner {
@@ -427,10 +428,9 @@ int main(int argc, char** argv) {
   cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
   cli.option("floor-priority", "P",
-             "real time: SCHED_FIFO priority of the timer-floor loop, the sim's in "
-             "config/launch/sim.yaml so the floor is what the pipeline's threads get; 0 = "
-             "normal scheduling",
-             "90");
+             "real time: SCHED_FIFO priority of the timer-floor loop; 0 = normal scheduling "
+             "(default: the highest rt_priority in --launch, the sim's 90 in "
+             "config/launch/sim.yaml, so the floor is what the pipeline's threads get)");
   cli.option("security", "DIR",
              "DDS Security for the runner and every process it launches, each under its node "
              "name's identity (sets $TWEEZERS_SECURITY_DIR; config/security/README.md)");
@@ -474,9 +474,16 @@ int main(int argc, char** argv) {
       if (!(o.camera_rate_hz >= 1.0 && o.camera_rate_hz <= 10000.0))
         throw tweezers::common::CliError("--camera-rate must be 1..10000 Hz");
     }
-    o.floor_priority = static_cast<int>(cli.get_int("floor-priority"));
-    if (o.floor_priority < 0 || o.floor_priority > 99)
-      throw tweezers::common::CliError("--floor-priority must be 0..99");
+    if (cli.has("floor-priority")) {
+      o.floor_priority = static_cast<int>(cli.get_int("floor-priority"));
+      if (o.floor_priority < 0 || o.floor_priority > 99)
+        throw tweezers::common::CliError("--floor-priority must be 0..99");
+    } else if (std::error_code fec;
+               o.realtime && (!o.attach || fs::is_regular_file(o.launch_file, fec))) {
+      // Attached to a pipeline whose launch file is not here: normal scheduling, which
+      // the floor's line says.
+      o.floor_priority = tweezers::trials::top_rt_priority(o.launch_file);
+    }
     o.trial_timeout_s = cli.get_double("trial-timeout");
     o.ready_timeout_s = cli.get_double("ready-timeout");
     const int domain = static_cast<int>(cli.get_int("domain"));
