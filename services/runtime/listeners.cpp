@@ -61,10 +61,6 @@ void ReaderHealthListener::on_requested_incompatible_qos(DataReader*,
       health_.topic.c_str(), s.last_policy_id);
 }
 
-}  // namespace tweezers::runtime
-
-namespace tweezers::runtime {
-
 void ReaderHealthListener::on_data_available(DataReader*) {
   std::lock_guard lock(on_data_mutex_);
   if (on_data_) on_data_();

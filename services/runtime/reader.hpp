@@ -168,12 +168,14 @@ class Reader {
   //
   // The calls stop when the returned DataCallback is destroyed or cleared, which waits
   // for a call in progress: declare it after the state fn uses, so it goes first. It
-  // must not outlive this Reader.
+  // holds the DDS reader and its listener, not this object, so the Reader may move, but
+  // it must not outlive the Reader.
   [[nodiscard]] DataCallback on_data(std::function<void()> fn) {
     std::function<void()> first = fn;
-    set_callback(std::move(fn));
+    set_callback(*listener_, *reader_, std::move(fn));
     if (reader_->get_unread_count() > 0) first();
-    return DataCallback([this] { set_callback({}); });
+    return DataCallback(
+        [listener = listener_.get(), reader = reader_] { set_callback(*listener, *reader, {}); });
   }
 
   int matched() const noexcept { return health_->matched.load(); }
@@ -184,12 +186,13 @@ class Reader {
   eprosima::fastdds::dds::DataReader* native() noexcept { return reader_; }
 
  private:
-  void set_callback(std::function<void()> fn) {
+  static void set_callback(ReaderHealthListener& listener,
+                           eprosima::fastdds::dds::DataReader& reader, std::function<void()> fn) {
     const bool set = static_cast<bool>(fn);
-    listener_->set_on_data(std::move(fn));
+    listener.set_on_data(std::move(fn));
     auto mask = eprosima::fastdds::dds::StatusMask::all();
     if (!set) mask = mask >> eprosima::fastdds::dds::StatusMask::data_available();
-    reader_->set_listener(listener_.get(), mask);
+    reader.set_listener(&listener, mask);
   }
   void reset() noexcept {
     if (reader_ != nullptr) {

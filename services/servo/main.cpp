@@ -112,7 +112,6 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   // thread that delivers it (Reader::on_data, a context switch less per frame than
   // waking this one); this thread hears system/trial and holds when features stop.
   std::mutex state_mutex;
-  msgs::Features f_msg;
   msgs::JointState js_msg;
   msgs::TrialControl trial;
   msgs::JointCommand cmd_msg;
@@ -160,10 +159,9 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
 
   const auto answer_features = [&] {
     // Taken before the state is locked (lock order: see Reader::on_data).
-    msgs::Features f_taken;
-    if (!features.take_latest(f_taken)) return;
+    msgs::Features f_msg;
+    if (!features.take_latest(f_msg)) return;
     std::lock_guard lock(state_mutex);
-    f_msg = f_taken;
     take_trial_messages();
     last_input_ns = common::monotonic_ns();
     awaiting_first_features = false;

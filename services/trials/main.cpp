@@ -216,8 +216,9 @@ class Runner {
         << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
         << ',' << static_cast<int>(g.contact()) << ',' << g.tip_on_table() << ',' << g.grip_force()
         << ',' << g.tip_gap();
-      if (auto it = features_by_frame_.find(g.frame_seq()); it != features_by_frame_.end()) {
-        const auto& ft = it->second;
+      const auto features = features_by_frame_.find(g.frame_seq());
+      if (features != features_by_frame_.end()) {
+        const auto& ft = features->second;
         f << ',' << ft.target().valid() << ',' << ft.target().u() << ',' << ft.target().v() << ','
           << ft.target().du() << ',' << ft.target().dv() << ',' << ft.tip().valid() << ','
           << ft.tip().u() << ',' << ft.tip().v();
@@ -233,12 +234,13 @@ class Runner {
       }
       // Frame written -> features written, and the tracker's own share of it (the rest is
       // the frame's delivery): where a slow frame's time went.
-      if (auto it = features_by_frame_.find(g.frame_seq()); it != features_by_frame_.end()) {
-        const auto hop = tweezers::common::stamp_delta(it->second.trace().frame_pub_ns(),
-                                                       it->second.trace().features_pub_ns());
+      if (features != features_by_frame_.end()) {
+        const auto& ft = features->second;
+        const auto hop =
+            tweezers::common::stamp_delta(ft.trace().frame_pub_ns(), ft.trace().features_pub_ns());
         f << ',';
         if (hop) f << static_cast<double>(*hop) / 1e3;
-        f << ',' << static_cast<double>(it->second.processing_ns()) / 1e3;
+        f << ',' << static_cast<double>(ft.processing_ns()) / 1e3;
       } else {
         f << ",,";
       }
@@ -480,8 +482,8 @@ int main(int argc, char** argv) {
         throw tweezers::common::CliError("--floor-priority must be 0..99");
     } else if (std::error_code fec;
                o.realtime && (!o.attach || fs::is_regular_file(o.launch_file, fec))) {
-      // Attached to a pipeline whose launch file is not here: normal scheduling, which
-      // the floor's line says.
+      // (Attached to a pipeline whose launch file is not here, the floor runs on normal
+      // scheduling, which its line says.)
       o.floor_priority = tweezers::trials::top_rt_priority(o.launch_file);
     }
     o.trial_timeout_s = cli.get_double("trial-timeout");

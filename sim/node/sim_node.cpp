@@ -67,6 +67,7 @@ msgs::Vec3 vec(const Eigen::Vector3d& v) {
 class SimNode {
   static constexpr int kFirstFrameRepeats = 3;
   static constexpr double kStateRateHz = 1000.0;  // the bridge's rate (hw/PROTOCOL.md)
+  static constexpr std::chrono::nanoseconds kIdleLook = std::chrono::milliseconds(50);
 
  public:
   SimNode(const SimConfig& config, const rt::NodeOptions& options, common::Logger& log,
@@ -124,20 +125,24 @@ class SimNode {
     if (!config_.lockstep) {
       realtime_run();
     } else {
+      // Wakes for a trial message, else when the frame waited for would time out (at
+      // most every 50 ms, for shutdown): the frames' own pace is the command callback's.
+      std::chrono::nanoseconds next_look = kIdleLook;
       while (!shutdown_.requested()) {
-        // The gate's timeout (lockstep_timeout_ms, 500 ms) needs no finer look than this;
-        // the frames' own pace is the command callback's.
-        trials_.wait(std::chrono::milliseconds(5));
+        trials_.wait(next_look);
         std::lock_guard lock(state_mutex_);
         handle_trial_messages();
-        if (!running_) continue;
-        if (publish_first_frame_) {
+        if (running_ && publish_first_frame_) {
           publish_first_frame_ = false;
           first_frame_repeats_ = 0;
           lockstep_publish();
-        } else {
+        } else if (running_) {
           check_lockstep_timeout();
         }
+        next_look = running_ ? std::clamp<std::chrono::nanoseconds>(
+                                   std::chrono::nanoseconds(gate_.remaining_ns(monotonic_ns())),
+                                   std::chrono::milliseconds(1), kIdleLook)
+                             : kIdleLook;
       }
     }
     return 0;
@@ -320,17 +325,17 @@ class SimNode {
     // frame, across trials, whatever the pipeline's pace, so the tracker's velocities and
     // the servo's timing see the same numbers in every run of a seed. Real time stamps
     // the wall clock.
-    std::uint64_t exposure = last_exposure_ns_;
     if (config_.lockstep && !repeat) {
-      exposure = image_clock_base_ns_ + image_time_ns_;
+      last_exposure_ns_ = image_clock_base_ns_ + image_time_ns_;
       image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
     }
-    last_exposure_ns_ = exposure;
-    // The frame's joint state goes first: the servo's reader then wakes while the frame
-    // renders, not beside the tracker when the frame is out (on two cores it took the CPU
-    // the tracker was woken for: the frame's delivery to the tracker was 244 us p50).
+    // The frame's joint state goes first (in lockstep stamped with the frame's exposure):
+    // the servo's reader then wakes while the frame renders, not beside the tracker when
+    // the frame is out (on two cores it took the CPU the tracker was woken for: the
+    // frame's delivery to the tracker was 244 us p50).
     publish_state();
-    if (!config_.lockstep && !repeat) last_exposure_ns_ = exposure = monotonic_ns();
+    if (!config_.lockstep && !repeat) last_exposure_ns_ = monotonic_ns();
+    const std::uint64_t exposure = last_exposure_ns_;
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
@@ -590,8 +595,9 @@ class SimNode {
   std::unique_ptr<sim_render::Renderer> renderer_;
   HandCommand hand_;
   msgs::Trace last_applied_;
-  // Guards everything below and the world: the command callback and this node's thread
-  // both act on it. Lock order: a thread holding it never calls into commands_.
+  // Guards the world, the hand command and the trial state: the command callback and this
+  // node's thread both act on them. Lock order: a thread holding it never calls into
+  // commands_.
   std::mutex state_mutex_;
   bool running_ = false;
   bool publish_first_frame_ = false;  // lockstep: a trial started, frame 0 not sent yet
