@@ -15,9 +15,9 @@ sim_render::SensorConfig make_sensor(const World& world) {
 }
 
 bool same_sensor_but_noise(const sim_render::SensorConfig& a, const sim_render::SensorConfig& b) {
-  return a.width == b.width && a.height == b.height && a.noise_seed == b.noise_seed &&
-         a.background_grey == b.background_grey && a.table_grey == b.table_grey &&
-         a.blur_step_px == b.blur_step_px;
+  sim_render::SensorConfig a_at_b_noise = a;
+  a_at_b_noise.noise_sigma = b.noise_sigma;
+  return a_at_b_noise == b;
 }
 
 sim_render::Scene make_scene(const World& world, std::uint64_t frame_seq) {

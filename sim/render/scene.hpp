@@ -34,6 +34,8 @@ struct SensorConfig {
   // One pixel is enough: a pixel's box-filtered edge shifted in 1 px steps sums to a smooth
   // ramp, and the samples' mean position is the mid-exposure one whatever their number.
   double blur_step_px = 1.0;
+
+  bool operator==(const SensorConfig&) const = default;
 };
 
 inline constexpr int kMaxBlurSamples = 64;
