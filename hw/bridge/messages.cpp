@@ -9,7 +9,9 @@ void to_command_input(const msgs::JointCommand& in, safety::CommandInput& out) n
   out.stamp_ns = in.trace().command_pub_ns();
   out.model_hash = in.model_hash();
   out.count = in.count();
-  out.mode = static_cast<int>(in.mode());
+  // Out of the CommandMode range: -1, which the supervisor rejects (an unsigned value
+  // cast to int could wrap into the range).
+  out.mode = in.mode() <= msgs::COMMAND_POSITION ? static_cast<int>(in.mode()) : -1;
   const std::size_t n = std::min<std::size_t>(in.count(), protocol::kMaxJoints);
   for (std::size_t i = 0; i < protocol::kMaxJoints; ++i) {
     out.q_d[i] = i < n ? in.q_d()[i] : 0.0;

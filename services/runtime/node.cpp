@@ -8,6 +8,7 @@
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/housekeeping.hpp"
 #include "services/runtime/loop.hpp"
 
 namespace tweezers::runtime {
@@ -105,7 +106,12 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
   pqos.name(options_.name);
   apply_fault_transport(options_.fault, options_.name, pqos, log_);
   apply_security(pqos, options_.security, options_.name, log_);
-  participant_ = factory->create_participant(options_.domain_id, pqos);
+  {
+    // The participant's own threads (timers, transport receive) at normal scheduling:
+    // housekeeping.hpp says why.
+    const NormalSchedulingScope normal;
+    participant_ = factory->create_participant(options_.domain_id, pqos);
+  }
   if (participant_ == nullptr) {
     throw RuntimeError("cannot create a DDS participant on domain " +
                        std::to_string(options_.domain_id));

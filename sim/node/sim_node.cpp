@@ -287,7 +287,8 @@ class SimNode {
       hand_.qdot_d[i] = qd;
       hand_.q_d[i] = pd;
     }
-    if (!std::isfinite(c.grip_force()) || c.grip_force() < 0.0) {
+    if (!std::isfinite(c.grip_force()) || c.grip_force() < 0.0 ||
+        c.mode() > msgs::COMMAND_POSITION) {
       rejected_.add();
       return false;
     }
