@@ -210,7 +210,7 @@ class Runner {
     f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
          "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
          "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_hop_us,"
-         "tracker_processing_us\n";
+         "tracker_processing_us,sim_us,tracker_us,servo_us,command_us,e2e_us\n";
     for (const auto& g : truth_rows_) {
       f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
         << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
@@ -244,11 +244,32 @@ class Runner {
       } else {
         f << ",,";
       }
+      // The frame's whole chain, from the trace of the command that answered it as the
+      // sim applied it (hand/joint_state's last_applied): exposure -> frame written ->
+      // features written -> command written -> applied, and end to end.
+      if (auto it = applied_by_frame_.find(g.frame_seq()); it != applied_by_frame_.end()) {
+        const msgs::Trace& a = it->second;
+        const std::uint64_t stamps[] = {a.exposure_ns(), a.frame_pub_ns(), a.features_pub_ns(),
+                                        a.command_pub_ns(), a.applied_ns()};
+        for (std::size_t i = 0; i + 1 < std::size(stamps); ++i) {
+          f << ',';
+          if (auto d = tweezers::common::stamp_delta(stamps[i], stamps[i + 1])) {
+            f << static_cast<double>(*d) / 1e3;
+          }
+        }
+        f << ',';
+        if (auto d = tweezers::common::stamp_delta(stamps[0], stamps[4])) {
+          f << static_cast<double>(*d) / 1e3;
+        }
+      } else {
+        f << ",,,,,";
+      }
       f << '\n';
     }
     truth_rows_.clear();
     features_by_frame_.clear();
     status_by_frame_.clear();
+    applied_by_frame_.clear();
   }
 
   void stop_trials() {
@@ -304,6 +325,7 @@ class Runner {
       if (a.frame_seq() == last_applied_seq_ || a.applied_ns() == 0 || a.exposure_ns() == 0)
         continue;
       last_applied_seq_ = a.frame_seq();
+      if (o_.trace) applied_by_frame_[a.frame_seq()] = a;
       if (!o_.realtime) {
         cycle_.add({a.frame_seq(), a.exposure_ns(), a.frame_pub_ns(), a.features_pub_ns(),
                     a.command_pub_ns(), a.applied_ns()},
@@ -336,6 +358,7 @@ class Runner {
   std::optional<tr::Reader<msgs::ServoStatusPubSubType>> status_;
   std::map<std::uint64_t, msgs::Features> features_by_frame_;
   std::map<std::uint64_t, msgs::ServoStatus> status_by_frame_;
+  std::map<std::uint64_t, msgs::Trace> applied_by_frame_;  // --trace: frame_seq -> its chain
   std::uint64_t last_applied_seq_ = 0;
   CycleStats cycle_;
   bool chain_broken_ = true;

@@ -270,8 +270,9 @@ class SimNode {
     }
   }
 
-  // Converts and applies a command; false (counted) when it does not fit this robot.
-  bool apply(const msgs::JointCommand& c) {
+  // Converts and applies a command, which took effect at applied_ns (its trace says so);
+  // false (counted) when it does not fit this robot.
+  bool apply(const msgs::JointCommand& c, std::uint64_t applied_ns) {
     const int n = robot_.num_actuated();
     if (c.model_hash() != robot_.model_hash() || c.count() != n) {
       rejected_.add();
@@ -299,7 +300,7 @@ class SimNode {
     hand_.close = c.close();
     world_.set_command(hand_);
     last_applied_ = c.trace();
-    last_applied_.applied_ns(monotonic_ns());
+    last_applied_.applied_ns(applied_ns);
     return true;
   }
 
@@ -313,58 +314,91 @@ class SimNode {
 
   double frame_time(std::uint64_t index) const { return static_cast<double>(index) / fps_; }
 
-  // Renders and publishes the frame of the world's current state, with its joint state
-  // and ground truth.
+  // What a camera tick sends, taken from the world under the state lock: a frame's scene,
+  // its joint state and ground truth. Rendering and writing it need no lock (send), so in
+  // real time a command arriving meanwhile applies at once instead of waiting behind a
+  // render or a write (such a wait was the largest share of the slowest frames' time).
   // kRepeat: the same frame again (same seq and stamps), when the first copy went
   // unanswered. kIdle: the camera between trials: the world held still, no grain in
-  // view, no ground truth.
-  enum class FrameKind { kTrial, kRepeat, kIdle };
-  std::uint64_t publish_frame(FrameKind kind = FrameKind::kTrial) {
-    const bool repeat = kind == FrameKind::kRepeat;
-    const std::uint64_t seq = repeat ? frame_seq_ : ++frame_seq_;
-    // Lockstep runs on the image clock: stamps advance by exactly one frame period per
-    // frame, across trials, whatever the pipeline's pace, so the tracker's velocities and
-    // the servo's timing see the same numbers in every run of a seed. Real time stamps
-    // the wall clock.
-    if (config_.lockstep && !repeat) {
-      last_exposure_ns_ = image_clock_base_ns_ + image_time_ns_;
-      image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
+  // view, no ground truth. kStateOnly: the joint-state tick between frames.
+  enum class FrameKind { kTrial, kRepeat, kIdle, kStateOnly };
+  struct Tick {
+    FrameKind kind = FrameKind::kTrial;
+    std::uint64_t seq = 0;
+    std::uint64_t image_exposure_ns = 0;  // lockstep: the image clock's stamp; 0 in real time
+    std::uint64_t trial_id = 0;
+    msgs::JointState state;
+    sim_render::Scene scene;
+    msgs::GroundTruth truth;
+  };
+
+  Tick snapshot(FrameKind kind) {
+    Tick t;
+    t.kind = kind;
+    t.trial_id = trial_id_;
+    if (kind != FrameKind::kStateOnly) {
+      const bool repeat = kind == FrameKind::kRepeat;
+      t.seq = repeat ? frame_seq_ : ++frame_seq_;
+      // Lockstep runs on the image clock: stamps advance by exactly one frame period per
+      // frame, across trials, whatever the pipeline's pace, so the tracker's velocities
+      // and the servo's timing see the same numbers in every run of a seed. Real time
+      // stamps the wall clock when the frame is sent.
+      if (config_.lockstep && !repeat) {
+        last_exposure_ns_ = image_clock_base_ns_ + image_time_ns_;
+        image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
+      }
+      if (config_.lockstep) t.image_exposure_ns = last_exposure_ns_;
+      t.scene = make_scene(world_, t.seq);
+      if (kind == FrameKind::kIdle) t.scene.disc.enabled = false;
+      if (kind == FrameKind::kTrial) fill_truth(t.seq, std::nullopt, t.truth);
     }
-    // The frame's joint state goes first (in lockstep stamped with the frame's exposure):
-    // the servo's reader then wakes while the frame renders, not beside the tracker when
-    // the frame is out (on two cores it took the CPU the tracker was woken for: the
-    // frame's delivery to the tracker was 244 us p50).
-    publish_state();
-    if (!config_.lockstep && !repeat) last_exposure_ns_ = monotonic_ns();
+    fill_state(t.state);
+    return t;
+  }
+
+  // Writes a tick: the joint state first (in lockstep stamped with the frame's exposure),
+  // so the servo's reader wakes while the frame renders, not beside the tracker once the
+  // frame is out (on two cores it took the CPU the tracker was woken for: the frame's
+  // delivery to the tracker was 244 us p50); then the frame; then the ground truth.
+  void send(const Tick& t) {
+    states_.write(t.state);
+    if (t.kind == FrameKind::kStateOnly) return;
+    if (t.kind != FrameKind::kRepeat) {
+      last_exposure_ns_ = config_.lockstep ? t.image_exposure_ns : monotonic_ns();
+    }
     const std::uint64_t exposure = last_exposure_ns_;
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
     } else {
-      sim_render::Scene scene = make_scene(world_, seq);
-      if (kind == FrameKind::kIdle) scene.disc.enabled = false;
-      renderer_->render(scene, std::span<std::uint8_t>(frame->data().data(), frame->data().size()));
-      frame->width(static_cast<std::uint16_t>(scene.roi.width));
-      frame->height(static_cast<std::uint16_t>(scene.roi.height));
-      frame->roi_x(static_cast<std::uint16_t>(scene.roi.x));
-      frame->roi_y(static_cast<std::uint16_t>(scene.roi.y));
+      renderer_->render(t.scene,
+                        std::span<std::uint8_t>(frame->data().data(), frame->data().size()));
+      frame->width(static_cast<std::uint16_t>(t.scene.roi.width));
+      frame->height(static_cast<std::uint16_t>(t.scene.roi.height));
+      frame->roi_x(static_cast<std::uint16_t>(t.scene.roi.x));
+      frame->roi_y(static_cast<std::uint16_t>(t.scene.roi.y));
       frame->sensor_width(static_cast<std::uint16_t>(renderer_->sensor().width));
       frame->sensor_height(static_cast<std::uint16_t>(renderer_->sensor().height));
       frame->exposure_us(static_cast<std::uint32_t>(scenario_->exposure_us));
-      frame->trial_id(trial_id_);
+      frame->trial_id(t.trial_id);
       frame->trace() = msgs::Trace{};
-      frame->trace().frame_seq(seq);
+      frame->trace().frame_seq(t.seq);
       frame->trace().exposure_ns(exposure);
       frame->trace().frame_pub_ns(monotonic_ns());
       frames_.publish_loan(frame);
       frames_published_.add();
     }
-    if (kind == FrameKind::kTrial) publish_truth(seq);
-    return seq;
+    if (t.kind == FrameKind::kTrial) truth_.write(t.truth);
   }
 
-  void publish_state() {
-    msgs::JointState s;
+  // Lockstep (and trial ends): the world's frame now, under the lock held by the caller.
+  std::uint64_t publish_frame(FrameKind kind = FrameKind::kTrial) {
+    const Tick t = snapshot(kind);
+    send(t);
+    return t.seq;
+  }
+
+  void fill_state(msgs::JointState& s) {
     s.last_applied(last_applied_);
     s.seq(++state_seq_);
     // On the image clock in lockstep: the state belongs to the frame just published.
@@ -382,13 +416,11 @@ class SimNode {
     s.grip_opening(t.tip_gap);
     s.grip_force(t.squeeze);
     s.passive_angle(world_.passive().grip_angle);
-    states_.write(s);
   }
 
-  void publish_truth(std::uint64_t seq,
-                     std::optional<msgs::TrialOutcome> final_outcome = std::nullopt) {
+  void fill_truth(std::uint64_t seq, std::optional<msgs::TrialOutcome> final_outcome,
+                  msgs::GroundTruth& g) const {
     const Truth& t = world_.truth();
-    msgs::GroundTruth g;
     g.trial_id(trial_id_);
     g.seed(seed_);
     g.step(t.step);
@@ -412,7 +444,6 @@ class SimNode {
     g.outcome(final_outcome ? *final_outcome : to_msg(t.outcome));
     g.first_visible_time(t.first_visible_time);
     g.outcome_time(final_outcome ? t.t : t.outcome_time);
-    truth_.write(g);
   }
 
   // A trial ends when the judge decides, or at the scenario's hard stop.
@@ -441,7 +472,9 @@ class SimNode {
   // The trial's last ground truth: its outcome, or timeout when the hard stop came first.
   void publish_final() {
     const bool undecided = world_.truth().outcome == Outcome::kRunning;
-    publish_truth(frame_seq_, undecided ? std::optional(msgs::OUTCOME_TIMEOUT) : std::nullopt);
+    msgs::GroundTruth g;
+    fill_truth(frame_seq_, undecided ? std::optional(msgs::OUTCOME_TIMEOUT) : std::nullopt, g);
+    truth_.write(g);
   }
 
   // Each command sample, in the delivery thread (Reader::on_data). Taken before the
@@ -464,7 +497,7 @@ class SimNode {
       stale_.add();
       return;
     }
-    apply(c);
+    apply(c, monotonic_ns());
     lockstep_advance();
   }
 
@@ -506,9 +539,12 @@ class SimNode {
       stale_.add();
       return;
     }
+    // The world is stepped to the arrival (at most to the next tick) and takes the command
+    // there: it is applied at `now`, what the bridge would stamp on forwarding it; the
+    // stepping is the simulation catching up, not a delay of the hand.
     const double at_s = static_cast<double>(now - trial_start_ns_) / 1e9;
     world_.run_until(std::min(at_s, static_cast<double>(tick_) * tick_s_));
-    apply(c);
+    apply(c, now);
   }
 
   // One loop for the node's life, as the cell's devices stream: joint states at ~1 kHz
@@ -524,45 +560,44 @@ class SimNode {
     const auto tick_ns = static_cast<std::uint64_t>(std::llround(tick_s_ * 1e9));
     log_.info("real time: %.0f fps, joint state every %.2f ms", realtime_fps_, tick_s_ * 1e3);
     std::uint64_t next = monotonic_ns();
+    std::optional<Tick> out;
     while (!shutdown_.requested()) {
       common::sleep_until_ns(next);
-      std::lock_guard lock(state_mutex_);
-      handle_trial_messages();
-      if (starting_ && servo_ready_now()) {
-        starting_ = false;
-        running_ = true;
-        tick_ = 0;
-        trial_start_ns_ = monotonic_ns();
-      }
-      const bool frame_tick = tick_ % static_cast<std::uint64_t>(ticks_per_frame) == 0;
-      if (running_) {
-        world_.run_until(static_cast<double>(tick_) * tick_s_);
-        watch_servo_status();
-        if (trial_over()) {
-          finish_trial();
-        } else if (frame_tick) {
-          publish_frame();
-        } else {
-          publish_state();
+      {
+        std::lock_guard lock(state_mutex_);
+        handle_trial_messages();
+        if (starting_ && servo_ready_now()) {
+          starting_ = false;
+          running_ = true;
+          tick_ = 0;
+          trial_start_ns_ = monotonic_ns();
         }
-      } else if (renderer_) {
-        if (frame_tick) {
-          publish_frame(FrameKind::kIdle);
-        } else {
-          publish_state();
+        const bool frame_tick = tick_ % static_cast<std::uint64_t>(ticks_per_frame) == 0;
+        out.reset();
+        if (running_) {
+          world_.run_until(static_cast<double>(tick_) * tick_s_);
+          watch_servo_status();
+          if (trial_over()) {
+            finish_trial();
+          } else {
+            out = snapshot(frame_tick ? FrameKind::kTrial : FrameKind::kStateOnly);
+          }
+        } else if (renderer_) {
+          out = snapshot(frame_tick ? FrameKind::kIdle : FrameKind::kStateOnly);
         }
       }
-      ++tick_;
+      // Rendered and written unlocked: this thread alone changes the renderer (a trial's
+      // start) and the frame and exposure bookkeeping.
+      if (out) send(*out);
       // Behind by more than a tick (the machine stalled us): skip the lost ticks rather
       // than publish a burst; the readers' deadlines count the gap.
       next += tick_ns;
       const std::uint64_t now = monotonic_ns();
-      if (now > next + tick_ns) {
-        const std::uint64_t skipped = (now - next) / tick_ns;
-        next += skipped * tick_ns;
-        if (running_) tick_ += skipped;
-        ticks_skipped_.add(skipped);
-      }
+      const std::uint64_t skipped = now > next + tick_ns ? (now - next) / tick_ns : 0;
+      next += skipped * tick_ns;
+      if (skipped > 0) ticks_skipped_.add(skipped);
+      std::lock_guard lock(state_mutex_);  // a command steps the world up to the next tick
+      tick_ += 1 + (running_ ? skipped : 0);
     }
   }
 
