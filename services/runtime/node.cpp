@@ -109,7 +109,8 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
   {
     // The participant's own threads (timers, transport receive) at normal scheduling:
     // housekeeping.hpp says why.
-    const NormalSchedulingScope normal;
+    std::optional<NormalSchedulingScope> normal;
+    if (!options_.realtime_dds_threads) normal.emplace();
     participant_ = factory->create_participant(options_.domain_id, pqos);
   }
   if (participant_ == nullptr) {

@@ -54,7 +54,12 @@ struct NodeOptions {
   DeadlinePolicy deadlines;
   SecurityOptions security;  // DDS Security (security.hpp); off unless a directory is given
   bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
-  FaultOptions fault;        // fault injection (tests only): fault_transport.hpp
+  // --dds-threads: false (normal, the default) creates the participant with the thread at
+  // normal scheduling, so Fast DDS's timer and transport receive threads run normally
+  // (housekeeping.hpp); true leaves them the process's real-time policy, for a node whose
+  // hot-path input comes by a transport (UDP from another host), not data-sharing.
+  bool realtime_dds_threads = false;
+  FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
 };
 
 // Per-entity changes on top of the role's XML profile.

@@ -21,6 +21,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "$TWEEZERS_CAMERA_RATE_HZ or 1000)");
   add_security_options(cli);
   cli.flag("mlock", "lock all memory (mlockall) so no page fault stalls the control path");
+  cli.option("dds-threads", "KIND",
+             "scheduling of Fast DDS's own timer and transport receive threads in a real-time "
+             "process: normal (default; the readers' data-sharing threads keep the process's "
+             "policy) or realtime (for a node whose input comes over UDP from another host)",
+             "normal");
 }
 
 NodeOptions node_options(const common::Cli& cli) {
@@ -37,6 +42,11 @@ NodeOptions node_options(const common::Cli& cli) {
   o.qos_file = cli.get_or("qos", "");
   o.security = security_options(cli);
   o.lock_memory = cli.has("mlock");
+  const std::string dds_threads = cli.get("dds-threads");
+  if (dds_threads != "normal" && dds_threads != "realtime") {
+    throw common::CliError("--dds-threads '" + dds_threads + "' is not normal or realtime");
+  }
+  o.realtime_dds_threads = dds_threads == "realtime";
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
     o.deadlines.camera_rate_hz = cli.get_double("camera-rate");

@@ -12,3 +12,6 @@ tweezers_add_test(NAME test_runtime_two_process DDS SOURCES test_two_process.cpp
 target_compile_definitions(test_runtime_two_process PRIVATE
   RUNTIME_PEER="$<TARGET_FILE:runtime_peer>")
 add_dependencies(test_runtime_two_process runtime_peer)
+
+tweezers_add_test(NAME test_runtime_dds_threads DDS SOURCES test_dds_threads.cpp
+  DEPS tweezers::runtime LABELS integration)
