@@ -163,6 +163,9 @@ DataReaderQos Node::reader_qos(Role role, const EntityOverrides& o) {
     throw RuntimeError("QoS profiles have no data_reader profile '" + reader_profile(role) + "'");
   }
   apply_overrides(qos, o);
+  if (o.track_liveliness && !*o.track_liveliness) {
+    qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+  }
   return qos;
 }
 

@@ -71,6 +71,11 @@ struct EntityOverrides {
   // false: best effort whatever the role's profile says (an observer's reader, which
   // must not make the pipeline's reliable writers keep history or repair for it).
   std::optional<bool> reliable;
+  // Reader: false requests an infinite liveliness lease, so the reader tracks no writer's
+  // liveliness. Fast DDS restarts a liveliness timer on every sample it receives, which
+  // wakes the participant's timer thread each time (1 000 a second on hand/joint_state):
+  // a reader whose node does not report liveliness (the trial runner) should not pay it.
+  std::optional<bool> track_liveliness;
 };
 
 class LoopStats;  // loop.hpp

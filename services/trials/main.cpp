@@ -123,17 +123,20 @@ class Runner {
         shutdown_(shutdown),
         trial_(
             node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents)),
-        truth_(node.make_reader<msgs::GroundTruthPubSubType>(tr::topics::kGroundTruth,
-                                                             tr::Role::kStatus, {.depth = 4096})),
-        state_(node.make_reader<msgs::JointStatePubSubType>(tr::topics::kJointState,
-                                                            tr::Role::kState, {.depth = 4096})),
+        // An observer: it tracks no writer's liveliness (the monitor does), which spares
+        // the runner's timer thread a wake-up per sample (tr::EntityOverrides).
+        truth_(node.make_reader<msgs::GroundTruthPubSubType>(
+            tr::topics::kGroundTruth, tr::Role::kStatus,
+            {.depth = 4096, .track_liveliness = false})),
+        state_(node.make_reader<msgs::JointStatePubSubType>(
+            tr::topics::kJointState, tr::Role::kState, {.depth = 4096, .track_liveliness = false})),
         diag_(node.make_reader<msgs::DiagnosticsPubSubType>(
             tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {
     if (o.trace) {
       features_.emplace(node.make_reader<msgs::FeaturesPubSubType>(
-          tr::topics::kFeatures, tr::Role::kFeatures, {.depth = 4096}));
+          tr::topics::kFeatures, tr::Role::kFeatures, {.depth = 4096, .track_liveliness = false}));
       status_.emplace(node.make_reader<msgs::ServoStatusPubSubType>(
-          tr::topics::kServoStatus, tr::Role::kStatus, {.depth = 4096}));
+          tr::topics::kServoStatus, tr::Role::kStatus, {.depth = 4096, .track_liveliness = false}));
     }
   }
 

@@ -13,5 +13,5 @@ target_compile_definitions(test_runtime_two_process PRIVATE
   RUNTIME_PEER="$<TARGET_FILE:runtime_peer>")
 add_dependencies(test_runtime_two_process runtime_peer)
 
-tweezers_add_test(NAME test_runtime_dds_threads DDS SOURCES test_dds_threads.cpp
+tweezers_add_test(NAME test_runtime_node_qos DDS SOURCES test_dds_threads.cpp test_entity_overrides.cpp
   DEPS tweezers::runtime LABELS integration)
