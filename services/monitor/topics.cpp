@@ -1,4 +1,5 @@
 #include "services/monitor/topics.hpp"
+#include "services/runtime/observer.hpp"
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
@@ -47,20 +48,13 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   using Sample = typename PST::type;
   const TopicDeadline* d = config_.find(topic);
   // The same deadline the writers offer (a zero duration: none), or DDS would refuse them.
-  runtime::EntityOverrides o;
+  // An observer's reader (runtime/observer.hpp): small topics by the transport, best
+  // effort on the reliable roles; the monitor reports liveliness, so it tracks it.
+  runtime::EntityOverrides o = runtime::observer_overrides(topic, role, /*every_sample=*/false,
+                                                           /*track_liveliness=*/true);
+  // The same deadline the writers offer (a zero duration: none), or DDS would refuse them.
   o.deadline = std::chrono::nanoseconds(d != nullptr ? d->deadline_ns : 0);
   o.depth = depth;
-  // Fast DDS 2.9.1 unmaps a data-sharing writer's segment when the writer goes away, also
-  // under a take that is reading a sample from it: the sanitizer build caught the monitor
-  // reading a JointState there (SEGV) as the sim exited. The monitor outlives the nodes
-  // it watches and needs no zero copy for small messages, so those come by the transport
-  // into its own history; frames (1.3 MB) still come by data-sharing.
-  if (topic != topics::kFrame) o.data_sharing = false;
-  // An observer reads best effort: a reliable reader would make the pipeline's reliable
-  // writers (commands, status) keep history, heartbeat and repair for the monitor. A gap
-  // is still counted (samples lost); diagnostics and events, rare and wanted whole,
-  // stay reliable.
-  if (role == Role::kCommand || role == Role::kStatus) o.reliable = false;
   auto reader = std::make_shared<runtime::Reader<PST>>(node.make_reader<PST>(topic, role, o));
   readers_.push_back(reader);
   auto w = std::make_unique<Watch>();

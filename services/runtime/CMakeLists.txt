@@ -1,5 +1,6 @@
 tweezers_add_library(NAME runtime
   SOURCES role.cpp deadlines.cpp health.cpp housekeeping.cpp listeners.cpp node.cpp loop.cpp
+    observer.cpp
     shutdown.cpp options.cpp
     fault_transport.cpp security.cpp
   PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads)

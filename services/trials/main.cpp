@@ -20,6 +20,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/loop.hpp"
 #include "services/runtime/node.hpp"
+#include "services/runtime/observer.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
 #include "services/trials/cycle_stats.hpp"
@@ -115,6 +116,14 @@ struct Options {
   int floor_priority = 0;       // SCHED_FIFO of the timer-floor loop; 0 = normal
 };
 
+// The runner's readers: an observer's, 4096 deep (a trial's worth of frames is queued
+// between looks), tracking no liveliness.
+tr::EntityOverrides observed(const std::string& topic, tr::Role role, bool every_sample) {
+  tr::EntityOverrides o = tr::observer_overrides(topic, role, every_sample, false);
+  o.depth = 4096;
+  return o;
+}
+
 class Runner {
  public:
   Runner(const Options& o, tr::Node& node, tr::ShutdownSignal& shutdown)
@@ -123,20 +132,24 @@ class Runner {
         shutdown_(shutdown),
         trial_(
             node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents)),
-        // An observer: it tracks no writer's liveliness (the monitor does), which spares
-        // the runner's timer thread a wake-up per sample (tr::EntityOverrides).
+        // An observer (runtime/observer.hpp) that needs every outcome (truth reliable)
+        // and reports no liveliness (the monitor does).
         truth_(node.make_reader<msgs::GroundTruthPubSubType>(
             tr::topics::kGroundTruth, tr::Role::kStatus,
-            {.depth = 4096, .track_liveliness = false})),
+            observed(tr::topics::kGroundTruth, tr::Role::kStatus, true))),
         state_(node.make_reader<msgs::JointStatePubSubType>(
-            tr::topics::kJointState, tr::Role::kState, {.depth = 4096, .track_liveliness = false})),
+            tr::topics::kJointState, tr::Role::kState,
+            observed(tr::topics::kJointState, tr::Role::kState, true))),
         diag_(node.make_reader<msgs::DiagnosticsPubSubType>(
             tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {
     if (o.trace) {
+      // A trace is wanted whole: every sample, as far as the writers keep them.
       features_.emplace(node.make_reader<msgs::FeaturesPubSubType>(
-          tr::topics::kFeatures, tr::Role::kFeatures, {.depth = 4096, .track_liveliness = false}));
+          tr::topics::kFeatures, tr::Role::kFeatures,
+          observed(tr::topics::kFeatures, tr::Role::kFeatures, true)));
       status_.emplace(node.make_reader<msgs::ServoStatusPubSubType>(
-          tr::topics::kServoStatus, tr::Role::kStatus, {.depth = 4096, .track_liveliness = false}));
+          tr::topics::kServoStatus, tr::Role::kStatus,
+          observed(tr::topics::kServoStatus, tr::Role::kStatus, true)));
     }
   }
 

@@ -1,5 +1,5 @@
 tweezers_add_test(NAME test_runtime_unit SOURCES test_loop.cpp test_shutdown.cpp test_msgs_types.cpp
-  test_housekeeping.cpp
+  test_housekeeping.cpp test_observer.cpp
   DEPS tweezers::runtime LABELS unit)
 
 # A second process for the two-process tests.
