@@ -130,8 +130,9 @@ class SimNode {
       std::chrono::nanoseconds next_look = kIdleLook;
       while (!shutdown_.requested()) {
         trials_.wait(next_look);
-        std::lock_guard lock(state_mutex_);
+        std::unique_lock lock(state_mutex_);
         handle_trial_messages();
+        begin_lockstep_trial(lock);
         if (running_ && publish_first_frame_) {
           publish_first_frame_ = false;
           first_frame_repeats_ = 0;
@@ -156,6 +157,7 @@ class SimNode {
         if (running_) log_.info("trial %llu stopped", static_cast<unsigned long long>(trial_id_));
         running_ = false;
         starting_ = false;
+        pending_start_ = false;
         continue;
       }
       start_trial(t);
@@ -186,6 +188,7 @@ class SimNode {
                  static_cast<unsigned long long>(t.trial_id()), name.c_str(), e.what());
       running_ = false;
       starting_ = false;
+      pending_start_ = false;
       return;
     }
     fps_ = config_.lockstep ? scenario_->fps : realtime_fps_;
@@ -214,14 +217,34 @@ class SimNode {
       start_deadline_ns_ = monotonic_ns() + config_.servo_ready_timeout_ns;
       return;
     }
-    wait_for_servo();
-    // Frame 0 is stamped when it is sent, after the (variable) wait for the servo, so the
-    // first frames are not behind the grid (which would move it up at a load-dependent
-    // frame). It is sent once the trial messages queued now are all handled.
-    running_ = true;
-    publish_first_frame_ = true;
+    // The run loop waits for the servo, then starts the trial (begin_lockstep_trial).
+    running_ = false;
+    publish_first_frame_ = false;
+    pending_start_ = true;
     log_.debug("trial %llu: %s seed %llu", static_cast<unsigned long long>(trial_id_), name.c_str(),
                static_cast<unsigned long long>(seed_));
+  }
+
+  // Lockstep: a started trial runs once the servo has reset for it. The wait (up to
+  // servo_ready_timeout) runs without the state lock, so a command delivered meanwhile
+  // is not held up on it (it is counted stale: no trial runs yet). Trial messages that
+  // came during the wait are handled after it: a stop cancels the start, a newer start
+  // waits again. Frame 0 is stamped when it is sent, after the (variable) wait, so the
+  // first frames are not behind the grid (which would move it up at a load-dependent
+  // frame).
+  void begin_lockstep_trial(std::unique_lock<std::mutex>& lock) {
+    while (pending_start_ && !shutdown_.requested()) {
+      const std::uint64_t waited_for = trial_id_;
+      lock.unlock();
+      wait_for_servo();
+      lock.lock();
+      handle_trial_messages();
+      if (pending_start_ && trial_id_ == waited_for) {
+        pending_start_ = false;
+        running_ = true;
+        publish_first_frame_ = true;
+      }
+    }
   }
 
   // The servo resets on system/trial and says so on servo/status; frames before that
@@ -636,6 +659,7 @@ class SimNode {
   // commands_.
   std::mutex state_mutex_;
   bool running_ = false;
+  bool pending_start_ = false;        // lockstep: a trial started, waiting for the servo's reset
   bool publish_first_frame_ = false;  // lockstep: a trial started, frame 0 not sent yet
   int first_frame_repeats_ = 0;
   std::uint64_t tick_ = 0;  // real time: ticks of the joint-state clock since the trial start
