@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "common/cli.hpp"
+#include "common/idle_poll.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
 #include "services/launch/launch_spec.hpp"
@@ -88,6 +90,10 @@ int main(int argc, char** argv) {
            "e.g. a trial runner that crashed");
   cli.flag("json", "with --check: the command lines as JSON; else a JSON summary at exit");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off (default: info)");
+  cli.flag("idle-poll",
+           "keep every CPU out of its halt state while the processes run (one SCHED_IDLE "
+           "spinner per CPU in the launcher, pre-empted by any other work): for a virtual "
+           "machine without a polling idle driver; costs the CPUs' idle time");
   cli.epilog(
       "exit status: 0 when stopped by a signal or a required process ended successfully; 1 "
       "when a process failed to start, a required one failed or one ended for good with a "
@@ -163,6 +169,8 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  std::optional<common::IdlePoller> idle_poller;
+  if (cli.has("idle-poll")) idle_poller.emplace(log);
   launch::Supervisor supervisor(spec, executables, signal_fd, log);
   const launch::LaunchResult result = supervisor.run();
   for (const auto& p : result.processes) {

@@ -16,6 +16,7 @@
 
 #include "common/cli.hpp"
 #include "common/clock.hpp"
+#include "common/idle_poll.hpp"
 #include "common/trace_stamps.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/loop.hpp"
@@ -114,6 +115,7 @@ struct Options {
   double duration_s = 0.0;      // > 0: wall time per scenario instead of a trial count
   double camera_rate_hz = 0.0;  // > 0: real time at this rate instead of the launch file's
   int floor_priority = 0;       // SCHED_FIFO of the timer-floor loop; 0 = normal
+  bool idle_poll = false;       // keep the CPUs out of halt (common/idle_poll.hpp)
 };
 
 // The runner's readers: an observer's, 4096 deep (a trial's worth of frames is queued
@@ -465,6 +467,10 @@ int main(int argc, char** argv) {
   cli.flag("attach", "use an already running pipeline instead of launching one");
   cli.flag("trace",
            "write a CSV per trial (ground truth, features, servo status per frame) to --out");
+  cli.flag("idle-poll",
+           "keep every CPU out of its halt state while the trials run (one SCHED_IDLE "
+           "spinner per CPU, pre-empted by any other work): on a virtual machine a halted "
+           "vCPU's wake-up is the largest part of a hop's tail; costs the CPUs' idle time");
   cli.option("domain", "ID", "DDS domain id of the pipeline", "0");
   cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
@@ -515,6 +521,7 @@ int main(int argc, char** argv) {
       if (!(o.camera_rate_hz >= 1.0 && o.camera_rate_hz <= 10000.0))
         throw tweezers::common::CliError("--camera-rate must be 1..10000 Hz");
     }
+    o.idle_poll = cli.has("idle-poll");
     if (cli.has("floor-priority")) {
       o.floor_priority = static_cast<int>(cli.get_int("floor-priority"));
       if (o.floor_priority < 0 || o.floor_priority > 99)
@@ -565,6 +572,9 @@ int main(int argc, char** argv) {
       }
       pipeline.emplace(args, o.out_dir + "/pipeline.log");
     }
+    // Before the runner's own participant, so the whole run, start-up included, is polled.
+    std::optional<tweezers::common::IdlePoller> idle_poller;
+    if (o.idle_poll) idle_poller.emplace(log);
     tr::Node node({.name = "trials", .domain_id = domain, .qos_file = qos}, log);
     Runner runner(o, node, shutdown);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
@@ -658,7 +668,8 @@ int main(int argc, char** argv) {
                  static_cast<double>(monotonic_ns() - run_t0) / 1e9,
                  o.realtime,
                  tweezers::common::summarize(floor_us),
-                 floor_priority.load()};
+                 floor_priority.load(),
+                 o.idle_poll};
     const std::string json = format_json(info, summaries, all_records, plots);
     {
       std::ofstream f(o.out_dir + "/report.json");

@@ -84,10 +84,10 @@ std::string format_timer_floor(const RunInfo& info) {
                                 ? "SCHED_FIFO " + std::to_string(info.timer_floor_priority)
                                 : std::string("normal scheduling");
   return line(
-      "timer floor (plain 1 kHz sleep loop in the same run, %s): lateness p50 %.0f us, "
+      "timer floor (plain 1 kHz sleep loop in the same run, %s%s): lateness p50 %.0f us, "
       "p99 %.0f us, max %.0f us over %zu wake-ups\n",
-      sched.c_str(), info.timer_floor_us.p50, info.timer_floor_us.p99, info.timer_floor_us.max,
-      info.timer_floor_us.count);
+      sched.c_str(), info.idle_poll ? ", CPUs idle-polled" : "", info.timer_floor_us.p50,
+      info.timer_floor_us.p99, info.timer_floor_us.max, info.timer_floor_us.count);
 }
 
 std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>& summaries,
@@ -98,6 +98,7 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
   j.key("seed").value(info.base_seed).key("mode").value(info.realtime ? "realtime" : "lockstep");
   j.key("domain").value(info.domain).key("launch").value(info.launch_file);
   j.key("wall_s").value(info.wall_s);
+  j.key("idle_poll").value(info.idle_poll);
   if (info.timer_floor_measured) {
     j.key("timer_floor_lateness_us");
     summary_json(j, info.timer_floor_us);

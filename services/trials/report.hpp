@@ -20,6 +20,8 @@ struct RunInfo {
   // The loop's scheduling: SCHED_FIFO at this priority (the sim's, so the floor is what
   // the pipeline's threads can expect), or 0 for normal scheduling (asked or refused).
   int timer_floor_priority = 0;
+  // --idle-poll: the CPUs were kept out of halt by SCHED_IDLE spinners (common/idle_poll.hpp).
+  bool idle_poll = false;
 };
 
 std::string format_table(const std::vector<ScenarioSummary>& summaries);
