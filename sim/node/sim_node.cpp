@@ -608,6 +608,9 @@ class SimNode {
         } else if (renderer_) {
           out = snapshot(frame_tick ? FrameKind::kIdle : FrameKind::kStateOnly);
         }
+        // Before the lock goes: a command arriving while this tick is sent steps the world
+        // to its arrival, up to the next tick (realtime_command), not just to this one.
+        ++tick_;
       }
       // Rendered and written unlocked: this thread alone changes the renderer (a trial's
       // start) and the frame and exposure bookkeeping.
@@ -618,9 +621,11 @@ class SimNode {
       const std::uint64_t now = monotonic_ns();
       const std::uint64_t skipped = now > next + tick_ns ? (now - next) / tick_ns : 0;
       next += skipped * tick_ns;
-      if (skipped > 0) ticks_skipped_.add(skipped);
-      std::lock_guard lock(state_mutex_);  // a command steps the world up to the next tick
-      tick_ += 1 + (running_ ? skipped : 0);
+      if (skipped > 0) {
+        ticks_skipped_.add(skipped);
+        std::lock_guard lock(state_mutex_);
+        if (running_) tick_ += skipped;
+      }
     }
   }
 
