@@ -36,6 +36,13 @@ TEST(Messages, JointCommandToInput) {
   c.count(40);  // a bad count reaches the supervisor unchanged, to be rejected there
   to_command_input(c, in);
   EXPECT_EQ(in.count, 40U);
+  // The mode is an unsigned field: one past CommandMode, or one that would wrap into the
+  // range as an int, becomes -1 for the supervisor to reject.
+  for (const std::uint32_t bad : {3u, 0x80000001u, 0xFFFFFFFFu}) {
+    c.mode(bad);
+    to_command_input(c, in);
+    EXPECT_EQ(in.mode, -1) << bad;
+  }
 }
 
 TEST(Messages, StateToJointState) {
