@@ -418,4 +418,31 @@ TEST_F(LaunchProcesses, RunsAProcessSchedFifoOnItsCpusOrWarnsWhereRefused) {
   }
 }
 
+TEST_F(LaunchProcesses, IdlePollRunsASchedIdleSpinnerPerCpuInTheLauncherOnly) {
+  // The child counts its parent's (the launcher's) SCHED_IDLE threads (policy 5 in
+  // /proc/PID/task/TID/stat field 41) and reports its own policy.
+  const auto script = write("idle.sh",
+                            "#!/bin/sh\n"
+                            "sleep 0.5\n"
+                            "n=0; for t in /proc/$PPID/task/*/stat; do\n"
+                            "  p=$(awk '{print $41}' $t); [ \"$p\" = 5 ] && n=$((n+1)); done\n"
+                            "echo idle-threads $n\n"
+                            "awk '{print \"own-policy\", $41}' /proc/$$/stat\n");
+  chmod(script.c_str(), 0755);
+  cpu_set_t mine;
+  CPU_ZERO(&mine);
+  ASSERT_EQ(sched_getaffinity(0, sizeof mine, &mine), 0);
+  const auto file =
+      write("l.yaml", "processes:\n  - name: probe\n    executable: " + script.string() +
+                          "\n    dds: false\n");
+  ASSERT_EQ(run({file.string(), "--idle-poll"}), 0) << err_;
+  EXPECT_NE(out_.find("probe | idle-threads " + std::to_string(CPU_COUNT(&mine)) + "\n"),
+            std::string::npos)
+      << out_;
+  EXPECT_NE(out_.find("probe | own-policy 0\n"), std::string::npos) << out_;
+  // Without the flag there is none.
+  ASSERT_EQ(run({file.string()}), 0) << err_;
+  EXPECT_NE(out_.find("probe | idle-threads 0\n"), std::string::npos) << out_;
+}
+
 }  // namespace
