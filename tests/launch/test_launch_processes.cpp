@@ -57,6 +57,15 @@ bool wait_until(const std::function<bool()>& cond, std::chrono::milliseconds tim
   return true;
 }
 
+// The CPUs this test may run on (a container's cpuset need not hold CPU 0); none if
+// the kernel will not say.
+cpu_set_t allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) CPU_ZERO(&set);
+  return set;
+}
+
 pid_t read_pid(const fs::path& p) {
   std::ifstream in(p);
   long pid = 0;
@@ -87,6 +96,12 @@ class LaunchProcesses : public ::testing::Test {
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
+  }
+
+  fs::path write_script(const std::string& name, const std::string& text) {
+    const fs::path p = write(name, text);
+    chmod(p.c_str(), 0755);
+    return p;
   }
 
   // Starts the launcher with stdout/stderr into files.
@@ -258,8 +273,7 @@ TEST_F(LaunchProcesses, MissingExecutableIsRefusedBeforeAnythingStarts) {
 }
 
 TEST_F(LaunchProcesses, ExecFailureIsReported) {
-  const auto script = write("bad-interpreter", "#!/no/such/interpreter\n");
-  chmod(script.c_str(), 0755);
+  const auto script = write_script("bad-interpreter", "#!/no/such/interpreter\n");
   const auto file =
       write("l.yaml",
             "processes:\n  - name: bad\n    executable: " + script.string() + "\n    dds: false\n");
@@ -391,15 +405,12 @@ bool fifo_permitted() {
 TEST_F(LaunchProcesses, RunsAProcessSchedFifoOnItsCpusOrWarnsWhereRefused) {
   // The child reports its own policy and priority (/proc/PID/stat fields 41 and 40) and
   // the CPUs it may run on, as the kernel sees them after exec.
-  const auto script = write("report.sh",
-                            "#!/bin/sh\n"
-                            "awk '{print \"policy\", $41, \"priority\", $40}' /proc/$$/stat\n"
-                            "grep Cpus_allowed_list /proc/$$/status\n");
-  chmod(script.c_str(), 0755);
-  // A CPU this test may run on (a container's cpuset need not hold CPU 0).
-  cpu_set_t mine;
-  CPU_ZERO(&mine);
-  ASSERT_EQ(sched_getaffinity(0, sizeof mine, &mine), 0);
+  const auto script =
+      write_script("report.sh",
+                   "#!/bin/sh\n"
+                   "awk '{print \"policy\", $41, \"priority\", $40}' /proc/$$/stat\n"
+                   "grep Cpus_allowed_list /proc/$$/status\n");
+  const cpu_set_t mine = allowed_cpus();
   int cpu = 0;
   while (cpu < CPU_SETSIZE && !CPU_ISSET(cpu, &mine)) ++cpu;
   ASSERT_LT(cpu, CPU_SETSIZE);
@@ -421,17 +432,16 @@ TEST_F(LaunchProcesses, RunsAProcessSchedFifoOnItsCpusOrWarnsWhereRefused) {
 TEST_F(LaunchProcesses, IdlePollRunsASchedIdleSpinnerPerCpuInTheLauncherOnly) {
   // The child counts its parent's (the launcher's) SCHED_IDLE threads (policy 5 in
   // /proc/PID/task/TID/stat field 41) and reports its own policy.
-  const auto script = write("idle.sh",
-                            "#!/bin/sh\n"
-                            "sleep 0.5\n"
-                            "n=0; for t in /proc/$PPID/task/*/stat; do\n"
-                            "  p=$(awk '{print $41}' $t); [ \"$p\" = 5 ] && n=$((n+1)); done\n"
-                            "echo idle-threads $n\n"
-                            "awk '{print \"own-policy\", $41}' /proc/$$/stat\n");
-  chmod(script.c_str(), 0755);
-  cpu_set_t mine;
-  CPU_ZERO(&mine);
-  ASSERT_EQ(sched_getaffinity(0, sizeof mine, &mine), 0);
+  const auto script =
+      write_script("idle.sh",
+                   "#!/bin/sh\n"
+                   "sleep 0.5\n"
+                   "n=0; for t in /proc/$PPID/task/*/stat; do\n"
+                   "  p=$(awk '{print $41}' $t); [ \"$p\" = 5 ] && n=$((n+1)); done\n"
+                   "echo idle-threads $n\n"
+                   "awk '{print \"own-policy\", $41}' /proc/$$/stat\n");
+  cpu_set_t mine = allowed_cpus();
+  ASSERT_GT(CPU_COUNT(&mine), 0);
   const auto file =
       write("l.yaml", "processes:\n  - name: probe\n    executable: " + script.string() +
                           "\n    dds: false\n");
