@@ -4,6 +4,12 @@
 
 namespace tweezers::hw::bridge {
 
+// JointCommand's mode is carried as its CommandMode number and handed to the supervisor
+// as a protocol::ControlMode number: the two enums must agree.
+static_assert(msgs::COMMAND_HOLD == static_cast<int>(protocol::ControlMode::kHold));
+static_assert(msgs::COMMAND_VELOCITY == static_cast<int>(protocol::ControlMode::kVelocity));
+static_assert(msgs::COMMAND_POSITION == static_cast<int>(protocol::ControlMode::kPosition));
+
 void to_command_input(const msgs::JointCommand& in, safety::CommandInput& out) noexcept {
   out.seq = in.seq();
   out.stamp_ns = in.trace().command_pub_ns();

@@ -118,10 +118,12 @@ struct Options {
   bool idle_poll = false;       // keep the CPUs out of halt (common/idle_poll.hpp)
 };
 
-// The runner's readers: an observer's, 4096 deep (a trial's worth of frames is queued
-// between looks), tracking no liveliness.
-tr::EntityOverrides observed(const std::string& topic, tr::Role role, bool every_sample) {
-  tr::EntityOverrides o = tr::observer_overrides(topic, role, every_sample, false);
+// The runner's readers: an observer's that wants every sample (outcomes, a whole trace),
+// 4096 deep (a trial's worth of frames is queued between looks), tracking no liveliness
+// (the monitor reports it).
+tr::EntityOverrides observed(const std::string& topic, tr::Role role) {
+  tr::EntityOverrides o =
+      tr::observer_overrides(topic, role, /*every_sample=*/true, /*track_liveliness=*/false);
   o.depth = 4096;
   return o;
 }
@@ -134,24 +136,21 @@ class Runner {
         shutdown_(shutdown),
         trial_(
             node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents)),
-        // An observer (runtime/observer.hpp) that needs every outcome (truth reliable)
-        // and reports no liveliness (the monitor does).
         truth_(node.make_reader<msgs::GroundTruthPubSubType>(
             tr::topics::kGroundTruth, tr::Role::kStatus,
-            observed(tr::topics::kGroundTruth, tr::Role::kStatus, true))),
+            observed(tr::topics::kGroundTruth, tr::Role::kStatus))),
         state_(node.make_reader<msgs::JointStatePubSubType>(
             tr::topics::kJointState, tr::Role::kState,
-            observed(tr::topics::kJointState, tr::Role::kState, true))),
+            observed(tr::topics::kJointState, tr::Role::kState))),
         diag_(node.make_reader<msgs::DiagnosticsPubSubType>(
             tr::topics::kDiagnostics, tr::Role::kDiagnostics, {.depth = 64})) {
     if (o.trace) {
-      // A trace is wanted whole: every sample, as far as the writers keep them.
       features_.emplace(node.make_reader<msgs::FeaturesPubSubType>(
           tr::topics::kFeatures, tr::Role::kFeatures,
-          observed(tr::topics::kFeatures, tr::Role::kFeatures, true)));
+          observed(tr::topics::kFeatures, tr::Role::kFeatures)));
       status_.emplace(node.make_reader<msgs::ServoStatusPubSubType>(
           tr::topics::kServoStatus, tr::Role::kStatus,
-          observed(tr::topics::kServoStatus, tr::Role::kStatus, true)));
+          observed(tr::topics::kServoStatus, tr::Role::kStatus)));
     }
   }
 
@@ -227,8 +226,8 @@ class Runner {
     std::ofstream f(path);
     f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
          "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
-         "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_hop_us,"
-         "tracker_processing_us,sim_us,tracker_us,servo_us,command_us,e2e_us\n";
+         "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_us,"
+         "tracker_processing_us,sim_us,servo_us,command_us,e2e_us\n";
     for (const auto& g : truth_rows_) {
       f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
         << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
@@ -250,37 +249,32 @@ class Runner {
       } else {
         f << ",,,,,,";
       }
-      // Frame written -> features written, and the tracker's own share of it (the rest is
-      // the frame's delivery): where a slow frame's time went.
+      // Where the frame's time went. From its features: frame written -> features
+      // written, and the tracker's own share of it (the rest is the frame's delivery).
+      // From the trace of the command that answered it as the sim applied it
+      // (hand/joint_state's last_applied): exposure -> frame written, features -> command
+      // written, command -> applied, and end to end.
+      const auto interval = [&f](std::uint64_t from, std::uint64_t to) {
+        f << ',';
+        if (const auto d = tweezers::common::stamp_delta(from, to)) {
+          f << static_cast<double>(*d) / 1e3;
+        }
+      };
       if (features != features_by_frame_.end()) {
         const auto& ft = features->second;
-        const auto hop =
-            tweezers::common::stamp_delta(ft.trace().frame_pub_ns(), ft.trace().features_pub_ns());
-        f << ',';
-        if (hop) f << static_cast<double>(*hop) / 1e3;
+        interval(ft.trace().frame_pub_ns(), ft.trace().features_pub_ns());
         f << ',' << static_cast<double>(ft.processing_ns()) / 1e3;
       } else {
         f << ",,";
       }
-      // The frame's whole chain, from the trace of the command that answered it as the
-      // sim applied it (hand/joint_state's last_applied): exposure -> frame written ->
-      // features written -> command written -> applied, and end to end.
       if (auto it = applied_by_frame_.find(g.frame_seq()); it != applied_by_frame_.end()) {
         const msgs::Trace& a = it->second;
-        const std::uint64_t stamps[] = {a.exposure_ns(), a.frame_pub_ns(), a.features_pub_ns(),
-                                        a.command_pub_ns(), a.applied_ns()};
-        for (std::size_t i = 0; i + 1 < std::size(stamps); ++i) {
-          f << ',';
-          if (auto d = tweezers::common::stamp_delta(stamps[i], stamps[i + 1])) {
-            f << static_cast<double>(*d) / 1e3;
-          }
-        }
-        f << ',';
-        if (auto d = tweezers::common::stamp_delta(stamps[0], stamps[4])) {
-          f << static_cast<double>(*d) / 1e3;
-        }
+        interval(a.exposure_ns(), a.frame_pub_ns());
+        interval(a.features_pub_ns(), a.command_pub_ns());
+        interval(a.command_pub_ns(), a.applied_ns());
+        interval(a.exposure_ns(), a.applied_ns());
       } else {
-        f << ",,,,,";
+        f << ",,,,";
       }
       f << '\n';
     }

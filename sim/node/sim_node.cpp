@@ -348,7 +348,7 @@ class SimNode {
   struct Tick {
     FrameKind kind = FrameKind::kTrial;
     std::uint64_t seq = 0;
-    std::uint64_t image_exposure_ns = 0;  // lockstep: the image clock's stamp; 0 in real time
+    std::uint64_t exposure_ns = 0;  // lockstep: the image clock's; 0: stamped when sent
     std::uint64_t trial_id = 0;
     msgs::JointState state;
     sim_render::Scene scene;
@@ -366,11 +366,13 @@ class SimNode {
       // frame, across trials, whatever the pipeline's pace, so the tracker's velocities
       // and the servo's timing see the same numbers in every run of a seed. Real time
       // stamps the wall clock when the frame is sent.
-      if (config_.lockstep && !repeat) {
-        last_exposure_ns_ = image_clock_base_ns_ + image_time_ns_;
-        image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
+      if (config_.lockstep) {
+        if (!repeat) {
+          last_exposure_ns_ = image_clock_base_ns_ + image_time_ns_;
+          image_time_ns_ += static_cast<std::uint64_t>(std::llround(1e9 / fps_));
+        }
+        t.exposure_ns = last_exposure_ns_;
       }
-      if (config_.lockstep) t.image_exposure_ns = last_exposure_ns_;
       t.scene = make_scene(world_, t.seq);
       if (kind == FrameKind::kIdle) t.scene.disc.enabled = false;
       if (kind == FrameKind::kTrial) fill_truth(t.seq, std::nullopt, t.truth);
@@ -386,10 +388,7 @@ class SimNode {
   void send(const Tick& t) {
     states_.write(t.state);
     if (t.kind == FrameKind::kStateOnly) return;
-    if (t.kind != FrameKind::kRepeat) {
-      last_exposure_ns_ = config_.lockstep ? t.image_exposure_ns : monotonic_ns();
-    }
-    const std::uint64_t exposure = last_exposure_ns_;
+    const std::uint64_t exposure = t.exposure_ns != 0 ? t.exposure_ns : monotonic_ns();
     msgs::Frame* frame = frames_.loan();
     if (frame == nullptr) {
       loan_failures_.add();
@@ -639,7 +638,7 @@ class SimNode {
   LockstepGate gate_;
   std::uint64_t image_clock_base_ns_ = monotonic_ns();
   std::uint64_t image_time_ns_ = 0;
-  std::uint64_t last_exposure_ns_ = 0;
+  std::uint64_t last_exposure_ns_ = 0;  // lockstep: the last frame's (repeats, joint state)
   rt::Node node_;
   rt::Writer<msgs::FramePubSubType> frames_;
   rt::Writer<msgs::JointStatePubSubType> states_;

@@ -22,12 +22,3 @@ TEST(HotPathTypes, AreBoundedPlainAndKeyless) {
   expect_bounded_and_plain<msgs::JointStatePubSubType>("JointState");
   expect_bounded_and_plain<msgs::JointCommandPubSubType>("JointCommand");
 }
-
-TEST(HotPathTypes, CommandModeValuesFitTheField) {
-  // The field is an unsigned long holding a CommandMode; the enum fixes the values.
-  msgs::JointCommand c;
-  c.mode(msgs::COMMAND_POSITION);
-  EXPECT_EQ(c.mode(), 2u);
-  c.mode(msgs::COMMAND_HOLD);
-  EXPECT_EQ(c.mode(), 0u);
-}
