@@ -9,6 +9,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, where installed, makes a rebuild in a fresh clone (CI, a second worktree) cheap;
+# scripts/setup.sh sets CCACHE_BASEDIR to the source root so clones share entries.
+find_program(TWEEZERS_CCACHE ccache)
+if(TWEEZERS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${TWEEZERS_CCACHE})
+endif()
+
 option(TWEEZERS_WERROR "Treat warnings as errors" OFF)
 option(TWEEZERS_BUILD_TESTS "Build the tests" ON)
 option(TWEEZERS_BUILD_BENCH "Build the benchmarks" ON)
