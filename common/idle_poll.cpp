@@ -48,8 +48,7 @@ IdlePoller::IdlePoller(Logger& log) {
       }
       tids_[i].store(gettid());
       // pause: a spin without it competes for the core's pipeline with its SMT sibling,
-      // which on a VM may be the other vCPU (A/B on the test guest, 500 fps e2e p99: 0.80-0.98
-      // ms without, 0.71-0.78 with).
+      // which on a VM may be the other vCPU (docs/design/idle-polling.md).
       while (!stop_.load(std::memory_order_relaxed)) cpu_relax();
     });
   }

@@ -1,4 +1,4 @@
-# Fingertip skin, friction and tweezers spring (issue 3), read by
+# Fingertip skin, friction and tweezers spring, read by
 # model::grip_model_from_yaml_file. Masses and geometry are in hand.urdf.
 skin:
   # Silicone rubber of hardness 30 (the paper's softer finger, Sec. IV-B; we read its

@@ -1,7 +1,7 @@
 # Case (iii) of the paper, read literally (Sec. IV-B): released from rest 20 cm above the
 # tweezers. Kept for the record, not run by the trial runner (which runs downward.yaml):
 # the grain passes the tips at ~2 m/s, beyond what this hand reaches by pitching the
-# tweezers (~1.0-1.3 m/s), so it stays out of reach (notes/issue-8-downward.md).
+# tweezers (~1.0-1.3 m/s), so it stays out of reach (docs/design/downward-intercept.md).
 #
 # Release: 20 cm above the tweezers' initial height at 0.0 m/s (paper Sec. IV-B; the
 # physically consistent pairing of the paper's heights and speeds, see upward.yaml). It

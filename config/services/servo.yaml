@@ -82,13 +82,11 @@ downward:
   meet_margin_px: 80.0
   # The tip's downward acceleration and top speed the plan counts on, and how far the tips
   # first rise (a longer way down, at a shallower tweezers pitch where pitching moves the
-  # tip more vertically). Tuned in the in-process loop (tests/servo/servo_sim_lab): over
-  # seeds 1-10 the smallest grain-to-tips speed within 8 mm of the tip was 0.76 m/s (rise
-  # 100 px, 30 m/s^2, 2 m/s), against 1.10 m/s for the exponential chase and 1.2-1.4 m/s
-  # without the rise; the capture needs <= 0.3 m/s (notes/issue-8-downward.md). For the
-  # 6 cm drop (downward.yaml, detected from the images 3 frames in) with the close ahead
-  # below, 22 m/s^2 and 100 px sit in the middle of the plateau (seeds 1-30, 0.3 px noise:
-  # 30/30 at 20-25 m/s^2 and 100 px; 24-26/30 at 30 m/s^2 or 120 px; 0/30 without rise).
+  # tip more vertically). Tuned in the in-process loop (tests/servo/servo_sim_lab) for the
+  # lowest grain-to-tips speed at the meeting (the capture needs <= 0.3 m/s): for the 6 cm
+  # drop (downward.yaml) with the close ahead below, 22 m/s^2 and 100 px sit in the middle
+  # of the plateau where every lab trial is caught, and without the rise none is
+  # (docs/design/downward-intercept.md).
   tip_accel_m_s2: 22.0
   tip_speed_m_s: 2.0
   rise_px: 100.0
@@ -117,8 +115,8 @@ grasp:
   on_target_px: 6.0           # close when the tip is this near the grain ...
   # ... and this slow relative to it: 700 px/s is 0.15 m/s at the tips' depth, slow
   # enough for the closing arms not to knock the grain away [assumption], and above the
-  # noise of the difference of two tracker velocities (~200 px/s): at 400 px/s the
-  # servo hovered on the grain without closing in 2 of 10 plane trials.
+  # noise of the difference of two tracker velocities (~200 px/s), below which the servo
+  # hovers on the grain without closing (docs/design/grasp-tuning.md).
   relative_speed_px_s: 700.0
   close_time_s: 0.05
   settle_speed_m_s: 0.02      # tip gap speed under which the tips have closed

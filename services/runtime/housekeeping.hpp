@@ -3,13 +3,14 @@
 //
 // A participant starts its own threads when it is created: the timed-event thread (deadline,
 // liveliness and heartbeat timers) and the transports' receive threads. They inherit the
-// creating thread's scheduling, so in a process the launcher made SCHED_FIFO they ran at
-// the pipeline's priority. The event thread wakes on every sample of a topic with a
-// deadline (each write and each take restarts a timer): at 500 fps ~2 000-3 000 wake-ups a
-// second per node, which at FIFO 90 pre-empted the next stage of the frame on the other
-// core. Fast DDS 2.9 has no thread-settings QoS (2.12 does), so the creating thread drops to
-// normal scheduling while the participant is made; the readers' data-sharing threads, where
-// the nodes' work runs (Reader::on_data), are created later and keep the real-time policy.
+// creating thread's scheduling, so in a process the launcher made SCHED_FIFO they would run
+// at the pipeline's priority. The event thread wakes on every sample of a topic with a
+// deadline (each write and each take restarts a timer), thousands of times a second per
+// node at 500 fps, and at FIFO 90 it would pre-empt the next stage of the frame on the
+// other core (docs/design/real-time-scheduling.md). Fast DDS 2.9 has no thread-settings
+// QoS (2.12 does), so the creating thread drops to normal scheduling while the participant
+// is made; the readers' data-sharing threads, where the nodes' work runs (Reader::on_data),
+// are created later and keep the real-time policy.
 #include <sched.h>
 
 namespace tweezers::runtime {

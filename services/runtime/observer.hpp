@@ -10,10 +10,9 @@ namespace tweezers::runtime {
 
 // - Not by data-sharing, except camera/frame: Fast DDS 2.9.1 unmaps a data-sharing
 //   writer's segment when the writer goes away, also under a take that is reading a sample
-//   from it (the sanitizer build caught the monitor reading a JointState there, SEGV, as
-//   the sim exited). An observer outlives the nodes it watches and needs no zero copy for
-//   small messages, so those come by the transport into its own history; frames (1.3 MB)
-//   still come by data-sharing.
+//   from it (a SIGSEGV in the reader as the writer's process exits). An observer outlives
+//   the nodes it watches and needs no zero copy for small messages, so those come by the
+//   transport into its own history; frames (1.3 MB) still come by data-sharing.
 // - Best effort on the reliable roles (commands, status) unless every_sample: a reliable
 //   reader would make the pipeline's reliable writers keep history, heartbeat and repair
 //   for it. Diagnostics and events, rare and wanted whole, stay reliable.

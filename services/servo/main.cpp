@@ -85,7 +85,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
       node.make_reader<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState);
   auto trials =
       node.make_reader<msgs::TrialControlPubSubType>(rt::topics::kTrial, rt::Role::kEvents);
-  // The command's deadline is one frame period (issue 6): the bridge holds when it is
+  // The command's deadline is one frame period: the bridge holds when it is
   // missed. With deadlines off (lockstep simulation) it has none either.
   rt::EntityOverrides command_qos;
   // The period comes from the node's camera rate, the one rate every node derives its

@@ -12,8 +12,8 @@
 // Both decisions read the image speed from the target's positions over the last
 // detect_frames frames (exposure stamps), not from the tracker's velocity: its filter
 // starts every track at zero velocity and restarts on a jump, which happens again and
-// again while the grain enters the view, so a grain rising at 5000 px/s showed dv 0, 0,
-// -1100 in its first frames and was taken for the plane case.
+// again while the grain enters the view, so a fast rising grain's first velocities can
+// read near zero and look like the plane case.
 #include <array>
 #include <cstdint>
 

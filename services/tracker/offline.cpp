@@ -113,8 +113,8 @@ std::string to_text(const OfflineFrame& f) {
 namespace {
 
 // PNG or PGM by their signatures, before any decoder sees the bytes: OpenCV would try
-// every format it knows, and some of its decoders crash on crafted input (fuzz_tracker_image
-// found a DICOM one), so only the two formats the tool reads reach it.
+// every format it knows, and some of its decoders crash on crafted input (a DICOM file
+// does, see fuzz/tracker_image), so only the two formats the tool reads reach it.
 bool png_or_pgm(std::span<const std::uint8_t> b) {
   static constexpr std::uint8_t kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (b.size() >= sizeof kPng && std::equal(std::begin(kPng), std::end(kPng), b.begin()))

@@ -340,7 +340,7 @@ class SimNode {
   // What a camera tick sends, taken from the world under the state lock: a frame's scene,
   // its joint state and ground truth. Rendering and writing it need no lock (send), so in
   // real time a command arriving meanwhile applies at once instead of waiting behind a
-  // render or a write (such a wait was the largest share of the slowest frames' time).
+  // render or a write, which would add to the slowest frames' end-to-end time.
   // kRepeat: the same frame again (same seq and stamps), when the first copy went
   // unanswered. kIdle: the camera between trials: the world held still, no grain in
   // view, no ground truth. kStateOnly: the joint-state tick between frames.
@@ -383,8 +383,8 @@ class SimNode {
 
   // Writes a tick: the joint state first (in lockstep stamped with the frame's exposure),
   // so the servo's reader wakes while the frame renders, not beside the tracker once the
-  // frame is out (on two cores it took the CPU the tracker was woken for: the frame's
-  // delivery to the tracker was 244 us p50); then the frame; then the ground truth.
+  // frame is out (on two cores it would take the CPU the tracker is woken for, and delay
+  // the frame's delivery to it); then the frame; then the ground truth.
   void send(const Tick& t) {
     states_.write(t.state);
     if (t.kind == FrameKind::kStateOnly) return;

@@ -1,7 +1,8 @@
 #pragma once
 // The trial's outcome, decided from what happened in each step. It knows nothing of
 // geometry: the world reports events (the tips caught the grain, a closing tip struck
-// it, ...) and the judge applies the rules of issue 4 and the paper's 200 ms window.
+// it, ...) and the judge applies the trial rules (sim.yaml, the scenario's hold_s) and
+// the paper's 200 ms window.
 #include <string_view>
 
 namespace tweezers::sim {

@@ -108,8 +108,8 @@ void expect_trials_crossed_hosts(const TrialsRun& run, const LinkStats& camera,
               static_cast<unsigned long long>(control.rx_bytes),
               static_cast<unsigned long long>(control.tx_bytes), s["frames"].get<int>());
   // The servo's host saw the traffic on its veth both ways: a trial is ~130 frames of
-  // features and joint state in and commands and status out (measured: about 230 kB
-  // each way per trial); discovery alone is a few kB.
+  // features and joint state in and commands and status out, about a kB or two per frame
+  // each way (docs/deployment.md); discovery alone is a few kB.
   EXPECT_GT(control.rx_bytes, 100'000u * kTrials);
   EXPECT_GT(control.tx_bytes, 100'000u * kTrials);
   EXPECT_GT(camera.tx_bytes, 100'000u * kTrials);

@@ -129,7 +129,7 @@ TEST(CrossHostClock, TaiKeepsFeaturesFreshAcrossHostsWhereMonotonicDoesNot) {
       t_stage.contains("total") ? t_stage["total"].value("p50_us", -1.0) : -1.0);
 
   // The default: the camera host's exposure stamps are 1000 s in the control host's
-  // future, so every step is stale (measured: 662 of 662) and every features_to_command
+  // future, so every step is stale and every features_to_command
   // stamp pair runs backwards. Shows the offset is real in this cell, so the tai run
   // proves a fix. Half, not all: the servo may skip to the latest of several samples.
   ASSERT_GT(m.features, 50) << mono.logs;
@@ -137,11 +137,10 @@ TEST(CrossHostClock, TaiKeepsFeaturesFreshAcrossHostsWhereMonotonicDoesNot) {
   EXPECT_GT(m_stage.value("invalid", 0LL) * 2, m.features) << mono.monitor.dump();
 
   // TAI on every host: fresh; loose bounds, as a loaded 2-core machine in real time
-  // misses some 2 ms frames anyway (measured: 7 of 541 stale, load 10; 49 of 438 with
-  // equal CLOCK_MONOTONIC, load 17). The trials must be decided by the sim (exit 0); on
-  // this machine they end as "timeout" (no grasp within the window) with either clock,
-  // as they did before with equal clocks: three hosts' pipelines on two loaded cores
-  // miss most 2 ms deadlines. Grasp rates are not this test's business.
+  // misses some 2 ms frames anyway, with equal clocks too. The trials must be decided by
+  // the sim (exit 0); on a small machine they may end as "timeout" (no grasp within the
+  // window) with either clock: three hosts' pipelines on two loaded cores miss most 2 ms
+  // deadlines. Grasp rates are not this test's business.
   EXPECT_EQ(tai.trials_status, 0) << tai.logs;
   ASSERT_GT(t.features, 50) << tai.logs;
   EXPECT_LT(t.stale * 2, t.features) << tai.logs;

@@ -229,7 +229,7 @@ TEST(Loopback, DroppedAndDelayedRepliesKeepTheFlow) {
   EXPECT_LT(ratio, 0.85);
   // Every reply was held back 2 ms. The link stamps a reply with the tick's `now`, taken
   // just before it reads the socket, so one arriving in between reads up to that gap
-  // short (7 us seen on a clean-clone CI run).
+  // short; 100 us covers it.
   EXPECT_GE(min_rtt, 2'000'000U - 100'000U);
   const std::string final = emu.stop();
   EXPECT_GT(EmulatorProcess::field(final, "dropped"), 40);

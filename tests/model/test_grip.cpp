@@ -148,7 +148,7 @@ const std::string kGood =
 TEST(ToolParams, ProjectFileLoadsAndMatchesItsComments) {
   const GripModel g = grip_model_from_yaml_file(test::source_path("config/robot/tweezers.yaml"));
   EXPECT_NEAR(g.skin.youngs_modulus(), youngs_modulus_from_shore_a(30.0), 1e-6);
-  EXPECT_DOUBLE_EQ(g.spring.closed_force(), 10.75);  // 7 N + 250 N/m x 15 mm (issue 8 tuning)
+  EXPECT_DOUBLE_EQ(g.spring.closed_force(), 10.75);  // 7 N + 250 N/m x 15 mm
   // The soft-finger window under the tweezers' own weight opens below the preload, so the
   // tips stay open while the grip holds them (the file's reason for the preload).
   const RobotModel robot = RobotModel::from_urdf_file(test::source_path("config/robot/hand.urdf"));

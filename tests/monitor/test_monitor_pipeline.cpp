@@ -190,7 +190,7 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   // A 200 ms pause is 50 deadline periods of 4 ms: DDS and the arrival gaps see them
   // (more only if this loaded machine stalls the publisher as well).
   // Fast DDS re-arms its deadline timer from when the timer thread ran, so on a loaded
-  // machine it under-counts a long silence (37 of 50 seen here while others built); the
+  // machine it under-counts a long silence (hence only half the periods asserted); the
   // monitor's own count from arrival times is the exact one.
   EXPECT_GE(number(features, "deadline_missed"), 25.0) << features;
   EXPECT_LE(number(features, "deadline_missed"), 400.0) << features;

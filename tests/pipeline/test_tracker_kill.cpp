@@ -42,8 +42,8 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   const pid_t tracker = launch.pid_of("tracker", 20s);
   ASSERT_GT(tracker, 0) << "no tracker in " << launch.path();
   // The launcher takes a process that dies within startup_s (1 s in sim.yaml) of its
-  // start for one that failed to start and stops everything: the kill must come later.
-  // A SCHED_FIFO pipeline reached the kill in 0.87 s on a clean-clone CI run.
+  // start for one that failed to start and stops everything: the kill must come later,
+  // and a SCHED_FIFO pipeline can reach it well within that second.
   const std::uint64_t tracker_killable = monotonic_ns() + 1'500'000'000ULL;
 
   tweezers::common::Logger log("test");
@@ -143,9 +143,9 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   ASSERT_GT(restarted, 0) << "tweezers-launch did not restart the tracker";
   EXPECT_NE(restarted, tracker);
   ASSERT_NE(t_lost, 0u) << "this test's features reader saw no liveliness lost";
-  // The lease is 0.5 s (499 ms measured); the bound is generous, but below the 2 s
-  // participant lease, which is all that told before vision/features' liveliness became
-  // manual (config/qos/tweezers.xml).
+  // The lease is 0.5 s; the bound is generous, but below the 2 s participant lease,
+  // which is all that would tell if vision/features' liveliness were automatic
+  // (config/qos/tweezers.xml).
   EXPECT_LT(ms_since(t_kill, t_lost), 1500.0);
   ASSERT_NE(t_features, 0u) << "no features from the restarted tracker";
   ASSERT_NE(t_velocity, 0u) << "the servo did not resume after the restart";

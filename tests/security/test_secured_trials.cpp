@@ -2,11 +2,10 @@
 // process it starts (launcher, sim, tracker, servo, monitor) inherits as
 // $TWEEZERS_SECURITY_DIR, each loading the certificate of its own node name.
 //
-// Debian's Fast DDS 2.9.1 sometimes (2 of 15 runs) leaves two secured participants
-// unmatched for good (the sim never hears the servo; no security error is logged), so
-// the trials get no outcome. That is a library fault, not a permission: the test says so
-// and runs the pipeline a second time; both runs failing fails the test.
-// notes/issue-9-security.md has the figures.
+// Debian's Fast DDS 2.9.1 now and then leaves two secured participants unmatched for
+// good (the sim never hears the servo; no security error is logged), so the trials get
+// no outcome. That is a library fault, not a permission: the test says so and runs the
+// pipeline a second time; both runs failing fails the test (docs/design/security-model.md).
 #include <gtest/gtest.h>
 
 #include <fstream>

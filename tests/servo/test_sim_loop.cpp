@@ -59,12 +59,12 @@ TEST(SimLoop, DownwardFromRestIsMissedWithoutTheAirRow) {
 // The planned intercept: the tips rise a little, wait, then go down with the grain, so
 // it passes them slower than under Eq. 8's chase (the exponential law, meet_margin_px 0).
 // This checks that purpose, not a grasp: at 20 cm from rest the grain passes the tips at
-// ~2 m/s, beyond what this hand reaches (notes/issue-8-downward.md).
+// ~2 m/s, beyond what this hand reaches (docs/design/downward-intercept.md).
 TEST(SimLoop, DownwardInterceptMeetsTheGrainSlowerThanTheChase) {
   const ServoConfig shipped = load_servo_config_file(source_dir() + "/config/services/servo.yaml");
   ASSERT_GT(shipped.downward_meet_margin_px, 0.0);  // the shipped config plans
-  // At the first pass's tuning for this drop (30 m/s^2); the shipped 22 m/s^2 is tuned
-  // for the 6 cm drop, where it catches, and brings the 20 cm grain by at ~0.9 m/s.
+  // At 30 m/s^2, the acceleration that gives this drop its lowest meeting speed; the
+  // shipped 22 m/s^2 is tuned for the 6 cm drop, where it catches.
   SimLoop intercept =
       loop_for("downward_20cm", [](ServoConfig& c) { c.downward_tip_accel = 30.0; });
   SimLoop chase =
@@ -80,7 +80,7 @@ TEST(SimLoop, DownwardInterceptMeetsTheGrainSlowerThanTheChase) {
     sum_planned += planned.closest_rel_speed;
     sum_chase += chased.closest_rel_speed;
   }
-  // Measured: 0.76 against 1.10 m/s on average (seeds 1-10, 0.3 px noise).
+  // The plan must beat the chase by a clear margin, not by noise.
   EXPECT_LT(sum_planned / 10.0, sum_chase / 10.0 - 0.2);
 }
 
