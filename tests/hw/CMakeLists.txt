@@ -26,7 +26,8 @@ if(TARGET tweezers::hw_bridge)
     LABELS unit)
 endif()
 if(TARGET tweezers-hw-bridge)
-  # Faults survived (docs/design/fault-injection.md): the controller going silent under the real bridge process.
+  # Faults survived (docs/design/fault-injection.md): the controller going silent under the
+  # real bridge process.
   tweezers_add_test(NAME test_hw_bridge_controller_silent DDS
     SOURCES test_bridge_controller_silent.cpp
     DEPS tweezers::runtime tweezers::model tweezers::common LABELS integration TIMEOUT 120)

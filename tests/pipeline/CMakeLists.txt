@@ -26,7 +26,8 @@ tweezers_add_test(NAME test_pipeline_tracker_pause DDS SOURCES test_tracker_paus
 # once, or beside the rest of the suite, would measure the machine rather than the code.
 set_tests_properties(test_pipeline_tracker_pause PROPERTIES RUN_SERIAL TRUE)
 
-# Faults survived (docs/design/fault-injection.md): the tracker killed mid-trial, 10% of data messages dropped.
+# Faults survived (docs/design/fault-injection.md): the tracker killed mid-trial, 10% of
+# data messages dropped.
 tweezers_add_test(NAME test_pipeline_tracker_kill DDS SOURCES test_tracker_kill.cpp
   DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
 tweezers_add_test(NAME test_pipeline_fault_drop DDS SOURCES test_fault_drop.cpp
