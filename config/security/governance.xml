@@ -19,8 +19,8 @@
     diagnostics, events) is access-controlled and encrypted and authenticated (AES-GCM)
     per submessage, which covers the payload it carries. Payload protection on top
     (data_protection_kind ENCRYPT) would only matter through a relay that forwards
-    submessages; there is none, and it doubled the cipher work: lockstep trials took
-    0.53 s instead of 0.34 s each (bench/README.md, "DDS Security").
+    submessages; there is none, and it doubles the cipher work
+    (docs/design/security-model.md).
 -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
