@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  The high-speed hand of Sec. IV-A on its slider, holding the tweezers (issue 3).
+  The high-speed hand of Sec. IV-A on its slider, holding the tweezers.
   Frames and scene: docs/frames.md (world z up, table z = 0, slider along x, tweezers in
   the plane y = 0 pointing +x and tilted down, tips closing along y).
 
