@@ -1,5 +1,8 @@
 #include "common/config.hpp"
 
+#include "common/file_check.hpp"
+#include "common/yaml_keys.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -43,6 +46,7 @@ ConfigMap ConfigMap::load_string(const std::string& text, const std::string& nam
   }
   if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
   if (!node.IsMap()) throw ConfigError(line_of(name, node) + ": the file must be a YAML map");
+  refuse_duplicate_keys(node, name);
   auto state = std::make_shared<State>();
   state->file = name;
   state->node = node;
@@ -50,9 +54,8 @@ ConfigMap ConfigMap::load_string(const std::string& text, const std::string& nam
 }
 
 ConfigMap ConfigMap::load_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw ConfigError(path + ": cannot read configuration: no such file");
+  if (const std::string why = not_a_file_reason(path); !why.empty()) {
+    throw ConfigError(path + ": cannot read configuration: " + why);
   }
   YAML::Node node;
   try {
@@ -65,6 +68,7 @@ ConfigMap ConfigMap::load_file(const std::string& path) {
   }
   if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
   if (!node.IsMap()) throw ConfigError(line_of(path, node) + ": the file must be a YAML map");
+  refuse_duplicate_keys(node, path);
   auto state = std::make_shared<State>();
   state->file = path;
   state->node = node;

@@ -13,6 +13,7 @@ tweezers_add_library(NAME hw_link
 if(TARGET tweezers::model)
   tweezers_add_library(NAME hw_emulator
     SOURCES emulator/plant.cpp emulator/server.cpp emulator/emulator_config.cpp
+            emulator/error_report.cpp
     PUBLIC_DEPS tweezers::hw_link tweezers::model tweezers::common)
   tweezers_add_executable(NAME tweezers-hw-emulator SOURCES emulator/main.cpp
     DEPS tweezers::hw_emulator)

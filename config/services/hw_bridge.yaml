@@ -3,6 +3,7 @@ urdf: ../robot/hand.urdf     # joint order, position and velocity limits, model_
 controller:                  # where the actuator controller listens (hw/PROTOCOL.md)
   host: 127.0.0.1
   port: 47010
+  watchdog_ms: 20            # its own command timeout (hw_emulator.yaml's command_timeout_ms)
 local:                       # the bridge's own UDP socket (port 0 = any free port)
   host: 127.0.0.1
   port: 0
@@ -12,9 +13,9 @@ acceleration:                # the URDF has no acceleration limits: [rad/s^2], s
   default: 2000.0            # 300 rpm reached in ~16 ms
   slider: 40.0
 safety:
-  max_command_age_ms: 50     # commands stamped (command_pub_ns) longer ago are ignored
+  max_command_age_ms: 20     # commands stamped (command_pub_ns) longer ago are ignored; <= controller.watchdog_ms
   future_tolerance_ms: 5     # stamps this far in the future are ignored (clock error)
-  command_deadline_ms: 10    # no fresh command for this long: hold (zero velocity)
+  command_deadline_ms: 10    # no fresh command for this long: hold (zero velocity); <= max_command_age_ms
   reply_timeout_ms: 20       # no valid state for this long: controller fault
   retry_initial_ms: 10       # probing a silent controller: first interval,
   retry_max_ms: 500          #   doubling up to this

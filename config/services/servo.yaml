@@ -47,7 +47,7 @@ limits:
   # at 0.65 in 4 % (plane) / 13 % (upward), at 0.55 in ~1 % but slower (fewer grasps).
   grip_moment_fraction: 0.65
 
-freshness:
+freshness:                    # each at most 5 frame periods (refused at start-up)
   max_feature_age_ms: 6.0     # exposure to now: 3 frame periods
   max_joint_age_ms: 5.0
 

@@ -6,6 +6,7 @@ scenario_dir: ../scenarios
 mode: lockstep               # lockstep (deterministic) | realtime (wall-clock frames)
 lockstep_timeout_ms: 500     # no command for a frame this long: a miss, previous command held (long: a miss breaks a seed's repeatability, and in lockstep only slowness causes one)
 realtime_command_max_age_ms: 50  # real time: a command written longer ago is not applied (a late reliable repair, a restarted servo's backlog; as the bridge's max_command_age_ms), counted as sim.commands_stale
+realtime_command_deadline_ms: 20  # real time: no command applied this long holds the hand (as the bridge's command_deadline_ms; <= realtime_command_max_age_ms), counted as sim.deadline_holds
 servo_ready_timeout_ms: 5000  # wait this long for servo/status with the new trial_id (the servo repeats it until frames come)
 world:
   substep_s: 0.0001               # 0.1 ms physics step; 20 per frame at 500 fps

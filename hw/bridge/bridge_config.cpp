@@ -1,6 +1,7 @@
 #include "hw/bridge/bridge_config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -18,6 +19,32 @@ std::uint16_t port(const common::ConfigMap& map, const std::string& key) {
   return static_cast<std::uint16_t>(map.integer(key, {.min = 0, .max = 65535}));
 }
 
+std::string ms_text(double ms) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g ms", ms);
+  return buf;
+}
+
+// The safety timing across keys (hw/safety/README.md): a command is held no longer than
+// it would be accepted, and accepted no longer than the controller tolerates silence,
+// else the bridge's forwarding hides a dead servo from the controller's own watchdog.
+void check_timing(const common::ConfigMap& timing, const common::ConfigMap& controller,
+                  double deadline_ms, double age_ms, double watchdog_ms) {
+  if (deadline_ms > age_ms) {
+    timing.fail("command_deadline_ms",
+                ms_text(deadline_ms) + " is longer than safety.max_command_age_ms (" +
+                    ms_text(age_ms) + ", " + timing.where("max_command_age_ms") +
+                    "): the bridge would keep forwarding a command older than it accepts");
+  }
+  if (age_ms > watchdog_ms) {
+    timing.fail("max_command_age_ms",
+                ms_text(age_ms) + " is longer than controller.watchdog_ms (" +
+                    ms_text(watchdog_ms) + ", " + controller.where("watchdog_ms") +
+                    "): the bridge would forward commands the controller's watchdog "
+                    "already holds for");
+  }
+}
+
 }  // namespace
 
 BridgeConfig BridgeConfig::load(const std::string& path) {
@@ -33,6 +60,9 @@ BridgeConfig BridgeConfig::parse(const common::ConfigMap& root) {
   c.controller_host = controller.string("host");
   c.controller_port = port(controller, "port");
   if (c.controller_port == 0) root.fail("controller.port", "must be 1..65535");
+  const double watchdog_ms =
+      controller.number("watchdog_ms", {.min = 0.0, .max = 60'000.0, .min_exclusive = true});
+  c.controller_watchdog_ns = ms_to_ns(watchdog_ms);
   const common::ConfigMap local = root.map("local");
   c.local_host = local.string("host");
   c.local_port = port(local, "port");
@@ -48,10 +78,13 @@ BridgeConfig BridgeConfig::parse(const common::ConfigMap& root) {
   const common::ConfigMap s = root.map("safety");
   const common::Bounds ms{.min = 0.0, .max = 60'000.0, .min_exclusive = true};
   c.safety.period_ns = static_cast<std::uint64_t>(std::llround(1e9 / c.rate_hz));
-  c.safety.max_command_age_ns = ms_to_ns(s.number("max_command_age_ms", ms));
+  const double age_ms = s.number("max_command_age_ms", ms);
+  c.safety.max_command_age_ns = ms_to_ns(age_ms);
   c.safety.future_tolerance_ns =
       ms_to_ns(s.number("future_tolerance_ms", {.min = 0.0, .max = 60'000.0}));
-  c.safety.command_deadline_ns = ms_to_ns(s.number("command_deadline_ms", ms));
+  const double deadline_ms = s.number("command_deadline_ms", ms);
+  c.safety.command_deadline_ns = ms_to_ns(deadline_ms);
+  check_timing(s, controller, deadline_ms, age_ms, watchdog_ms);
   c.safety.reply_timeout_ns = ms_to_ns(s.number("reply_timeout_ms", ms));
   c.safety.retry_initial_ns = ms_to_ns(s.number("retry_initial_ms", ms));
   c.safety.retry_max_ns = ms_to_ns(s.number("retry_max_ms", ms));

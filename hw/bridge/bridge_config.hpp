@@ -17,6 +17,9 @@ struct BridgeConfig {
   std::string urdf;  // resolved against the config file's folder
   std::string controller_host;
   std::uint16_t controller_port = 0;
+  // The controller's own command timeout (hw/PROTOCOL.md): max_command_age must not
+  // exceed it.
+  std::uint64_t controller_watchdog_ns = 0;
   std::string local_host;
   std::uint16_t local_port = 0;  // 0 = any free port
   double rate_hz = 1000.0;

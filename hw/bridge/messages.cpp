@@ -11,6 +11,7 @@ static_assert(msgs::COMMAND_VELOCITY == static_cast<int>(protocol::ControlMode::
 static_assert(msgs::COMMAND_POSITION == static_cast<int>(protocol::ControlMode::kPosition));
 
 void to_command_input(const msgs::JointCommand& in, safety::CommandInput& out) noexcept {
+  out.incarnation = in.incarnation();
   out.seq = in.seq();
   out.stamp_ns = in.trace().command_pub_ns();
   out.model_hash = in.model_hash();

@@ -7,9 +7,11 @@
 #include <exception>
 
 #include "common/cli.hpp"
+#include "common/clock.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
 #include "hw/emulator/emulator_config.hpp"
+#include "hw/emulator/error_report.hpp"
 #include "hw/emulator/server.hpp"
 
 namespace {
@@ -98,7 +100,15 @@ int main(int argc, char** argv) {
       std::printf("{\"listening\":%u}\n", server.socket().local_port());
       std::fflush(stdout);
     }
-    server.run(stop_fd);
+    // Bad datagrams are logged as they come, at most one line a second (a flood is one
+    // line a second); the full counters still go out with --json at exit.
+    hw::emulator::ErrorReport errors(1'000'000'000);
+    while (!server.stopped()) {
+      server.serve_once(stop_fd, 1'000'000);
+      if (const auto line = errors.update(server.counters(), common::monotonic_ns())) {
+        log.warn("%s", line->c_str());
+      }
+    }
     if (cli.has("json")) std::printf("%s\n", counters_json(server).c_str());
     log.info("stopped after %llu commands, %llu replies",
              static_cast<unsigned long long>(server.counters().commands),

@@ -24,6 +24,10 @@ std::string_view to_string(Event e) noexcept {
       return "cmd_ignored_out_of_order";
     case Event::kIgnoredEstop:
       return "cmd_ignored_estop";
+    case Event::kNewIncarnation:
+      return "cmd_new_incarnation";
+    case Event::kSeqResync:
+      return "cmd_seq_resync";
     case Event::kClampedPosition:
       return "clamped_position";
     case Event::kClampedVelocity:

@@ -18,6 +18,8 @@ enum class Event : std::uint8_t {
   kIgnoredFuture,
   kIgnoredOutOfOrder,
   kIgnoredEstop,
+  kNewIncarnation,
+  kSeqResync,
   kClampedPosition,
   kClampedVelocity,
   kClampedAcceleration,

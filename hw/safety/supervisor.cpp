@@ -87,14 +87,35 @@ Event Supervisor::check(const CommandInput& cmd, std::uint64_t now_ns) const noe
       return Event::kRejectedRange;
     }
   }
-  if (cmd.stamp_ns + config_.max_command_age_ns < now_ns) return Event::kIgnoredStale;
-  if (cmd.stamp_ns > now_ns + config_.future_tolerance_ns) return Event::kIgnoredFuture;
-  if (any_seq_ && cmd.seq <= last_seq_) return Event::kIgnoredOutOfOrder;
-  return Event::kAccepted;
+  // Differences, not sums: a stamp near 2^64 must not wrap into the past.
+  if (cmd.stamp_ns > now_ns) {
+    if (cmd.stamp_ns - now_ns > config_.future_tolerance_ns) return Event::kIgnoredFuture;
+  } else if (now_ns - cmd.stamp_ns > config_.max_command_age_ns) {
+    return Event::kIgnoredStale;
+  }
+  return order(cmd);
+}
+
+Event Supervisor::order(const CommandInput& cmd) const noexcept {
+  if (!any_seq_) return Event::kAccepted;
+  if (cmd.incarnation != incarnation_) return Event::kNewIncarnation;
+  if (cmd.seq > last_seq_) return Event::kAccepted;
+  // Not newer by seq: a duplicate or a late one while a command is live; but once the
+  // bridge holds for want of a command, a command stamped after the last one accepted
+  // is the writer going on, whatever seq an earlier sample claimed.
+  if (!have_target_ && cmd.stamp_ns > last_stamp_ns_) return Event::kSeqResync;
+  return Event::kIgnoredOutOfOrder;
 }
 
 Event Supervisor::submit(const CommandInput& cmd, std::uint64_t now_ns) noexcept {
-  const Event verdict = check(cmd, now_ns);
+  Event verdict = check(cmd, now_ns);
+  if (verdict == Event::kNewIncarnation || verdict == Event::kSeqResync) {
+    counters_.add(verdict);
+    // A new writer starts from a hold: it knows nothing of the old one's motion. When the
+    // old one's commands have already run out, the bridge holds already.
+    if (verdict == Event::kNewIncarnation && have_target_) incarnation_hold_ = true;
+    verdict = Event::kAccepted;
+  }
   counters_.add(verdict);
   if (verdict == Event::kAccepted) {
     target_ = cmd;
@@ -102,7 +123,9 @@ Event Supervisor::submit(const CommandInput& cmd, std::uint64_t now_ns) noexcept
     have_target_ = true;
     deadline_holding_ = false;
     any_seq_ = true;
+    incarnation_ = cmd.incarnation;
     last_seq_ = cmd.seq;
+    last_stamp_ns_ = cmd.stamp_ns;
   }
   return verdict;
 }
@@ -262,7 +285,7 @@ TickOutput Supervisor::tick(std::uint64_t now_ns) noexcept {
       break;
   }
   out.send = true;
-  if (estop_ || !have_target_) {
+  if (estop_ || !have_target_ || std::exchange(incarnation_hold_, false)) {
     hold(out);
     return out;
   }

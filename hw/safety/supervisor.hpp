@@ -40,6 +40,7 @@ const char* to_string(Lifecycle l) noexcept;
 
 // A joint command as it comes off the network (hand/joint_command), not yet trusted.
 struct CommandInput {
+  std::uint64_t incarnation = 0;  // the writer's start-up draw; seq orders within it only
   std::uint64_t seq = 0;
   std::uint64_t stamp_ns = 0;  // command_pub_ns of its trace
   std::uint32_t model_hash = 0;
@@ -63,7 +64,12 @@ class Supervisor {
   Supervisor(Limits limits, SafetyConfig config);
 
   // A command from the network at local time now_ns. Returns the event it was counted
-  // as: kAccepted, or why it was rejected or ignored.
+  // as: kAccepted, or why it was rejected or ignored. Ordering (hw/PROTOCOL.md, "Command
+  // order"): seq must grow within an incarnation; a new incarnation is adopted from its
+  // first valid, fresh command, after one hold period; and while the bridge holds for
+  // want of a command, a fresh command stamped after the last accepted one re-anchors the
+  // sequence, so no single sample (seq 2^64-1 included) shuts the writer out for longer
+  // than the command deadline.
   Event submit(const CommandInput& cmd, std::uint64_t now_ns) noexcept;
   // A decoded, in-order state from the controller. False (and counted) when its joint
   // count or model hash is not ours.
@@ -89,6 +95,7 @@ class Supervisor {
 
  private:
   Event check(const CommandInput& cmd, std::uint64_t now_ns) const noexcept;
+  Event order(const CommandInput& cmd) const noexcept;
   void hold(TickOutput& out) noexcept;
   void forward(TickOutput& out) noexcept;
   void enter_fault(std::uint64_t now_ns) noexcept;
@@ -109,7 +116,10 @@ class Supervisor {
   bool have_target_ = false;
   bool deadline_holding_ = false;
   bool any_seq_ = false;
+  bool incarnation_hold_ = false;  // one hold period before a new incarnation's command
+  std::uint64_t incarnation_ = 0;
   std::uint64_t last_seq_ = 0;
+  std::uint64_t last_stamp_ns_ = 0;
   std::uint64_t target_rx_ns_ = 0;
   CommandInput target_;
 

@@ -16,6 +16,7 @@
 #include "common/json.hpp"
 #include "common/log.hpp"
 #include "services/launch/launch_spec.hpp"
+#include "services/launch/shm_zombies.hpp"
 #include "services/launch/supervisor.hpp"
 
 namespace launch = tweezers::launch;
@@ -107,8 +108,9 @@ int main(int argc, char** argv) {
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGCHLD}) sigaddset(&signals, s);
   sigprocmask(SIG_BLOCK, &signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  pid_t parent = -1;
   if (cli.has("exit-with-parent")) {
-    const pid_t parent = getppid();
+    parent = getppid();
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) raise(SIGTERM);  // it died before the request took effect
   }
@@ -172,7 +174,17 @@ int main(int argc, char** argv) {
   std::optional<common::IdlePoller> idle_poller;
   if (cli.has("idle-poll")) idle_poller.emplace(log);
   launch::Supervisor supervisor(spec, executables, signal_fd, log);
+  if (parent > 0) supervisor.set_parent(parent);
   const launch::LaunchResult result = supervisor.run();
+  if (parent > 0 && getppid() != parent) {
+    // The parent died (a SIGKILLed runner): its own Fast DDS segments and ports are left
+    // behind with nobody to remove them; our nodes have stopped and removed theirs.
+    const launch::ZombieClean z = launch::remove_fastdds_zombies();
+    log.info(
+        "the parent (pid %d) died: removed %d segments and %d ports of dead processes "
+        "from /dev/shm",
+        static_cast<int>(parent), z.segments, z.ports);
+  }
   for (const auto& p : result.processes) {
     log.info("%s: %s (started %d, restarted %d)", p.name.c_str(), p.last_status.c_str(), p.starts,
              p.restarts);

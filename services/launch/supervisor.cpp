@@ -228,7 +228,9 @@ bool Supervisor::spawn(Instance& inst) {
   ++inst.starts;
   std::string cmd;
   for (const auto& a : argv_strings) cmd += (cmd.empty() ? "" : " ") + a;
-  log_.info("started %s (pid %d): %s", p.name.c_str(), static_cast<int>(pid), cmd.c_str());
+  // t= is CLOCK_MONOTONIC, which a trial runner on this host compares with its own.
+  log_.info("started %s (pid %d) at t=%.6f s: %s", p.name.c_str(), static_cast<int>(pid),
+            static_cast<double>(inst.started_ns) / 1e9, cmd.c_str());
   return true;
 }
 
@@ -300,6 +302,9 @@ void Supervisor::handle_signals() {
       reap();
     } else if (!stopping_) {
       request_stop(std::string("received ") + strsignal(sig), 0);
+    } else if (parent_ > 0 && static_cast<pid_t>(info.ssi_pid) == parent_) {
+      log_.debug("%s again from the parent (pid %d): still stopping within the grace period",
+                 strsignal(sig), static_cast<int>(parent_));
     } else {
       kill_now_ = true;  // a second interrupt: do not wait out the grace period
     }
@@ -320,7 +325,9 @@ void Supervisor::reap() {
 
 void Supervisor::on_exit(Instance& inst, int status) {
   const ProcessSpec& p = *inst.spec;
-  const double uptime = static_cast<double>(monotonic_ns() - inst.started_ns) / 1e9;
+  const std::uint64_t now_ns = monotonic_ns();
+  const double uptime = static_cast<double>(now_ns - inst.started_ns) / 1e9;
+  const double t = static_cast<double>(now_ns) / 1e9;
   // Whatever it left behind in its group goes with it.
   kill(-inst.pid, SIGTERM);
   inst.pid = -1;
@@ -345,16 +352,16 @@ void Supervisor::on_exit(Instance& inst, int status) {
     const double delay = restart_delay_s(p, inst.restarts, spec_.max_backoff_s);
     inst.state = State::kWaitRestart;
     inst.restart_at_ns = monotonic_ns() + seconds_ns(delay);
-    log_.warn("%s %s after %.2f s; restart %d of %d in %.2f s", p.name.c_str(),
-              inst.last_status.c_str(), uptime, inst.restarts + 1, p.max_restarts, delay);
+    log_.warn("%s %s after %.2f s at t=%.6f s; restart %d of %d in %.2f s", p.name.c_str(),
+              inst.last_status.c_str(), uptime, t, inst.restarts + 1, p.max_restarts, delay);
     return;
   }
   inst.state = State::kDone;
   inst.failed = failed;
   if (failed) {
     exit_code_ = 1;
-    log_.error("%s %s after %.2f s%s", p.name.c_str(), inst.last_status.c_str(), uptime,
-               p.restart == RestartPolicy::kOnFailure ? " (no restarts left)" : "");
+    log_.error("%s %s after %.2f s at t=%.6f s%s", p.name.c_str(), inst.last_status.c_str(), uptime,
+               t, p.restart == RestartPolicy::kOnFailure ? " (no restarts left)" : "");
   } else {
     log_.info("%s %s after %.2f s", p.name.c_str(), inst.last_status.c_str(), uptime);
   }

@@ -43,6 +43,11 @@ class Supervisor {
 
   LaunchResult run();
 
+  // --exit-with-parent: the parent-death signal comes once for each thread of the dying
+  // parent (the kernel re-parents to its next live thread, and signals each time), so a
+  // signal sent by `parent` is never a second interrupt: it does not cut the grace short.
+  void set_parent(pid_t parent) { parent_ = parent; }
+
  private:
   enum class State { kIdle, kRunning, kWaitRestart, kDone };
   struct Instance {
@@ -88,6 +93,7 @@ class Supervisor {
   std::size_t name_width_ = 0;
   bool stopping_ = false;
   bool kill_now_ = false;
+  pid_t parent_ = -1;
   int exit_code_ = 0;
   std::string reason_;
 };

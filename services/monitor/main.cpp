@@ -15,6 +15,7 @@
 #include "common/log.hpp"
 #include "services/monitor/config.hpp"
 #include "services/monitor/http_server.hpp"
+#include "services/monitor/liveliness_log.hpp"
 #include "services/monitor/prometheus.hpp"
 #include "services/monitor/report.hpp"
 #include "services/monitor/topics.hpp"
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
     node.start_diagnostics();
     const std::uint64_t start_ns = common::monotonic_ns();
     monitor::ReportBuilder builder(config, start_ns);
+    monitor::LivelinessLog liveliness;
     const auto period =
         std::chrono::nanoseconds(static_cast<std::int64_t>(config.report_period_s * 1e9));
     for (std::uint64_t seq = 1;; ++seq) {
@@ -108,6 +110,13 @@ int main(int argc, char** argv) {
 
       monitor::Report report;
       const auto topics = watchers.topics();
+      for (const auto& e : liveliness.update(topics)) {
+        if (e.lost) {
+          log.warn("%s", monitor::describe(e).c_str());
+        } else {
+          log.info("%s", monitor::describe(e).c_str());
+        }
+      }
       auto nodes = watchers.nodes();
       watchers.with_stages([&](monitor::StageLatencies& stages) {
         report = builder.build(now, topics, stages, std::move(nodes), stop);

@@ -1,5 +1,7 @@
 #include "services/servo/config.hpp"
 
+#include <cstdio>
+
 #include <filesystem>
 
 #include "common/config.hpp"
@@ -31,6 +33,23 @@ Strategy parse_strategy(const std::string& s) {
 
 std::uint64_t ms_to_ns(double ms) {
   return static_cast<std::uint64_t>(ms * 1e6);
+}
+
+// Fresh means a few frame periods old at most: a servo that acts on older features
+// steers to where the grain was, and holds only long after the camera stopped.
+constexpr double kMaxFreshnessPeriods = 5.0;
+
+void check_freshness(const ConfigMap& root, const ConfigMap& fr, double rate_hz) {
+  const double limit_ms = kMaxFreshnessPeriods * 1e3 / rate_hz;
+  for (const char* key : {"max_feature_age_ms", "max_joint_age_ms"}) {
+    const double ms = fr.number(key, kPositive);
+    if (ms <= limit_ms) continue;
+    char what[256];
+    std::snprintf(what, sizeof what,
+                  "%g ms is more than %g periods of frame_rate_hz (%g Hz, %s: %g ms)", ms,
+                  kMaxFreshnessPeriods, rate_hz, root.where("frame_rate_hz").c_str(), limit_ms);
+    fr.fail(key, what);
+  }
 }
 
 }  // namespace
@@ -78,6 +97,7 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   const ConfigMap fr = root.map("freshness");
   c.freshness.max_feature_age_ns = ms_to_ns(fr.number("max_feature_age_ms", kPositive));
   c.freshness.max_joint_age_ns = ms_to_ns(fr.number("max_joint_age_ms", kPositive));
+  check_freshness(root, fr, rate);
 
   const ConfigMap st = root.map("strategy");
   c.strategy_table_clearance_m = st.number("table_clearance_m", kNonNegative);

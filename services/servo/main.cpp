@@ -21,6 +21,7 @@
 #include "services/runtime/shutdown.hpp"
 #include "services/servo/config.hpp"
 #include "services/servo/controller.hpp"
+#include "services/servo/incarnation.hpp"
 #include "services/servo/messages.hpp"
 
 namespace {
@@ -123,6 +124,9 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   bool acting = false;  // last command was a velocity command
   bool awaiting_first_features = false;
   std::uint64_t seq = 0;
+  // Every command of this process carries it (to_msg leaves it as set here).
+  cmd_msg.incarnation(servo::new_incarnation());
+  log.info("servo incarnation %016llx", static_cast<unsigned long long>(cmd_msg.incarnation()));
   const std::uint64_t wait_ns = config.freshness.max_feature_age_ns;
   std::uint64_t last_input_ns = common::monotonic_ns();  // features or a trial message
   // --camera-rate 0 is lockstep simulation: time is the image clock (the frames' own

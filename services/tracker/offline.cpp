@@ -12,6 +12,7 @@
 #include <opencv2/videoio.hpp>
 #include <utility>
 
+#include "common/file_check.hpp"
 #include "common/json.hpp"
 
 namespace tweezers::tracker {
@@ -205,9 +206,8 @@ OfflineSummary run_images(Tracker& tracker, const std::vector<std::string>& path
     frame.index = i;
     frame.source = paths[i];
     frame.stamp_ns = i * period_ns;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(paths[i], ec)) {
-      frame.error = "no such file";
+    if (const std::string why = common::not_a_file_reason(paths[i]); !why.empty()) {
+      frame.error = why;
     } else {
       std::ifstream in(paths[i], std::ios::binary);
       const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
@@ -232,13 +232,13 @@ OfflineSummary run_video(Tracker& tracker, const std::string& path, std::uint64_
                          std::uint32_t exposure_us) {
   OfflineSummary summary;
   cv::VideoCapture capture;
-  std::error_code ec;
-  const bool exists = std::filesystem::is_regular_file(path, ec);
+  const std::string why = common::not_a_file_reason(path);
+  const bool exists = why.empty();
   if (exists) capture.open(path);
   if (!exists || !capture.isOpened()) {
     OfflineFrame frame;
     frame.source = path;
-    frame.error = exists ? "cannot open video (unsupported or corrupt)" : "no such file";
+    frame.error = exists ? "cannot open video (unsupported or corrupt)" : why;
     summary.frames = summary.failed = 1;
     sink(frame);
     return summary;

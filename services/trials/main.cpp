@@ -185,6 +185,7 @@ class Runner {
     start.seed(seed);
     start.stamp_ns(monotonic_ns());
     const std::uint64_t t0 = monotonic_ns();
+    r.started_ns = t0;
     trial_.write(start);
     const std::uint64_t end = t0 + static_cast<std::uint64_t>(o_.trial_timeout_s * 1e9);
     msgs::GroundTruth g;
@@ -664,7 +665,15 @@ int main(int argc, char** argv) {
                  tweezers::common::summarize(floor_us),
                  floor_priority.load(),
                  o.idle_poll};
-    const std::string json = format_json(info, summaries, all_records, plots);
+    // The launcher's restarts (not known when attached to a running pipeline).
+    std::optional<RestartReport> restarts;
+    if (pipeline) {
+      restarts = read_launch_log(o.out_dir + "/pipeline.log");
+      mark_restart_overlaps(*restarts, all_records);
+    }
+    const double run_t0_s = static_cast<double>(run_t0) / 1e9;
+    const std::string json =
+        format_json(info, summaries, all_records, plots, restarts ? &*restarts : nullptr, run_t0_s);
     {
       std::ofstream f(o.out_dir + "/report.json");
       f << json << "\n";
@@ -673,7 +682,8 @@ int main(int argc, char** argv) {
     if (o.json) {
       std::puts(json.c_str());
     } else {
-      std::printf("%s%s", format_table(summaries).c_str(), format_timer_floor(info).c_str());
+      std::printf("%s%s%s", format_table(summaries).c_str(), format_timer_floor(info).c_str(),
+                  restarts ? format_restarts(*restarts, run_t0_s).c_str() : "");
       std::printf("mode: %s, seed %llu; report %s/report.json; plots:",
                   o.realtime ? "realtime" : "lockstep", static_cast<unsigned long long>(o.seed),
                   o.out_dir.c_str());

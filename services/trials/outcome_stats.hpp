@@ -29,6 +29,8 @@ struct TrialRecord {
   double time_to_grasp_s = -1.0;  // from first sight of the target; grasped trials only
   double wall_s = 0.0;            // how long the trial took to run
   std::uint64_t frames = 0;       // frames the sim published in the trial
+  std::uint64_t started_ns = 0;   // CLOCK_MONOTONIC at its start
+  bool restart_overlap = false;   // a pipeline process was down during it (restarts.hpp)
 };
 
 struct Interval {

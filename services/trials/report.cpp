@@ -92,7 +92,8 @@ std::string format_timer_floor(const RunInfo& info) {
 
 std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>& summaries,
                         const std::vector<std::pair<std::string, std::vector<TrialRecord>>>& trials,
-                        const std::vector<std::string>& plots) {
+                        const std::vector<std::string>& plots, const RestartReport* restarts,
+                        double restarts_t0_s) {
   common::JsonWriter j;
   j.begin_object();
   j.key("seed").value(info.base_seed).key("mode").value(info.realtime ? "realtime" : "lockstep");
@@ -153,11 +154,16 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
       j.begin_object().key("scenario").value(scenario).key("trial_id").value(r.trial_id);
       j.key("seed").value(r.seed).key("outcome").value(outcome_name(r.outcome));
       j.key("time_to_grasp_ms").value(r.time_to_grasp_s >= 0 ? r.time_to_grasp_s * 1e3 : -1.0);
-      j.key("wall_s").value(r.wall_s).end_object();
+      j.key("wall_s").value(r.wall_s).key("restart_overlap").value(r.restart_overlap);
+      j.end_object();
     }
   }
   j.end_array();
   j.key("plots").array(plots);
+  if (restarts) {
+    j.key("restarts");
+    restarts_json(j, *restarts, restarts_t0_s);
+  }
   j.end_object();
   return j.str();
 }

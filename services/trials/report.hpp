@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "services/trials/outcome_stats.hpp"
+#include "services/trials/restarts.hpp"
 
 namespace tweezers::trials {
 
@@ -28,6 +29,7 @@ std::string format_table(const std::vector<ScenarioSummary>& summaries);
 std::string format_timer_floor(const RunInfo& info);
 std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>& summaries,
                         const std::vector<std::pair<std::string, std::vector<TrialRecord>>>& trials,
-                        const std::vector<std::string>& plots);
+                        const std::vector<std::string>& plots,
+                        const RestartReport* restarts = nullptr, double restarts_t0_s = 0.0);
 
 }  // namespace tweezers::trials

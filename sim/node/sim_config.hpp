@@ -20,6 +20,8 @@ struct SimConfig {
   std::uint64_t servo_ready_timeout_ns = 500'000'000;
   // Real time: a command written longer ago than this is not applied (counted stale).
   std::uint64_t realtime_command_max_age_ns = 50'000'000;
+  // Real time: no command applied for this long holds the hand (<= the max age).
+  std::uint64_t realtime_command_deadline_ns = 20'000'000;
   WorldParams world;
 };
 

@@ -95,6 +95,7 @@ class SimNode {
         rejected_(node_.counter("sim.commands_rejected")),
         lockstep_misses_(node_.counter("sim.lockstep_misses")),
         stale_(node_.counter("sim.commands_stale")),
+        deadline_holds_(node_.counter("sim.deadline_holds")),
         loan_failures_(node_.counter("sim.frame_loan_failures")),
         frames_published_(node_.counter("sim.frames_published")),
         ticks_skipped_(node_.counter("sim.realtime_ticks_skipped")),
@@ -207,6 +208,7 @@ class SimNode {
     hand_.grip_force = config_.world.initial_grip_force;
     hand_.close = false;
     world_.set_command(hand_);
+    command_live_ = false;
     last_applied_ = msgs::Trace{};
     trials_run_.add();
     misses_at_start_ = lockstep_misses_.get();
@@ -566,7 +568,21 @@ class SimNode {
     // stepping is the simulation catching up, not a delay of the hand.
     const double at_s = static_cast<double>(now - trial_start_ns_) / 1e9;
     world_.run_until(std::min(at_s, static_cast<double>(tick_) * tick_s_));
-    apply(c, now);
+    if (apply(c, now)) {
+      command_live_ = true;
+      command_rx_ns_ = now;
+    }
+  }
+
+  // Real time, as the bridge: no command applied for the deadline holds the hand (the
+  // grip kept), instead of following the last velocity for ever when the servo dies.
+  void hold_if_silent(std::uint64_t now_ns) {
+    if (!command_live_ || now_ns - command_rx_ns_ <= config_.realtime_command_deadline_ns) return;
+    command_live_ = false;
+    hand_.mode = CommandMode::kHold;
+    hand_.qdot_d.setZero();
+    world_.set_command(hand_);
+    deadline_holds_.add();
   }
 
   // One loop for the node's life, as the cell's devices stream: joint states at ~1 kHz
@@ -598,6 +614,7 @@ class SimNode {
         out.reset();
         if (running_) {
           world_.run_until(static_cast<double>(tick_) * tick_s_);
+          hold_if_silent(monotonic_ns());
           watch_servo_status();
           if (trial_over()) {
             finish_trial();
@@ -649,6 +666,7 @@ class SimNode {
   rt::NamedCounter& rejected_;
   rt::NamedCounter& lockstep_misses_;
   rt::NamedCounter& stale_;
+  rt::NamedCounter& deadline_holds_;
   rt::NamedCounter& loan_failures_;
   rt::NamedCounter& frames_published_;
   rt::NamedCounter& ticks_skipped_;
@@ -675,6 +693,8 @@ class SimNode {
   double fps_ = 500.0;  // this trial's frame rate
   bool warned_fps_ = false;
   bool servo_failed_ = false;
+  bool command_live_ = false;  // real time: a command applied within the deadline
+  std::uint64_t command_rx_ns_ = 0;
   std::uint64_t trial_id_ = 0;
   std::uint64_t seed_ = 0;
   std::uint64_t frame_index_ = 0;

@@ -104,3 +104,40 @@ TEST(Config, FileErrorsNameTheFile) {
   }
   std::remove(path.c_str());
 }
+
+TEST(Config, DuplicateKeyIsRefusedNamingBothLines) {
+  const std::string e = error_of("law:\n  gain: 45\n  gain: -1\n",
+                                 [](const ConfigMap& m) { m.map("law").number("gain"); });
+  EXPECT_NE(e.find("svc.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("'law.gain' appears twice (first at line 2)"), std::string::npos) << e;
+  const std::string top = error_of("rate_hz: 1\nrate_hz: 2\n", [](const ConfigMap&) {});
+  EXPECT_NE(top.find("svc.yaml:2: key 'rate_hz' appears twice"), std::string::npos) << top;
+  const std::string listed =
+      error_of("processes:\n  - name: a\n    name: b\n", [](const ConfigMap&) {});
+  EXPECT_NE(listed.find("'processes[0].name' appears twice"), std::string::npos) << listed;
+  // The same key in two maps is not a duplicate.
+  EXPECT_EQ(error_of("a:\n  x: 1\nb:\n  x: 2\n",
+                     [](const ConfigMap& m) {
+                       m.map("a").number("x");
+                       m.map("b").number("x");
+                     }),
+            "");
+}
+
+TEST(Config, ADirectoryIsNotReportedAsAMissingFile) {
+  const std::string dir = ::testing::TempDir();
+  try {
+    ConfigMap::load_file(dir);
+    FAIL() << "a directory loaded as a configuration";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("a directory, not a file"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("no such file"), std::string::npos) << msg;
+  }
+  try {
+    ConfigMap::load_file("/nonexistent/x.yaml");
+    FAIL() << "a missing file loaded";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
+  }
+}

@@ -94,6 +94,32 @@ TEST(HwConfig, OutOfRangeValuesAreRefused) {
             std::string::npos);
 }
 
+TEST(HwConfig, ADeadlineLongerThanTheMaxAgeIsRefusedNamingBothKeys) {
+  EditedConfig c("hw_bridge.yaml", "command_deadline_ms: 10", "command_deadline_ms: 5000");
+  const std::string what = error_of([&] { bridge::BridgeConfig::load(c.path()); });
+  EXPECT_NE(what.find(c.path() + ":"), std::string::npos) << what;
+  EXPECT_NE(what.find("safety.command_deadline_ms"), std::string::npos) << what;
+  EXPECT_NE(what.find("safety.max_command_age_ms"), std::string::npos) << what;
+}
+
+TEST(HwConfig, AMaxAgeLongerThanTheControllerWatchdogIsRefusedNamingBothKeys) {
+  EditedConfig c("hw_bridge.yaml", "max_command_age_ms: 20", "max_command_age_ms: 50");
+  const std::string what = error_of([&] { bridge::BridgeConfig::load(c.path()); });
+  EXPECT_NE(what.find(c.path() + ":"), std::string::npos) << what;
+  EXPECT_NE(what.find("safety.max_command_age_ms"), std::string::npos) << what;
+  EXPECT_NE(what.find("controller.watchdog_ms"), std::string::npos) << what;
+  // At the limits both rules hold.
+  EditedConfig equal("hw_bridge.yaml", "command_deadline_ms: 10", "command_deadline_ms: 20");
+  EXPECT_EQ(bridge::BridgeConfig::load(equal.path()).safety.command_deadline_ns, 20'000'000U);
+}
+
+TEST(HwConfig, TheShippedBridgeAgesWithinTheShippedEmulatorWatchdog) {
+  const auto b = bridge::BridgeConfig::load(services() + "hw_bridge.yaml");
+  const auto e = emulator::EmulatorConfig::load(services() + "hw_emulator.yaml");
+  EXPECT_EQ(b.controller_watchdog_ns, e.command_timeout_ns);
+  EXPECT_LE(b.safety.max_command_age_ns, e.command_timeout_ns);
+}
+
 TEST(HwConfig, AccelerationForAJointThatDoesNotExist) {
   EditedConfig c("hw_bridge.yaml", "  slider: 40.0", "  slider: 40.0\n  elbow: 10.0");
   const auto config = bridge::BridgeConfig::load(c.path());

@@ -1,4 +1,4 @@
-tweezers_add_test(NAME test_launch_spec SOURCES test_launch_spec.cpp
+tweezers_add_test(NAME test_launch_spec SOURCES test_launch_spec.cpp test_shm_zombies.cpp
   DEPS tweezers::launch LABELS unit)
 
 # Runs the real tweezers-launch binary on /bin/sh scripts.

@@ -456,3 +456,51 @@ TEST_F(LaunchProcesses, IdlePollRunsASchedIdleSpinnerPerCpuInTheLauncherOnly) {
 }
 
 }  // namespace
+
+// The parent-death signal arrives once per thread of a dying parent: the thread that
+// started the launcher ends (the first SIGTERM), and the parent's pid signals again
+// within the grace period. Neither cuts the grace short: the child, which takes a
+// second to stop on SIGTERM, ends by itself and is not SIGKILLed.
+TEST_F(LaunchProcesses, ARepeatedParentDeathSignalIsNotASecondInterrupt) {
+  const auto file =
+      write("l.yaml",
+            "grace_period_s: 5\nprocesses:\n"
+            "  - name: slow\n    executable: /bin/sh\n    dds: false\n"
+            "    args: [\"-c\", \"trap 'sleep 1; echo stopped; exit 0' TERM; echo $$ > " +
+                (dir_ / "s").string() + "; while true; do sleep 0.05; done\"]\n");
+  std::thread starter([&] {
+    start({file.string(), "--exit-with-parent", "--log-level", "debug"});
+    // The launcher must have asked for the signal before this thread ends.
+    wait_until([&] { return read_pid(dir_ / "s") > 0; }, std::chrono::seconds(10));
+  });
+  starter.join();
+  const pid_t s = read_pid(dir_ / "s");
+  ASSERT_GT(s, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  kill(pid_, SIGTERM);  // the parent's pid again, as from its next dying thread
+  EXPECT_EQ(finish(), 0) << err_;
+  EXPECT_NE(out_.find("slow | stopped"), std::string::npos) << out_ << err_;
+  EXPECT_EQ(err_.find("second interrupt"), std::string::npos) << err_;
+  EXPECT_EQ(err_.find("killing it"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("slow exited with status 0"), std::string::npos) << err_;
+  // Both signals came: the thread's end, then the pid's.
+  EXPECT_NE(err_.find("again from the parent"), std::string::npos) << err_;
+  EXPECT_FALSE(alive(s));
+}
+
+// Any other sender's second signal still kills at once.
+TEST_F(LaunchProcesses, ASecondInterruptFromElsewhereKillsAtOnce) {
+  const auto file = write("l.yaml",
+                          "grace_period_s: 5\nprocesses:\n"
+                          "  - name: slow\n    executable: /bin/sh\n    dds: false\n"
+                          "    args: [\"-c\", \"trap 'sleep 3; exit 0' TERM; echo $$ > " +
+                              (dir_ / "s").string() + "; while true; do sleep 0.05; done\"]\n");
+  start({file.string(), "--exit-with-parent"});
+  ASSERT_TRUE(wait_until([&] { return read_pid(dir_ / "s") > 0; }, std::chrono::seconds(10)));
+  kill(pid_, SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // From another process: a shell's kill.
+  ASSERT_EQ(std::system(("kill -INT " + std::to_string(pid_)).c_str()), 0);
+  EXPECT_EQ(finish(), 0) << err_;
+  EXPECT_NE(err_.find("second interrupt"), std::string::npos) << err_;
+}

@@ -32,3 +32,17 @@ tweezers_add_test(NAME test_pipeline_tracker_kill DDS SOURCES test_tracker_kill.
 tweezers_add_test(NAME test_pipeline_fault_drop DDS SOURCES test_fault_drop.cpp
   DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 240)
 set_tests_properties(test_pipeline_tracker_kill test_pipeline_fault_drop PROPERTIES RUN_SERIAL TRUE)
+
+# A SIGKILLed trial runner: its pipeline stops by SIGTERM and leaves nothing in /dev/shm.
+tweezers_add_test(NAME test_pipeline_runner_sigkill DDS SOURCES test_runner_sigkill.cpp
+  DEPS tweezers::common LABELS integration TIMEOUT 180)
+add_dependencies(test_pipeline_runner_sigkill tweezers-trials tweezers-launch tweezers-sim
+  tweezers-tracker tweezers-servo tweezers-monitor)
+set_tests_properties(test_pipeline_runner_sigkill PROPERTIES RUN_SERIAL TRUE)
+
+# A process killed mid-run: its restart count and times in report.json, trials marked.
+tweezers_add_test(NAME test_pipeline_report_restarts DDS SOURCES test_report_restarts.cpp
+  DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 300)
+add_dependencies(test_pipeline_report_restarts tweezers-trials tweezers-launch tweezers-sim
+  tweezers-tracker tweezers-servo tweezers-monitor)
+set_tests_properties(test_pipeline_report_restarts PROPERTIES RUN_SERIAL TRUE)

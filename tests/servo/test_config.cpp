@@ -54,5 +54,19 @@ TEST(ServoConfig, RefusesBadValuesNamingTheKey) {
   expect_refused(shipped_with("feedforward: true", "feedforward: true\n  gian: 3"), "gian");
 }
 
+TEST(ServoConfig, FreshnessOfMoreThanAFewFramePeriodsIsRefusedNamingBothKeys) {
+  // 500 Hz: five periods are 10 ms.
+  expect_refused(shipped_with("max_feature_age_ms: 6.0", "max_feature_age_ms: 10.5"),
+                 "freshness.max_feature_age_ms");
+  expect_refused(shipped_with("max_feature_age_ms: 6.0", "max_feature_age_ms: 10.5"),
+                 "frame_rate_hz");
+  expect_refused(shipped_with("max_joint_age_ms: 5.0", "max_joint_age_ms: 50.0"),
+                 "freshness.max_joint_age_ms");
+  expect_refused(shipped_with("frame_rate_hz: 500", "frame_rate_hz: 1000"),
+                 "freshness.max_feature_age_ms");
+  EXPECT_NO_THROW(load_servo_config(common::ConfigMap::load_string(
+      shipped_with("max_feature_age_ms: 6.0", "max_feature_age_ms: 10.0"), "servo-test.yaml")));
+}
+
 }  // namespace
 }  // namespace tweezers::servo

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <cmath>
 #include <vector>
 
@@ -83,6 +86,41 @@ TEST(SimConfig, BadWorldKeyIsRefusedWithFileAndKey) {
     EXPECT_NE(what.find("sim_bad.yaml:"), std::string::npos) << what;
     EXPECT_NE(what.find("flip_spe"), std::string::npos) << what;
   }
+}
+
+// The shipped sim.yaml with one edit, in a temporary file (paths made absolute).
+std::string edited_sim_yaml(const std::string& from, const std::string& to,
+                            const std::string& name) {
+  std::ifstream in(testing::source_dir() + "/config/services/sim.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string abs = testing::source_dir() + "/config/";
+  for (auto pos = text.find("../"); pos != std::string::npos; pos = text.find("../")) {
+    text.replace(pos, 3, abs);
+  }
+  const auto at = text.find(from);
+  if (at == std::string::npos) return "";
+  text.replace(at, from.size(), to);
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SimConfig, ACommandDeadlineLongerThanTheMaxAgeIsRefusedNamingBothKeys) {
+  const std::string path = edited_sim_yaml("realtime_command_deadline_ms: 20",
+                                           "realtime_command_deadline_ms: 60", "sim_timing.yaml");
+  ASSERT_FALSE(path.empty());
+  try {
+    load_sim_config(path);
+    FAIL() << "accepted a deadline longer than the max age";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sim_timing.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("realtime_command_deadline_ms"), std::string::npos) << what;
+    EXPECT_NE(what.find("realtime_command_max_age_ms"), std::string::npos) << what;
+  }
+  const std::string equal = edited_sim_yaml("realtime_command_deadline_ms: 20",
+                                            "realtime_command_deadline_ms: 50", "sim_equal.yaml");
+  EXPECT_EQ(load_sim_config(equal).realtime_command_deadline_ns, 50'000'000U);
 }
 
 }  // namespace

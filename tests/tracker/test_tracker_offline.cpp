@@ -220,5 +220,20 @@ TEST(TrackerOffline, ExecutableExitsNonZeroAfterABadFileButPrintsEveryFrame) {
   EXPECT_EQ(WEXITSTATUS(ok), 0);
 }
 
+TEST(TrackerOffline, ADirectoryGivenAsAnImageOrVideoIsNamedAsOne) {
+  TempDir dir;
+  fs::create_directories(dir.file("frames.png"));
+  Tracker tracker(TrackerConfig{});
+  std::vector<OfflineFrame> frames;
+  const auto sink = [&](const OfflineFrame& f) { frames.push_back(f); };
+  run_images(tracker, {dir.file("frames.png")}, 1'000'000, sink);
+  run_video(tracker, dir.path.string(), 1'000'000, sink);
+  ASSERT_EQ(frames.size(), 2U);
+  for (const auto& f : frames) {
+    EXPECT_FALSE(f.ok);
+    EXPECT_EQ(f.error, "a directory, not a file") << f.source;
+  }
+}
+
 }  // namespace
 }  // namespace tweezers::tracker

@@ -1,0 +1,14 @@
+#pragma once
+// Duplicate keys in a YAML document, which yaml-cpp accepts and resolves to the first
+// value: "gain: 45" then "gain: -1" would run with 45 and say nothing.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace tweezers::common {
+
+// Throws ConfigError "FILE:LINE: key 'a.b' appears twice (first at line N)" for the first
+// map key, at any depth (lists included), that repeats in its map.
+void refuse_duplicate_keys(const YAML::Node& root, const std::string& file);
+
+}  // namespace tweezers::common
