@@ -24,7 +24,7 @@ target:
   min_quality: 0.3
 
 tip:
-  from: left             # the border the tweezers enter from (the hand is at -x)
+  from: auto             # the border the tweezers enter from: auto (the silhouette's end nearer a border), left, right, top, bottom
   sections: 10           # cross-sections behind the tip that refine the long axis
   section_start_px: 3
   section_spacing_px: 2
@@ -38,11 +38,19 @@ tip:
     max_radius_px: 8
 
 filter:
-  alpha: 0.6             # alpha-beta gains (stable for 0 < beta < 4 - 2 alpha)
-  beta: 0.2
+  # A constant-acceleration Kalman filter per feature (services/tracker/README.md: the
+  # step and ramp responses these values give).
   predict_s: 0.0         # report positions this far ahead of the exposure (pipeline latency)
   nominal_dt_s: 0.001    # frame period assumed when stamps do not advance
-  gate_px: 20            # a larger jump restarts the filter
+  target_jerk_px_s3: 2.0e7  # process noise: rms jerk of the target's image motion
+  tip_jerk_px_s3: 1.0e8     # and of the tip's (the hand moves it)
+  max_speed_px_s: 25000     # a new track's velocity is unknown up to this (its second frame's gate)
+  max_accel_px_s2: 2.0e6
+  gate_nis: 16           # innovations beyond this NIS (chi-square, 2 dof) are not fused
+  jump_frames: 2         # this many rejected measurements in a row restart the track there
+  coast_frames: 3        # frames without a measurement before the track counts as lost
+  target_min_sd_px: 0.015   # floors of a measurement's standard deviation per axis
+  tip_min_sd_px: 0.08
 
 # The camera/frame deadline is not set here: every node derives it from --camera-rate
 # (services/runtime/deadlines.hpp), so the tracker requests what the sim or the frame

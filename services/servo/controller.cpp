@@ -75,7 +75,8 @@ bool finite_state(const JointStateIn& s, int n) noexcept {
 }
 
 bool finite_point(const ImagePoint& p) noexcept {
-  return std::isfinite(p.u) && std::isfinite(p.v) && std::isfinite(p.du) && std::isfinite(p.dv);
+  return std::isfinite(p.u) && std::isfinite(p.v) && std::isfinite(p.du) && std::isfinite(p.dv) &&
+         std::isfinite(p.sd_px) && p.sd_px >= 0.0;
 }
 
 }  // namespace

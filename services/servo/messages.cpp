@@ -6,7 +6,7 @@ namespace tweezers::servo {
 
 namespace {
 ImagePoint point(const msgs::ImagePoint& p) noexcept {
-  return {p.valid(), p.u(), p.v(), p.du(), p.dv()};
+  return {p.valid(), p.u(), p.v(), p.du(), p.dv(), p.position_sd_px()};
 }
 msgs::Strategy to_msg(Strategy s) noexcept {
   switch (s) {

@@ -34,6 +34,7 @@ struct ImagePoint {
   double v = 0.0;
   double du = 0.0;
   double dv = 0.0;
+  double sd_px = 0.0;  // the tracker's 1-sigma position uncertainty per axis
 };
 
 // vision/features, reduced to what the servo uses.

@@ -1,6 +1,7 @@
 # The DDS-free algorithm library: plain images in, plain features out.
 tweezers_add_library(NAME tracker
-  SOURCES config.cpp acquisition.cpp fit.cpp target.cpp tip.cpp marker.cpp tracker.cpp
+  SOURCES config.cpp acquisition.cpp fit.cpp target.cpp tip.cpp marker.cpp filter.cpp track.cpp
+          tracker.cpp
   PUBLIC_DEPS tweezers::common)
 
 # Offline runs over image files and videos (OpenCV decodes them).

@@ -17,9 +17,18 @@ constexpr int kTipWalkHalfWidth = 3;
 // How many scan rows ahead of the one being read the next ones are prefetched.
 constexpr int kPrefetchRows = 2;
 
-// Unit vector pointing away from the border the tweezers enter from.
+// Distance from (x, y) to the nearest border of the image.
+double border_distance(const ImageView& img, double x, double y) {
+  return std::min(std::min(x, img.width - 1.0 - x), std::min(y, img.height - 1.0 - y));
+}
+
+// Unit vector pointing away from the border the tweezers enter from (kAuto: none).
 void away_from(Side side, double& x, double& y) {
   switch (side) {
+    case Side::kAuto:
+      x = 1;
+      y = 0;
+      break;
     case Side::kLeft:
       x = 1;
       y = 0;
@@ -340,29 +349,45 @@ void Acquirer::pick_tweezers(const ImageView& img, int runs, int blobs,
   const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
   double ax = std::cos(angle);
   double ay = std::sin(angle);
-  double wx = 0;
-  double wy = 0;
-  away_from(tip_.from, wx, wy);
-  if (ax * wx + ay * wy < 0.0) {
-    ax = -ax;
-    ay = -ay;
-  }
-  // The member sample farthest along the axis is an end of one of the blob's runs.
+  // The member samples farthest along the axis either way are ends of the blob's runs.
   const int s = acq_.subsample;
   const int root_id = -(best + 2);
-  double best_proj = -1e300;
+  double hi = -1e300, lo = 1e300;
+  double hi_x = 0, hi_y = 0, lo_x = 0, lo_y = 0;
   for (int i = 0; i < runs; ++i) {
     if (parent_[static_cast<std::size_t>(find(i))] != root_id) continue;
     const Run& r = runs_[static_cast<std::size_t>(i)];
     for (const int gx : {r.x0, r.x1}) {
       const double proj = (gx * s - mx) * ax + (r.y * s - my) * ay;
-      if (proj > best_proj) {
-        best_proj = proj;
-        out.tweezers.tip_x = gx * s;
-        out.tweezers.tip_y = r.y * s;
+      if (proj > hi) {
+        hi = proj;
+        hi_x = gx * s;
+        hi_y = r.y * s;
+      }
+      if (proj < lo) {
+        lo = proj;
+        lo_x = gx * s;
+        lo_y = r.y * s;
       }
     }
   }
+  bool flip = false;
+  if (tip_.from == Side::kAuto) {
+    // The tweezers come in from outside the view: their base is the end nearer a border.
+    flip = border_distance(img, hi_x, hi_y) < border_distance(img, lo_x, lo_y);
+  } else {
+    double wx = 0;
+    double wy = 0;
+    away_from(tip_.from, wx, wy);
+    flip = ax * wx + ay * wy < 0.0;
+  }
+  if (flip) {
+    ax = -ax;
+    ay = -ay;
+  }
+  const double best_proj = flip ? -lo : hi;
+  out.tweezers.tip_x = flip ? lo_x : hi_x;
+  out.tweezers.tip_y = flip ? lo_y : hi_y;
   // A tapered tip narrower than the scan step slips between the scanned pixels, so the
   // scan's extreme can lie far behind the real tip: follow the axis at full resolution
   // while the silhouette stays dark across a few pixels of the midline.

@@ -39,8 +39,9 @@ void read_target(const ConfigMap& m, TargetConfig& c) {
 }
 
 void read_tip(const ConfigMap& m, TipConfig& c) {
-  const std::string from = m.choice_or("from", "left", {"left", "right", "top", "bottom"});
-  c.from = from == "left"    ? Side::kLeft
+  const std::string from = m.choice_or("from", "auto", {"auto", "left", "right", "top", "bottom"});
+  c.from = from == "auto"    ? Side::kAuto
+           : from == "left"  ? Side::kLeft
            : from == "right" ? Side::kRight
            : from == "top"   ? Side::kTop
                              : Side::kBottom;
@@ -66,15 +67,19 @@ void read_tip(const ConfigMap& m, TipConfig& c) {
 }
 
 void read_filter(const ConfigMap& m, FilterConfig& c) {
-  c.alpha = m.number_or("alpha", c.alpha, Bounds{.min = 0.0, .max = 1.0, .min_exclusive = true});
-  c.beta = m.number_or("beta", c.beta, Bounds{.min = 0.0, .max = 2.0, .min_exclusive = true});
-  // Jury's criterion for the alpha-beta filter's stability.
-  if (c.beta >= 4.0 - 2.0 * c.alpha)
-    m.fail("beta", "must be below 4 - 2 * alpha (unstable filter)");
   c.predict_s = m.number_or("predict_s", c.predict_s, Bounds{.min = 0.0, .max = 0.1});
   c.nominal_dt_s = m.number_or("nominal_dt_s", c.nominal_dt_s,
                                Bounds{.min = 0.0, .max = 1.0, .min_exclusive = true});
-  c.gate_px = read_positive(m, "gate_px", c.gate_px);
+  c.target_jerk_px_s3 = read_positive(m, "target_jerk_px_s3", c.target_jerk_px_s3);
+  c.tip_jerk_px_s3 = read_positive(m, "tip_jerk_px_s3", c.tip_jerk_px_s3);
+  c.max_speed_px_s = read_positive(m, "max_speed_px_s", c.max_speed_px_s);
+  c.max_accel_px_s2 = read_positive(m, "max_accel_px_s2", c.max_accel_px_s2);
+  // Below ~6 (95 %) the gate rejects good measurements every few dozen frames.
+  c.gate_nis = m.number_or("gate_nis", c.gate_nis, Bounds{.min = 6.0, .max = 1e6});
+  c.jump_frames = read_int(m, "jump_frames", c.jump_frames, 1, 100);
+  c.coast_frames = read_int(m, "coast_frames", c.coast_frames, 0, 1000);
+  c.target_min_sd_px = read_positive(m, "target_min_sd_px", c.target_min_sd_px);
+  c.tip_min_sd_px = read_positive(m, "tip_min_sd_px", c.tip_min_sd_px);
 }
 
 }  // namespace

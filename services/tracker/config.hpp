@@ -9,8 +9,9 @@
 namespace tweezers::tracker {
 
 // Which image border the tweezers enter from: the tip is the silhouette's extreme point
-// along its long axis, on the side away from this border.
-enum class Side { kLeft, kRight, kTop, kBottom };
+// along its long axis, on the side away from this border. kAuto: found in each
+// acquisition from the image (the silhouette's end nearer a border is its base).
+enum class Side { kAuto, kLeft, kRight, kTop, kBottom };
 
 // The acquisition's default scan step: the largest that still puts a sample inside every
 // target of min_radius_px (the largest circle between the points of a square grid has
@@ -39,7 +40,7 @@ struct TargetConfig {
 };
 
 struct TipConfig {
-  Side from = Side::kLeft;
+  Side from = Side::kAuto;
   int sections = 10;              // cross-sections behind the tip that give the axis
   double section_start_px = 3.0;  // first cross-section's distance behind the tip
   double section_spacing_px = 2.0;
@@ -54,12 +55,25 @@ struct TipConfig {
   double marker_max_radius_px = 8.0;
 };
 
+// The constant-acceleration Kalman filter of each feature (filter.hpp, track.hpp).
 struct FilterConfig {
-  double alpha = 0.6;  // alpha-beta filter gains (0 < alpha <= 1, 0 < beta < 4 - 2 alpha)
-  double beta = 0.2;
   double predict_s = 0.0;       // reported positions are predicted this far ahead (latency)
   double nominal_dt_s = 0.001;  // used when stamps do not advance (offline sequences)
-  double gate_px = 20.0;        // a jump larger than this restarts the filter
+  // Process noise: the rms jerk each feature's motion is expected to have [px/s^3]. Larger
+  // follows changes of acceleration faster, smaller smooths more (services/tracker/README.md).
+  double target_jerk_px_s3 = 2.0e7;
+  double tip_jerk_px_s3 = 1.0e8;
+  // A new track's velocity and acceleration are unknown up to these (the gate of its
+  // second frame).
+  double max_speed_px_s = 25000.0;
+  double max_accel_px_s2 = 2.0e6;
+  // Innovations with a larger NIS (chi-square, 2 degrees of freedom) are not fused;
+  // 16 rejects about 1 in 3000 consistent measurements.
+  double gate_nis = 16.0;
+  int jump_frames = 2;   // consecutive rejected measurements that restart the track there
+  int coast_frames = 3;  // frames without a measurement after which the track is lost
+  double target_min_sd_px = 0.015;  // floor of a measurement's standard deviation per axis
+  double tip_min_sd_px = 0.08;
 };
 
 struct TrackerConfig {

@@ -1,80 +1,55 @@
 #pragma once
-// An alpha-beta filter per image point: smooths the measured position, estimates the
-// image velocity, and predicts across the pipeline's latency. Stamps come from the
-// frames, so an irregular frame rate gives the right velocity.
-#include <cmath>
+// A constant-acceleration Kalman filter per image point (state u, du, ddu and v, dv, ddv;
+// white jerk as the process noise; both axes share one covariance since their noise is
+// the same). Each measurement brings its own standard deviation (from its fit's
+// residuals). An innovation whose normalised square (NIS, chi-square with 2 degrees of
+// freedom) exceeds the gate is not fused: the caller decides whether the track jumped.
+// Stamps come from the frames, so an irregular frame rate gives the right velocity.
+// Everything is noexcept and fixed-size.
+#include <array>
 #include <cstdint>
 
 #include "services/tracker/config.hpp"
 
 namespace tweezers::tracker {
 
-class AlphaBeta2d {
+class KalmanCa2d {
  public:
-  explicit AlphaBeta2d(const FilterConfig& config) : c_(config) {}
+  // jerk_px_s3: the rms jerk the motion is expected to have (sets the process noise).
+  KalmanCa2d(const FilterConfig& config, double jerk_px_s3) noexcept;
 
   void reset() noexcept { started_ = false; }
   bool started() const noexcept { return started_; }
 
-  // Position predicted at stamp_ns from the last update (the last estimate before any).
-  void predict(std::uint64_t stamp_ns, double& x, double& y) const noexcept {
-    const double dt = started_ ? dt_since(stamp_ns) : 0.0;
-    x = x_ + vx_ * dt;
-    y = y_ + vy_ * dt;
-  }
+  // Starts a track at a measurement; with a previous one (px, py at prev_ns), the velocity
+  // is their difference instead of unknown.
+  void start(std::uint64_t stamp_ns, double mx, double my, double sd) noexcept;
+  void start_from_two(std::uint64_t prev_ns, double px, double py, std::uint64_t stamp_ns,
+                      double mx, double my, double sd) noexcept;
 
-  void update(std::uint64_t stamp_ns, double mx, double my) noexcept {
-    if (!started_) {
-      start(stamp_ns, mx, my);
-      return;
-    }
-    const double dt = dt_since(stamp_ns);
-    const double px = x_ + vx_ * dt;
-    const double py = y_ + vy_ * dt;
-    const double rx = mx - px;
-    const double ry = my - py;
-    // A jump the filter cannot have produced (re-acquired elsewhere): start over rather
-    // than drag a stale velocity into the new track.
-    if (std::hypot(rx, ry) > c_.gate_px) {
-      start(stamp_ns, mx, my);
-      return;
-    }
-    x_ = px + c_.alpha * rx;
-    y_ = py + c_.alpha * ry;
-    vx_ += c_.beta / dt * rx;
-    vy_ += c_.beta / dt * ry;
-    stamp_ns_ = stamp_ns;
-  }
+  // Position predicted at stamp_ns and its standard deviation per axis (process only).
+  void predict(std::uint64_t stamp_ns, double& x, double& y, double& sd) const noexcept;
+  // The NIS of a measurement at stamp_ns against the prediction.
+  double nis(std::uint64_t stamp_ns, double mx, double my, double sd) const noexcept;
+  // Fuses a measurement (after gating); returns its NIS.
+  double update(std::uint64_t stamp_ns, double mx, double my, double sd) noexcept;
 
-  double x() const noexcept { return x_; }
-  double y() const noexcept { return y_; }
-  double vx() const noexcept { return vx_; }  // px/s
-  double vy() const noexcept { return vy_; }
-  // The estimate extrapolated by the configured latency (plus offset_s).
-  double x_ahead(double offset_s = 0.0) const noexcept {
-    return x_ + vx_ * (c_.predict_s + offset_s);
-  }
-  double y_ahead(double offset_s = 0.0) const noexcept {
-    return y_ + vy_ * (c_.predict_s + offset_s);
-  }
+  // The estimate at the last update's stamp plus offset_s (>= 0 or not), and its 1-sigma.
+  void ahead(double offset_s, double& x, double& y, double& vx, double& vy,
+             double& sd) const noexcept;
+  std::uint64_t stamp_ns() const noexcept { return stamp_ns_; }
 
  private:
-  void start(std::uint64_t stamp_ns, double mx, double my) noexcept {
-    x_ = mx;
-    y_ = my;
-    vx_ = vy_ = 0.0;
-    stamp_ns_ = stamp_ns;
-    started_ = true;
-  }
-  double dt_since(std::uint64_t stamp_ns) const noexcept {
-    if (stamp_ns <= stamp_ns_) return c_.nominal_dt_s;
-    return static_cast<double>(stamp_ns - stamp_ns_) * 1e-9;
-  }
+  using Mat = std::array<std::array<double, 3>, 3>;
+  double dt_since(std::uint64_t stamp_ns) const noexcept;
+  Mat predicted_cov(double dt) const noexcept;
 
   FilterConfig c_;
+  double q_;  // white-jerk spectral density [px^2 / s^5]
   bool started_ = false;
   std::uint64_t stamp_ns_ = 0;
-  double x_ = 0, y_ = 0, vx_ = 0, vy_ = 0;
+  std::array<double, 3> x_{}, y_{};  // position, velocity, acceleration
+  Mat p_{};
 };
 
 }  // namespace tweezers::tracker

@@ -24,6 +24,7 @@ void fill_point(const FeatureEstimate& e, msgs::ImagePoint& p) {
   p.v(e.v);
   p.du(e.du);
   p.dv(e.dv);
+  p.position_sd_px(static_cast<float>(e.sd_px));
 }
 
 }  // namespace
@@ -49,6 +50,15 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
   auto& tip_missing = node.counter("tracker.tip_missing");
   auto& write_failures = node.counter("tracker.write_failures");
   auto& trial_resets = node.counter("tracker.trial_resets");
+  // Track restarts (a feature lost, or a jump no motion explains), from the tracker's
+  // counts since its last reset.
+  auto& target_restarts = node.counter("tracker.target_restarts");
+  auto& tip_restarts = node.counter("tracker.tip_restarts");
+  std::uint64_t seen_target_restarts = 0, seen_tip_restarts = 0;
+  auto count_restarts = [](runtime::NamedCounter& c, std::uint64_t now, std::uint64_t& seen) {
+    c.add(now >= seen ? now - seen : now);
+    seen = now;
+  };
   node.start_diagnostics();
 
   Tracker tracker(config);
@@ -65,6 +75,7 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
       if (trial.command() != msgs::TRIAL_START && trial.command() != msgs::TRIAL_STOP) continue;
       if (frame_trial != 0) continue;
       tracker.reset();
+      seen_target_restarts = seen_tip_restarts = 0;
       trial_resets.add();
       log.info("trial %llu %s: tracker reset", static_cast<unsigned long long>(trial.trial_id()),
                trial.command() == msgs::TRIAL_START ? "start" : "stop");
@@ -88,6 +99,7 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
             frame_trial = f.trial_id();
             if (frame_trial != 0) {
               tracker.reset();
+              seen_target_restarts = seen_tip_restarts = 0;
               trial_resets.add();
             }
           }
@@ -109,6 +121,8 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
           if (out.acquisition_ran) acquisitions.add();
           if (!out.target.valid) target_missing.add();
           if (!out.tip.valid) tip_missing.add();
+          count_restarts(target_restarts, out.target_restarts, seen_target_restarts);
+          count_restarts(tip_restarts, out.tip_restarts, seen_tip_restarts);
           msg.trace(f.trace());
           fill_point(out.target, msg.target());
           fill_point(out.tip, msg.tip());

@@ -28,6 +28,7 @@ void feature_json(common::JsonWriter& j, const FeatureEstimate& f) {
   j.key("dv").value(f.dv);
   j.key("measured_u").value(f.measured_u);
   j.key("measured_v").value(f.measured_v);
+  j.key("sd_px").value(f.sd_px);
 }
 
 // Runs one decoded image through the tracker, filling frame.

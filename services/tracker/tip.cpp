@@ -14,18 +14,25 @@ constexpr double kLevelNear = 1.5;
 constexpr double kLevelFar = 3.0;
 constexpr int kMaxSamples = 1024;
 // Cross-sections behind the end that measure the point's taper.
-constexpr int kEndSections = 10;
+constexpr int kEndSections = 32;
 constexpr double kEndFirst = 0.5;
-constexpr double kEndSpacing = 0.5;
+constexpr double kEndSpacing = 0.25;
 constexpr double kEndMinWidth = 1.2;  // narrower sections are mostly noise
 constexpr double kEndMaxRms = 0.15;
-constexpr double kEndMinTaper = 0.25;  // width lost per px of length to count as a point
-constexpr double kEndMaxShift = 2.5;
+// Width lost per px of length to count as a point (a half-angle of 3 degrees); a blunt end
+// keeps its width up to the crossing.
+constexpr double kEndMinTaper = 0.1;
+// A thin point fades long before its apex: its crossing lies about 1 px of width behind it.
+constexpr double kEndMaxShift = 8.0;
+// How fast the learnt taper follows each frame's (an average over ~10 frames).
+constexpr double kTaperGain = 0.1;
 // A point is narrow: its cross-sections need not reach as far as the shaft's.
 constexpr double kEndHalfWidth = 8.0;
 // The area width sums this far past each half-way crossing (the ramp of an edge).
 constexpr double kAreaMargin = 1.5;
 constexpr double kInsideMinWidth = 3.0;
+// The half-way crossing of a blunt end: noise over the edge's slope, about a tenth of a px.
+constexpr double kBluntEndSd = 0.1;
 
 // Crossing from `from` in direction dir, refined with the level measured just beyond it,
 // so the threshold is half-way between the dark inside and whatever lies outside.
@@ -53,11 +60,12 @@ TipRefiner::TipRefiner(const TipConfig& config, double dark_delta)
   use_ = std::make_unique<bool[]>(n);
   end_s_.resize(kEndSections);
   end_w_.resize(kEndSections);
+  end_area_.resize(kEndSections);
 }
 
 bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, double ny,
                          double half_width, double background, double dark, double& mid_x,
-                         double& mid_y, double& width, double* area_width) noexcept {
+                         double& mid_y, double& width, AreaSums* area) noexcept {
   const double h = half_width;
   const int n = std::min(kMaxSamples, static_cast<int>(2.0 * h / kSectionStep) + 1);
   double* p = profile_.data();
@@ -74,20 +82,17 @@ bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, 
     return false;
   width = (r - l) * kSectionStep;
   if (width < 1.0) return false;
-  if (area_width != nullptr) {
-    // The dark area across the section: unlike the crossings, unbiased however narrow the
-    // strip (a strip under ~3 px never reaches full darkness between bilinear samples).
-    // Summed over the run plus the anti-aliasing ramps, against the levels just outside.
+  if (area != nullptr) {
+    // The samples over the run plus the anti-aliasing ramps, and the levels just outside:
+    // the caller weighs them against one background level for all its sections.
     const int margin = round_to_int(kAreaMargin / kSectionStep);
     const int j0 = std::max(0, static_cast<int>(std::floor(l)) - margin);
     const int j1 = std::min(n - 1, static_cast<int>(std::ceil(r)) + margin);
-    double area = 0;
-    for (int j = j0; j <= j1; ++j) {
-      const double f = j1 > j0 ? static_cast<double>(j - j0) / (j1 - j0) : 0.5;
-      const double bg = out_l + f * (out_r - out_l);
-      if (bg - dark > 1.0) area += (bg - p[j]) / (bg - dark);
-    }
-    *area_width = area * kSectionStep;
+    double sum = 0;
+    for (int j = j0; j <= j1; ++j) sum += p[j];
+    area->n = j1 - j0 + 1;
+    area->sum = sum;
+    area->outside = 0.5 * (out_l + out_r);
   }
   const double t_mid = -h + 0.5 * (l + r) * kSectionStep;
   mid_x = cx + nx * t_mid;
@@ -103,17 +108,33 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
   // they extrapolate to zero.
   const double nx = -dy;
   const double ny = dx;
-  int m = 0;
+  int found = 0;
+  double outside = 0;
   for (int i = 0; i < kEndSections; ++i) {
     const double s = s_cross - kEndFirst - i * kEndSpacing;
     double mx = 0, my = 0, w = 0;
-    double area_w = 0;
+    AreaSums& a = end_area_[static_cast<std::size_t>(found)];
     if (!section(img, ox + dx * s, oy + dy * s, nx, ny, kEndHalfWidth, background, dark, mx, my, w,
-                 &area_w))
+                 &a))
       continue;
-    if (area_w < kEndMinWidth) continue;
-    end_s_[static_cast<std::size_t>(m)] = s;
-    end_w_[static_cast<std::size_t>(m)] = area_w;
+    end_s_[static_cast<std::size_t>(found)] = s;
+    outside += a.outside;
+    ++found;
+  }
+  if (found == 0) return s_cross;
+  // The dark area across each section: unlike the crossings, unbiased however narrow the
+  // strip (a strip under ~3 px never reaches full darkness between bilinear samples).
+  // Against one outside level for all sections: each section's own, from a few noisy
+  // samples, would move its width by a tenth of a pixel.
+  outside /= found;
+  if (outside - dark < 1.0) return s_cross;
+  int m = 0;
+  for (int i = 0; i < found; ++i) {
+    const AreaSums& a = end_area_[static_cast<std::size_t>(i)];
+    const double w = kSectionStep * (a.n * outside - a.sum) / (outside - dark);
+    if (w < kEndMinWidth) continue;
+    end_s_[static_cast<std::size_t>(m)] = end_s_[static_cast<std::size_t>(i)];
+    end_w_[static_cast<std::size_t>(m)] = w;
     ++m;
   }
   while (m >= 3) {
@@ -143,8 +164,17 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
       continue;
     }
     if (-b < kEndMinTaper) break;  // not pointed: the crossing is the end
-    const double s_apex = -a / b;
+    if (-a / b < s_cross - 0.5 || -a / b > s_cross + kEndMaxShift) break;
+    // The taper is the tweezers' own and changes slowly with the view, while one frame's
+    // slope is noisy (a 5 % error moves the apex by ~0.2 px): the line through this frame's
+    // widths has the slope learnt over the track's frames.
+    taper_ = taper_ > 0.0 ? (1.0 - kTaperGain) * taper_ + kTaperGain * -b : -b;
+    const double mean_s = ss / m;
+    const double s_apex = mean_s + (sw / m) / taper_;
     if (s_apex < s_cross - 0.5 || s_apex > s_cross + kEndMaxShift) break;
+    // The apex moves by a width error over the slope; the sections overlap (about four
+    // per independent one).
+    end_sd_ = std::sqrt(rss / m) / taper_ / std::sqrt(0.25 * m);
     return s_apex;
   }
   return s_cross;
@@ -222,6 +252,7 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
       pos = refined;
   }
   const double s_cross = s0 + pos * kAxialStep;
+  end_sd_ = kBluntEndSd;
   const double s_tip = pointed_end(img, ox, oy, dx, dy, s_cross, background, dark);
   out.x = ox + dx * s_tip;
   out.y = oy + dy * s_tip;
@@ -229,6 +260,9 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
   out.axis_y = dy;
   const double contrast = std::clamp((background - inside) / (2.0 * dark_delta_), 0.0, 1.0);
   out.quality = static_cast<double>(usable) / sections * contrast;
+  // Across the axis: the midline's scatter over the sections; along it: the end's.
+  const double across = line.rms / std::sqrt(static_cast<double>(usable));
+  out.sd = std::sqrt(0.5 * (across * across + end_sd_ * end_sd_));
   out.valid = out.quality >= config_.min_quality;
 }
 

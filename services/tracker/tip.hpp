@@ -19,6 +19,7 @@ struct TipMeasurement {
   double axis_y = 0.0;
   double width = 0.0;    // silhouette width at the nearest usable cross-section [px]
   double quality = 0.0;  // usable cross-section fraction discounted by low contrast
+  double sd = 0.0;       // standard deviation per axis from the fits' residuals [px]
 };
 
 class TipRefiner {
@@ -29,12 +30,20 @@ class TipRefiner {
   // dark: grey levels around and inside the silhouette.
   void measure(const ImageView& img, double x0, double y0, double ax, double ay, double background,
                double dark, TipMeasurement& out) noexcept;
+  // Forgets what past frames taught (the point's taper).
+  void forget() noexcept { taper_ = 0.0; }
 
  private:
+  // The samples of a section around its dark run, for its dark area.
+  struct AreaSums {
+    int n = 0;
+    double sum = 0.0;      // of the n samples' levels
+    double outside = 0.0;  // mean level just outside both edges
+  };
   // The dark run across (cx, cy) along (nx, ny), searched over +-half_width px.
   bool section(const ImageView& img, double cx, double cy, double nx, double ny, double half_width,
                double background, double dark, double& mid_x, double& mid_y, double& width,
-               double* area_width = nullptr) noexcept;
+               AreaSums* area = nullptr) noexcept;
 
   double pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
                      double s_cross, double background, double dark) noexcept;
@@ -45,6 +54,9 @@ class TipRefiner {
   std::vector<double> mx_, my_, dist_, width_;
   std::unique_ptr<bool[]> use_;
   std::vector<double> end_s_, end_w_;
+  std::vector<AreaSums> end_area_;
+  double end_sd_ = 0.0;  // the last end's standard deviation along the axis
+  double taper_ = 0.0;   // width lost per px toward the apex, learnt over frames (0: none yet)
 };
 
 }  // namespace tweezers::tracker

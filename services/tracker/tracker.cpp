@@ -1,6 +1,7 @@
 #include "services/tracker/tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/clock.hpp"
 #include "services/tracker/marker.hpp"
@@ -39,14 +40,16 @@ Tracker::Tracker(const TrackerConfig& config)
       target_refiner_(config.target, config.acquisition.bright_delta),
       tip_refiner_(config.tip, config.acquisition.dark_delta),
       marker_refiner_(marker_config(config), config.acquisition.bright_delta),
-      target_filter_(config.filter),
-      tip_filter_(config.filter) {}
+      target_filter_(config.filter, config.filter.target_jerk_px_s3,
+                     config.filter.target_min_sd_px),
+      tip_filter_(config.filter, config.filter.tip_jerk_px_s3, config.filter.tip_min_sd_px) {}
 
 void Tracker::reset() noexcept {
   target_track_ = Track{};
   tip_track_ = Track{};
   target_filter_.reset();
   tip_filter_.reset();
+  tip_refiner_.forget();
   // Everything a past frame left behind, so the next frames alone decide what comes out.
   acq_ = AcquisitionResult{};
   target_m_ = TargetMeasurement{};
@@ -111,6 +114,123 @@ void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, d
   tip_m_.axis_y = ay;
   tip_m_.width = 2.0 * m.radius;
   tip_m_.quality = m.quality;
+  tip_m_.sd = m.inliers > 0 ? m.rms * std::sqrt(2.0 / m.inliers) : 1e9;
+}
+
+namespace {
+// A prediction whose standard deviation exceeds this fraction of its ROI's reach is not
+// searched around: the feature may be anywhere in it (a track's second frame, before its
+// velocity is known), so acquisition finds it instead.
+constexpr double kTargetRoiSigmas = 4.0;  // the fine round searches +-2 px around it
+constexpr double kTargetFineRange = 2.0;
+constexpr double kTipRoiSigmas = 4.0;
+// A tracked target measured this far from where its rays started is measured again from
+// the fitted centre: the rays were not radial and their half-way levels lean.
+constexpr double kRemeasurePx = 0.75;
+
+double target_sd(const TargetMeasurement& m) noexcept {
+  // A circle fit's centre from n edge points of radial scatter rms: sqrt(2 / n) rms per axis.
+  return m.inliers > 0 ? m.rms * std::sqrt(2.0 / m.inliers) : 1e9;
+}
+}  // namespace
+
+void Tracker::track_target(const ImageView& img, std::uint64_t stamp_ns) noexcept {
+  if (!target_track_.tracking) return;
+  double u = 0, v = 0, sd = 0;
+  target_filter_.predict(stamp_ns, u, v, sd);
+  const double ox = img.origin_x, oy = img.origin_y;
+  if (kTargetRoiSigmas * sd > kTargetFineRange) {
+    // Too uncertain for one fine round: chords from the prediction, as in acquisition.
+    measure_target(img, u - ox, v - oy, radius_, false);
+  } else {
+    measure_target(img, u - ox, v - oy, radius_, true);
+    if (target_m_.valid &&
+        std::hypot(target_m_.x - (u - ox), target_m_.y - (v - oy)) > kRemeasurePx)
+      measure_target(img, target_m_.x, target_m_.y, target_m_.radius, true);
+  }
+  if (!target_m_.valid) miss(target_track_);
+}
+
+void Tracker::track_tip(const ImageView& img, std::uint64_t stamp_ns) noexcept {
+  if (!tip_track_.tracking) return;
+  double u = 0, v = 0, sd = 0;
+  tip_filter_.predict(stamp_ns, u, v, sd);
+  if (kTipRoiSigmas * sd > config_.tip.section_start_px + config_.tip.search_px) {
+    tip_track_.tracking = false;
+    return;
+  }
+  measure_tip(img, u - img.origin_x, v - img.origin_y, axis_x_, axis_y_, true);
+  if (!tip_m_.valid) miss(tip_track_);
+}
+
+void Tracker::acquire(const ImageView& img, TrackerOutput& out) noexcept {
+  acquirer_.run(img, acq_);
+  out.acquisition_ran = true;
+  background_ = acq_.background;
+  // The coarse positions are off by up to a scan step.
+  const double slack = config_.acquisition.subsample;
+  if (!target_track_.tracking && acq_.target.found)
+    prefetch_box(img, acq_.target.x, acq_.target.y, target_reach(acq_.target.radius) + slack);
+  if (!tip_track_.tracking && acq_.tweezers.found)
+    prefetch_box(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, tip_reach() + slack);
+  if (!target_track_.tracking && acq_.target.found) {
+    measure_target(img, acq_.target.x, acq_.target.y, acq_.target.radius, false);
+    if (target_m_.valid) {
+      target_track_ = Track{.tracking = true, .misses = 0};
+      out.target.acquired = true;
+    }
+  }
+  if (!tip_track_.tracking && acq_.tweezers.found) {
+    dark_ = acq_.tweezers.level;
+    measure_tip(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, acq_.tweezers.axis_x,
+                acq_.tweezers.axis_y, false);
+    if (tip_m_.valid) {
+      tip_track_ = Track{.tracking = true, .misses = 0};
+      out.tip.acquired = true;
+    }
+  }
+}
+
+void Tracker::publish(std::uint64_t stamp_ns, double to_start_s, TrackerOutput& out) noexcept {
+  const double ox = acq_ox_, oy = acq_oy_;
+  if (target_m_.valid) {
+    target_track_.misses = 0;
+    radius_ = target_m_.radius;
+    // Follow slow changes of the lighting around the target.
+    background_ = 0.8 * background_ + 0.2 * target_m_.background;
+    const double u = target_m_.x + ox;
+    const double v = target_m_.y + oy;
+    out.target.valid = target_filter_.measured(stamp_ns, u, v, target_sd(target_m_));
+    out.target.quality = target_m_.quality;
+    out.target.measured_u = u;
+    out.target.measured_v = v;
+    out.target_radius_px = target_m_.radius;
+  } else {
+    target_filter_.missed();
+  }
+  if (tip_m_.valid) {
+    tip_track_.misses = 0;
+    axis_x_ = tip_m_.axis_x;
+    axis_y_ = tip_m_.axis_y;
+    const double u = tip_m_.x + ox;
+    const double v = tip_m_.y + oy;
+    out.tip.valid = tip_filter_.measured(stamp_ns, u, v, tip_m_.sd);
+    out.tip.quality = tip_m_.quality;
+    out.tip.measured_u = u;
+    out.tip.measured_v = v;
+    out.tip_axis_u = axis_x_;
+    out.tip_axis_v = axis_y_;
+  } else {
+    tip_filter_.missed();
+  }
+  // A measurement the gate refused is not trusted: the next frame looks for it afresh.
+  if (target_m_.valid && !out.target.valid) miss(target_track_);
+  if (tip_m_.valid && !out.tip.valid) miss(tip_track_);
+  const double offset = to_start_s + config_.filter.predict_s;
+  target_filter_.publish(stamp_ns, offset, out.target);
+  tip_filter_.publish(stamp_ns, offset, out.tip);
+  out.target_restarts = target_filter_.restarts();
+  out.tip_restarts = tip_filter_.restarts();
 }
 
 StepStatus Tracker::step(const ImageView& img, std::uint64_t exposure_start_ns, TrackerOutput& out,
@@ -125,99 +245,28 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t exposure_start_ns, 
   if (img.data == nullptr || img.width < 2 || img.height < 2) return StepStatus::kEmptyImage;
   if (img.width > config_.max_width || img.height > config_.max_height)
     return StepStatus::kTooLarge;
-  const double ox = img.origin_x;
-  const double oy = img.origin_y;
+  acq_ox_ = img.origin_x;
+  acq_oy_ = img.origin_y;
   target_m_ = TargetMeasurement{};
   tip_m_ = TipMeasurement{};
 
-  // Tracking: measure around the filters' predictions for this frame's stamp (both
-  // regions asked for first, so their cache misses overlap).
-  double target_u = 0, target_v = 0, tip_u = 0, tip_v = 0;
-  if (target_track_.tracking) {
-    target_filter_.predict(stamp_ns, target_u, target_v);
-    prefetch_box(img, target_u - ox, target_v - oy, target_reach(radius_));
+  // Tracking: both regions asked for first, so their cache misses overlap.
+  if (target_track_.tracking || tip_track_.tracking) {
+    double u = 0, v = 0, sd = 0;
+    if (target_track_.tracking) {
+      target_filter_.predict(stamp_ns, u, v, sd);
+      prefetch_box(img, u - acq_ox_, v - acq_oy_, target_reach(radius_));
+    }
+    if (tip_track_.tracking) {
+      tip_filter_.predict(stamp_ns, u, v, sd);
+      prefetch_box(img, u - acq_ox_, v - acq_oy_, tip_reach());
+    }
   }
-  if (tip_track_.tracking) {
-    tip_filter_.predict(stamp_ns, tip_u, tip_v);
-    prefetch_box(img, tip_u - ox, tip_v - oy, tip_reach());
-  }
-  if (target_track_.tracking) {
-    measure_target(img, target_u - ox, target_v - oy, radius_, true);
-    if (!target_m_.valid) miss(target_track_);
-  }
-  if (tip_track_.tracking) {
-    measure_tip(img, tip_u - ox, tip_v - oy, axis_x_, axis_y_, true);
-    if (!tip_m_.valid) miss(tip_track_);
-  }
-
+  track_target(img, stamp_ns);
+  track_tip(img, stamp_ns);
   // Acquisition, in this same frame, for whichever feature is not tracked.
-  if (!target_track_.tracking || !tip_track_.tracking) {
-    acquirer_.run(img, acq_);
-    out.acquisition_ran = true;
-    background_ = acq_.background;
-    // The coarse positions are off by up to a scan step.
-    const double slack = config_.acquisition.subsample;
-    if (!target_track_.tracking && acq_.target.found)
-      prefetch_box(img, acq_.target.x, acq_.target.y, target_reach(acq_.target.radius) + slack);
-    if (!tip_track_.tracking && acq_.tweezers.found)
-      prefetch_box(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, tip_reach() + slack);
-    if (!target_track_.tracking && acq_.target.found) {
-      measure_target(img, acq_.target.x, acq_.target.y, acq_.target.radius, false);
-      if (target_m_.valid) {
-        target_track_ = Track{.tracking = true, .misses = 0};
-        target_filter_.reset();
-        out.target.acquired = true;
-      }
-    }
-    if (!tip_track_.tracking && acq_.tweezers.found) {
-      dark_ = acq_.tweezers.level;
-      measure_tip(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, acq_.tweezers.axis_x,
-                  acq_.tweezers.axis_y, false);
-      if (tip_m_.valid) {
-        tip_track_ = Track{.tracking = true, .misses = 0};
-        tip_filter_.reset();
-        out.tip.acquired = true;
-      }
-    }
-  }
-
-  if (target_m_.valid) {
-    target_track_.misses = 0;
-    radius_ = target_m_.radius;
-    // Follow slow changes of the lighting around the target.
-    background_ = 0.8 * background_ + 0.2 * target_m_.background;
-    const double u = target_m_.x + ox;
-    const double v = target_m_.y + oy;
-    target_filter_.update(stamp_ns, u, v);
-    out.target.valid = true;
-    out.target.quality = target_m_.quality;
-    out.target.measured_u = u;
-    out.target.measured_v = v;
-    out.target_radius_px = target_m_.radius;
-  }
-  if (tip_m_.valid) {
-    tip_track_.misses = 0;
-    axis_x_ = tip_m_.axis_x;
-    axis_y_ = tip_m_.axis_y;
-    const double u = tip_m_.x + ox;
-    const double v = tip_m_.y + oy;
-    tip_filter_.update(stamp_ns, u, v);
-    out.tip.valid = true;
-    out.tip.quality = tip_m_.quality;
-    out.tip.measured_u = u;
-    out.tip.measured_v = v;
-    out.tip_axis_u = axis_x_;
-    out.tip_axis_v = axis_y_;
-  }
-  auto fill = [to_start_s](const AlphaBeta2d& f, FeatureEstimate& e) {
-    if (!f.started()) return;
-    e.u = f.x_ahead(to_start_s);
-    e.v = f.y_ahead(to_start_s);
-    e.du = f.vx();
-    e.dv = f.vy();
-  };
-  fill(target_filter_, out.target);
-  fill(tip_filter_, out.tip);
+  if (!target_track_.tracking || !tip_track_.tracking) acquire(img, out);
+  publish(stamp_ns, to_start_s, out);
   out.background = background_;
   out.processing_ns = common::monotonic_ns() - t0;
   return StepStatus::kOk;

@@ -226,7 +226,8 @@ class Runner {
     std::ofstream f(path);
     f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
          "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
-         "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_us,"
+         "tip_valid,tip_u,tip_v,target_sd_px,tip_sd_px,grasp,phase,error_u,error_v,gain,servo_grip,"
+         "tracker_us,"
          "tracker_processing_us,sim_us,servo_us,command_us,e2e_us\n";
     for (const auto& g : truth_rows_) {
       f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
@@ -238,9 +239,10 @@ class Runner {
         const auto& ft = features->second;
         f << ',' << ft.target().valid() << ',' << ft.target().u() << ',' << ft.target().v() << ','
           << ft.target().du() << ',' << ft.target().dv() << ',' << ft.tip().valid() << ','
-          << ft.tip().u() << ',' << ft.tip().v();
+          << ft.tip().u() << ',' << ft.tip().v() << ',' << ft.target().position_sd_px() << ','
+          << ft.tip().position_sd_px();
       } else {
-        f << ",,,,,,,,";
+        f << ",,,,,,,,,,";
       }
       if (auto it = status_by_frame_.find(g.frame_seq()); it != status_by_frame_.end()) {
         const auto& st = it->second;

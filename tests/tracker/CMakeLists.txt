@@ -12,3 +12,12 @@ add_dependencies(test_tracker_offline tweezers-tracker)
 tweezers_add_test(NAME test_tracker_node DDS SOURCES test_tracker_node.cpp
   DEPS tweezers::runtime LABELS integration TIMEOUT 60)
 add_dependencies(test_tracker_node tweezers-tracker tweezers-frame-grabber)
+# The independent frame source (not the sim's renderer), for the tests and bench/tracker.
+add_library(tweezers_tracker_test_frames STATIC independent_frames.cpp)
+target_include_directories(tweezers_tracker_test_frames PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(tweezers_tracker_test_frames PUBLIC cxx_std_20)
+target_link_libraries(tweezers_tracker_test_frames PRIVATE tweezers_warnings)
+tweezers_add_test(NAME test_tracker_independent SOURCES test_tracker_independent.cpp
+  DEPS tweezers::tracker tweezers_tracker_test_frames LABELS unit TIMEOUT 300)
+tweezers_add_test(NAME test_tracker_filter SOURCES test_tracker_filter.cpp
+  DEPS tweezers::tracker LABELS unit)

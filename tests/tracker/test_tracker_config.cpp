@@ -27,8 +27,16 @@ TEST(TrackerConfig, TheShippedFileParsesToTheDefaults) {
   const TrackerConfig d;
   EXPECT_EQ(c.acquisition.subsample, d.acquisition.subsample);
   EXPECT_EQ(c.target.rays, d.target.rays);
-  EXPECT_EQ(c.tip.from, Side::kLeft);
-  EXPECT_DOUBLE_EQ(c.filter.alpha, d.filter.alpha);
+  EXPECT_EQ(c.tip.from, Side::kAuto);
+  EXPECT_DOUBLE_EQ(c.filter.target_jerk_px_s3, d.filter.target_jerk_px_s3);
+  EXPECT_DOUBLE_EQ(c.filter.tip_jerk_px_s3, d.filter.tip_jerk_px_s3);
+  EXPECT_DOUBLE_EQ(c.filter.max_speed_px_s, d.filter.max_speed_px_s);
+  EXPECT_DOUBLE_EQ(c.filter.max_accel_px_s2, d.filter.max_accel_px_s2);
+  EXPECT_DOUBLE_EQ(c.filter.gate_nis, d.filter.gate_nis);
+  EXPECT_EQ(c.filter.jump_frames, d.filter.jump_frames);
+  EXPECT_EQ(c.filter.coast_frames, d.filter.coast_frames);
+  EXPECT_DOUBLE_EQ(c.filter.target_min_sd_px, d.filter.target_min_sd_px);
+  EXPECT_DOUBLE_EQ(c.filter.tip_min_sd_px, d.filter.tip_min_sd_px);
   EXPECT_DOUBLE_EQ(c.tip.search_px, d.tip.search_px);
 }
 
@@ -36,6 +44,7 @@ TEST(TrackerConfig, ReadsValues) {
   const TrackerConfig c = parse("lost_after: 3\ntip: {from: right}\nfilter: {predict_s: 0.002}\n");
   EXPECT_EQ(c.lost_after, 3);
   EXPECT_EQ(c.tip.from, Side::kRight);
+  EXPECT_EQ(parse("tip: {from: auto}\n").tip.from, Side::kAuto);
   EXPECT_DOUBLE_EQ(c.filter.predict_s, 0.002);
   EXPECT_FALSE(c.tip.marker);
   EXPECT_TRUE(parse("tip: {marker: {enabled: true}}\n").tip.marker);
@@ -61,7 +70,10 @@ TEST(TrackerConfig, RefusesUnknownKeysWithFileLineAndKey) {
 TEST(TrackerConfig, RefusesBadValues) {
   EXPECT_NE(error_of("target: {min_radius_px: 30, max_radius_px: 20}\n").find("max_radius_px"),
             std::string::npos);
-  EXPECT_NE(error_of("filter: {alpha: 1.0, beta: 2.0}\n").find("unstable"), std::string::npos);
+  EXPECT_NE(error_of("filter: {gate_nis: 2}\n").find("gate_nis"), std::string::npos);
+  EXPECT_NE(error_of("filter: {alpha: 0.6}\n").find("alpha"),
+            std::string::npos);  // no longer a key
+  EXPECT_NE(error_of("filter: {tip_jerk_px_s3: 0}\n").find("tip_jerk_px_s3"), std::string::npos);
   EXPECT_NE(error_of("tip: {from: above}\n").find("from"), std::string::npos);
   EXPECT_NE(error_of("acquisition: {subsample: 0}\n").find("subsample"), std::string::npos);
   EXPECT_NE(error_of("acquisition: {subsample: 12}\n").find("min_radius_px"), std::string::npos);
