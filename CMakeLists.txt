@@ -54,12 +54,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(urdfdom REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)  # common/cli.cpp
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # common/provenance.cpp: config SHA-256
+find_package(nlohmann_json 3 REQUIRED)  # common/json.hpp; the tests read the tools' --json output
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 if(TWEEZERS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)  # tests read the tools' --json output
 endif()
 if(TWEEZERS_BUILD_BENCH)
   find_package(benchmark REQUIRED)

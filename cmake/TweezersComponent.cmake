@@ -74,7 +74,7 @@ function(tweezers_add_executable)
 endfunction()
 
 # tweezers_add_test(NAME <test> SOURCES ... DEPS ... [LABELS ...] [TIMEOUT s]): a GoogleTest
-# binary registered with ctest. Tests that open DDS participants take their domain id
+# binary registered with ctest. LABELS ci_required: CI fails when the test skips. Tests that open DDS participants take their domain id
 # from TWEEZERS_TEST_DOMAIN (and may use the next id too), which ctest sets uniquely per
 # test so they can run in parallel.
 # Two domains per test (the test's and the next). Ids stay at or below 100: from about
@@ -118,8 +118,11 @@ function(tweezers_add_test)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 120)
   endif()
+  # GoogleTest prints "[  SKIPPED ]" for a GTEST_SKIP: ctest then reports the test as
+  # Skipped, not Passed (scripts/test.sh counts them; label ci_required makes CI fail on it).
   set_tests_properties(${A_NAME} PROPERTIES
     TIMEOUT ${A_TIMEOUT}
     LABELS "${A_LABELS}"
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
     ENVIRONMENT "${domain_env}TWEEZERS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TWEEZERS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/tweezers.xml")
 endfunction()

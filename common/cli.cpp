@@ -5,7 +5,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
+#include <CLI/CLI.hpp>
+
+#include "common/build_info.hpp"
 #include "common/clock.hpp"
 
 namespace tweezers::common {
@@ -44,26 +48,29 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
 }
 
 Cli::Cli(std::string program, std::string summary)
-    : program_(std::move(program)), summary_(std::move(summary)) {
+    : program_(std::move(program)), name_(program_), summary_(std::move(summary)) {
   flag("help", "show this help and exit");
 }
 
-Cli& Cli::flag(const std::string& name, const std::string& help) {
+void Cli::declare(const std::string& name, Spec s) {
+  if (specs_.count(name) != 0) throw CliError("internal: option --" + name + " declared twice");
   order_.push_back(name);
-  specs_[name] = Spec{"", help, std::nullopt, true, false};
+  specs_[name] = std::move(s);
+}
+
+Cli& Cli::flag(const std::string& name, const std::string& help) {
+  declare(name, Spec{"", help, std::nullopt, true, false});
   return *this;
 }
 
 Cli& Cli::option(const std::string& name, const std::string& metavar, const std::string& help,
                  std::optional<std::string> default_value) {
-  order_.push_back(name);
-  specs_[name] = Spec{metavar, help, std::move(default_value), false, false};
+  declare(name, Spec{metavar, help, std::move(default_value), false, false});
   return *this;
 }
 
 Cli& Cli::multi(const std::string& name, const std::string& metavar, const std::string& help) {
-  order_.push_back(name);
-  specs_[name] = Spec{metavar, help, std::nullopt, false, true};
+  declare(name, Spec{metavar, help, std::nullopt, false, true});
   return *this;
 }
 
@@ -77,50 +84,151 @@ Cli& Cli::epilog(const std::string& text) {
   return *this;
 }
 
+Cli& Cli::environment(const std::string& variable, const std::string& help) {
+  for (auto& [var, text] : environment_) {
+    if (var == variable) {
+      text = help;
+      return *this;
+    }
+  }
+  environment_.emplace_back(variable, help);
+  return *this;
+}
+
+Cli& Cli::command(const std::string& name, const std::string& summary) {
+  for (const Cli& c : commands_) {
+    if (c.name_ == name) throw CliError("internal: subcommand " + name + " declared twice");
+  }
+  Cli& c = commands_.emplace_back(program_ + " " + name, summary);
+  c.name_ = name;
+  return c;
+}
+
+const Cli& Cli::subcommand(const std::string& name) const {
+  for (const Cli& c : commands_) {
+    if (c.name_ == name) return c;
+  }
+  throw CliError("internal: subcommand " + name + " was never declared");
+}
+
 const Cli::Spec& Cli::spec(const std::string& name) const {
   auto it = specs_.find(name);
   if (it == specs_.end()) throw CliError("internal: option --" + name + " was never declared");
   return it->second;
 }
 
-void Cli::parse_or_throw(int argc, const char* const* argv) {
+std::string Cli::footer(bool root) const {
+  std::string out;
+  if (!commands_.empty()) {
+    out += "Run '" + program_ + " COMMAND --help' for a command's own options.\n";
+  }
+  std::vector<std::pair<std::string, std::string>> env = environment_;
+  if (root) {
+    env.emplace_back("TWEEZERS_CLOCK",
+                     "the time base of every stamp: monotonic (default) or tai (hosts under PTP)");
+  }
+  if (!env.empty()) {
+    out += std::string(out.empty() ? "" : "\n") + "Environment:\n";
+    for (const auto& [var, help] : env) out += "  " + var + "\n      " + help + "\n";
+  }
+  if (!epilog_.empty()) out += std::string(out.empty() ? "" : "\n") + epilog_;
+  if (!out.empty() && out.back() != '\n') out += '\n';
+  return out;
+}
+
+void Cli::build(CLI::App& app, std::map<const Cli*, std::map<std::string, CLI::Option*>>& handles,
+                bool root) const {
+  // Our own -h/--help and --version flags, so that parse_or_throw() reports them as flags
+  // instead of CLI11's exceptions.
+  app.set_help_flag();
+  app.footer(footer(root));
+  auto& mine = handles[this];
+  for (const auto& name : order_) {
+    const Spec& s = specs_.at(name);
+    const std::string names = name == "help" ? "-h,--help" : "--" + name;
+    CLI::Option* opt = nullptr;
+    if (s.is_flag) {
+      opt = app.add_flag(names, s.help);
+    } else {
+      opt = app.add_option(names, s.help);
+      opt->type_name(s.metavar);
+      if (s.is_multi) {
+        opt->expected(1, CLI::detail::expected_max_vector_size)->allow_extra_args();
+        opt->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      } else {
+        opt->expected(1);
+        opt->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+      }
+      if (s.default_value) opt->default_str(*s.default_value);
+    }
+    mine[name] = opt;
+  }
+  if (root) {
+    const std::string help = "show the version, the commit and Fast DDS's version, and exit";
+    mine["version"] = app.add_flag("--version", help);
+  }
+  if (!positional_specs_.empty()) {
+    std::string metavar;
+    std::string help;
+    for (const auto& [name, text] : positional_specs_) {
+      metavar += (metavar.empty() ? "" : " ") + name;
+      help += (help.empty() ? "" : "; ") + name + ": " + text;
+    }
+    CLI::Option* opt = app.add_option("arguments", std::as_const(help));
+    opt->type_name(metavar);
+    opt->expected(1, CLI::detail::expected_max_vector_size);
+    opt->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    mine[" positional"] = opt;
+  }
+  for (const Cli& c : commands_) {
+    CLI::App* sub = app.add_subcommand(c.name_, c.summary_);
+    c.build(*sub, handles, false);
+  }
+  if (!commands_.empty()) app.require_subcommand(0, 1);
+}
+
+void Cli::collect(const CLI::App& app,
+                  const std::map<const Cli*, std::map<std::string, CLI::Option*>>& handles) {
   values_.clear();
   positionals_.clear();
-  std::string current_multi;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg.rfind("--", 0) == 0 && arg.size() > 2) {
-      current_multi.clear();
-      std::string name = arg.substr(2);
-      std::optional<std::string> inline_value;
-      if (auto eq = name.find('='); eq != std::string::npos) {
-        inline_value = name.substr(eq + 1);
-        name = name.substr(0, eq);
-      }
-      auto it = specs_.find(name);
-      if (it == specs_.end()) throw CliError("unknown option --" + name + " (see --help)");
-      const Spec& s = it->second;
-      if (s.is_flag) {
-        if (inline_value) throw CliError("option --" + name + " takes no value");
-        values_[name].push_back("1");
-        continue;
-      }
-      if (inline_value) {
-        values_[name].push_back(*inline_value);
-      } else {
-        if (i + 1 >= argc) throw CliError("option --" + name + " needs a value " + s.metavar);
-        values_[name].push_back(argv[++i]);
-      }
-      if (!s.is_multi && values_[name].size() > 1) {
-        throw CliError("option --" + name + " given more than once");
-      }
-      if (s.is_multi) current_multi = name;
-    } else if (!current_multi.empty() && arg.rfind("-", 0) != 0) {
-      values_[current_multi].push_back(arg);
+  chosen_.clear();
+  for (const auto& [name, opt] : handles.at(this)) {
+    if (opt->count() == 0) continue;
+    if (name == " positional") {
+      positionals_ = opt->results();
+    } else if (specs_.count(name) != 0 && specs_.at(name).is_flag) {
+      values_[name].push_back("1");
+    } else if (name == "version") {
+      values_[name].push_back("1");
     } else {
-      positionals_.push_back(arg);
+      values_[name] = opt->results();
     }
   }
+  for (Cli& c : commands_) {
+    const CLI::App* sub = app.get_subcommand(c.name_);
+    if (sub->parsed()) {
+      chosen_ = c.name_;
+      c.collect(*sub, handles);
+    } else {
+      c.values_.clear();
+      c.positionals_.clear();
+    }
+  }
+}
+
+void Cli::parse_or_throw(int argc, const char* const* argv) {
+  CLI::App app(summary_, program_);
+  std::map<const Cli*, std::map<std::string, CLI::Option*>> handles;
+  build(app, handles, true);
+  // CLI11 reads the arguments back to front from a vector (argv[0] is the program).
+  std::vector<std::string> args;
+  for (int i = argc - 1; i > 0; --i) args.emplace_back(argv[i]);
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    throw CliError(std::string(e.what()) + " (see --help)");
+  }
+  collect(app, handles);
 }
 
 std::optional<int> Cli::parse(int argc, const char* const* argv) {
@@ -130,8 +238,18 @@ std::optional<int> Cli::parse(int argc, const char* const* argv) {
     std::fprintf(stderr, "%s: %s\n", program_.c_str(), e.what());
     return 2;
   }
-  if (has("help")) {
-    std::fputs(usage().c_str(), stdout);
+  if (values_.count("version") != 0) {
+    std::printf("%s\n", version_text(program_).c_str());
+    return 0;
+  }
+  // The deepest command asked for help shows its own page.
+  const Cli* shown = has("help") ? this : nullptr;
+  for (const Cli* c = this; !c->chosen_.empty();) {
+    c = &c->subcommand(c->chosen_);
+    if (c->has("help")) shown = c;
+  }
+  if (shown != nullptr) {
+    std::fputs(shown->usage().c_str(), stdout);
     return 0;
   }
   // Every executable parses its command line first: the time base is fixed here, and a
@@ -183,26 +301,10 @@ const std::vector<std::string>& Cli::get_all(const std::string& name) const {
 }
 
 std::string Cli::usage() const {
-  std::ostringstream out;
-  out << "usage: " << program_ << " [options]";
-  for (const auto& [name, help] : positional_specs_) out << " " << name;
-  out << "\n\n" << summary_ << "\n";
-  if (!positional_specs_.empty()) {
-    out << "\narguments:\n";
-    for (const auto& [name, help] : positional_specs_)
-      out << "  " << name << "\n      " << help << "\n";
-  }
-  out << "\noptions:\n";
-  for (const auto& name : order_) {
-    const Spec& s = specs_.at(name);
-    out << "  --" << name;
-    if (!s.is_flag) out << " " << s.metavar << (s.is_multi ? "..." : "");
-    out << "\n      " << s.help;
-    if (s.default_value) out << " (default: " << *s.default_value << ")";
-    out << "\n";
-  }
-  if (!epilog_.empty()) out << "\n" << epilog_ << "\n";
-  return out.str();
+  CLI::App app(summary_, program_);
+  std::map<const Cli*, std::map<std::string, CLI::Option*>> handles;
+  build(app, handles, program_ == name_);
+  return app.help();
 }
 
 }  // namespace tweezers::common

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <ctime>
 
 namespace tweezers::common {
 
@@ -15,15 +16,30 @@ std::optional<LogLevel> parse_log_level(std::string_view text) {
   return std::nullopt;
 }
 
+int format_log_time(char* out, std::size_t size) noexcept {
+  // The host's wall clock (not the pipeline's time base), so a log line can be matched
+  // with other machines' logs and with what happened outside.
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  std::tm tm{};
+  ::gmtime_r(&ts.tv_sec, &tm);
+  return std::snprintf(out, size, "%04d-%02d-%02dT%02d:%02d:%02d.%06ldZ", tm.tm_year + 1900,
+                       tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
+                       ts.tv_nsec / 1000);
+}
+
 Logger::Logger(std::string name, LogLevel level) : name_(std::move(name)), level_(level) {}
 
 void Logger::vlog(LogLevel level, const char* fmt, va_list args) const {
   if (!enabled(level)) return;
   static constexpr const char* kTags[] = {"debug", "info", "warn", "error"};
   char line[2048];
-  int n =
-      std::snprintf(line, sizeof line, "[%s] %s: ", kTags[static_cast<int>(level)], name_.c_str());
-  if (n < 0) return;
+  int n = format_log_time(line, sizeof line);
+  if (n < 0 || static_cast<size_t>(n) >= sizeof line) return;
+  const int prefix = std::snprintf(line + n, sizeof line - static_cast<size_t>(n),
+                                   " [%s] %s: ", kTags[static_cast<int>(level)], name_.c_str());
+  if (prefix < 0) return;
+  n += prefix;
   if (static_cast<size_t>(n) < sizeof line) {
     const int m = std::vsnprintf(line + n, sizeof line - static_cast<size_t>(n), fmt, args);
     if (m > 0) n += m;

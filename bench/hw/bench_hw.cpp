@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/provenance_main.hpp"
 #include "common/clock.hpp"
 #include "common/stats.hpp"
 #include "hw/bridge/bridge_config.hpp"
@@ -182,4 +183,4 @@ BENCHMARK(BM_RoundTripLoopback)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

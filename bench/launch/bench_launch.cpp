@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "bench/provenance_main.hpp"
 #include "services/launch/line_buffer.hpp"
 
 namespace {
@@ -24,4 +25,4 @@ BENCHMARK(BM_LineBufferFeed);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "bench/provenance_main.hpp"
 #include "model/grip.hpp"
 #include "model/image_jacobian.hpp"
 #include "model/kinematics.hpp"
@@ -94,4 +95,4 @@ BENCHMARK(BM_GripAnalysisAndWindows);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

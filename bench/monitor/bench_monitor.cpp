@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "bench/provenance_main.hpp"
 #include "services/monitor/deadline.hpp"
 #include "services/monitor/histogram.hpp"
 #include "services/monitor/prometheus.hpp"
@@ -106,4 +107,4 @@ BENCHMARK(BM_ReportPrometheus);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

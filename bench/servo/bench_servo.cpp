@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "bench/provenance_main.hpp"
 #include "model/camera.hpp"
 #include "model/image_jacobian.hpp"
 #include "model/kinematics.hpp"
@@ -112,4 +113,4 @@ BENCHMARK(BM_WeightedDampedPinv)->Arg(4)->Arg(11);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

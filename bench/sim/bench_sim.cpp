@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/provenance_main.hpp"
 #include "model/tool_params.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/node/sim_config.hpp"
@@ -63,4 +64,4 @@ BENCHMARK(BM_FrameStepAndRender)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bench/provenance_main.hpp"
 #include "sim/render/renderer.hpp"
 
 namespace tweezers::sim_render {
@@ -96,4 +97,4 @@ BENCHMARK(BM_RenderFrame)
 }  // namespace
 }  // namespace tweezers::sim_render
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

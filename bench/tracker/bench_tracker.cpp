@@ -13,6 +13,7 @@
 #include "sim/render/renderer.hpp"
 
 #ifdef TWEEZERS_HAVE_VISP
+#include "bench/provenance_main.hpp"
 #include "bench/tracker/visp_dot2.hpp"
 #endif
 
@@ -281,4 +282,4 @@ BENCHMARK(BM_VispDot2Acquisition)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TWEEZERS_BENCHMARK_MAIN();

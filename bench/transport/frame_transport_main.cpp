@@ -16,6 +16,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/json.hpp"
+#include "common/provenance.hpp"
 #include "common/stats.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/loop.hpp"
@@ -185,13 +186,16 @@ int main(int argc, char** argv) {
       }
     }
     tweezers::common::JsonWriter j;
-    j.begin_array();
+    j.begin_object().key("results").begin_array();
     for (const auto& r : results) {
       j.begin_object().key("path").value(r.path).key("rate_hz").value(r.rate_hz);
       j.key("sent").value(r.sent).key("reader").raw(r.reader_json.empty() ? "null" : r.reader_json);
       j.end_object();
     }
-    j.end_array();
+    j.end_array().key("provenance");
+    tweezers::common::write_provenance(
+        j, tweezers::common::collect_provenance({tr::resolve_qos_file(cli.get_or("qos", ""))}));
+    j.end_object();
     if (cli.has("json")) {
       std::puts(j.str().c_str());
     } else {

@@ -188,37 +188,43 @@ int fk_or_jacobian(const Cli& cli, const model::RobotModel& robot, bool jacobian
   return 0;
 }
 
+// The options every command takes, and those of fk and jacobian.
+void common_options(Cli& c) {
+  c.option("urdf", "FILE", "robot description", "config/robot/hand.urdf")
+      .flag("json", "print JSON");
+}
+void pose_options(Cli& c) {
+  common_options(c);
+  c.option("link", "NAME", "link whose pose (fk) or Jacobian (jacobian) is wanted", "tweezers_tip")
+      .option("q", "Q1,Q2,...", "actuated joint values in 'joints' order (default: all 0, home)")
+      .option("grip-angle", "RAD", "passive grip angle", "0")
+      .option("jaw-opening", "M", "tweezers tip gap", "0")
+      .option("camera", "FILE", "camera YAML: also print the pixel and the image Jacobian");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Cli cli("tweezers-model", "Joint table, forward kinematics and Jacobians of the hand's URDF.");
-  cli.positional("COMMAND", "joints | fk | jacobian")
-      .option("urdf", "FILE", "robot description", "config/robot/hand.urdf")
-      .option("link", "NAME", "link for fk and jacobian", "tweezers_tip")
-      .option("q", "Q1,Q2,...", "actuated joint values in 'joints' order (default: all 0, home)")
-      .option("grip-angle", "RAD", "passive grip angle", "0")
-      .option("jaw-opening", "M", "tweezers tip gap", "0")
-      .option("camera", "FILE", "camera YAML: also print the pixel and the image Jacobian")
-      .flag("json", "print JSON")
-      .epilog(
-          "Examples:\n"
-          "  tweezers-model joints --json\n"
-          "  tweezers-model fk --link tweezers_tip --camera config/camera/camera.yaml\n"
-          "  tweezers-model jacobian --q 0,0.1,0,0,0,0,0.2,0,0,0,0 --json\n"
-          "Exit status: 0 ok, 1 bad model or input, 2 usage error.\n");
+  common_options(cli.command("joints", "the actuated joints in order, their limits, model_hash"));
+  pose_options(cli.command("fk", "forward kinematics: a link's pose"));
+  pose_options(cli.command("jacobian", "a link's 3xN position Jacobian (--camera: the image one)"));
+  cli.epilog(
+      "Examples:\n"
+      "  tweezers-model joints --json\n"
+      "  tweezers-model fk --link tweezers_tip --camera config/camera/camera.yaml\n"
+      "  tweezers-model jacobian --q 0,0.1,0,0,0,0,0.2,0,0,0,0 --json\n"
+      "Exit status: 0 ok, 1 bad model or input, 2 usage error.\n");
   if (auto code = cli.parse(argc, argv)) return *code;
   try {
-    if (cli.positionals().size() != 1) {
-      throw tweezers::common::CliError("expected one COMMAND: joints, fk or jacobian");
+    const std::string command = cli.chosen_command();
+    if (command.empty()) {
+      throw tweezers::common::CliError("expected a COMMAND: joints, fk or jacobian (see --help)");
     }
-    const std::string command = cli.positionals().front();
-    if (command != "joints" && command != "fk" && command != "jacobian") {
-      throw tweezers::common::CliError("unknown COMMAND '" + command +
-                                       "' (joints, fk or jacobian)");
-    }
-    const auto robot = model::RobotModel::from_urdf_file(cli.get("urdf"));
-    if (command == "joints") return joints(robot, cli.has("json"));
-    return fk_or_jacobian(cli, robot, command == "jacobian");
+    const Cli& sub = cli.subcommand(command);
+    const auto robot = model::RobotModel::from_urdf_file(sub.get("urdf"));
+    if (command == "joints") return joints(robot, sub.has("json"));
+    return fk_or_jacobian(sub, robot, command == "jacobian");
   } catch (const tweezers::common::CliError& e) {
     std::fprintf(stderr, "tweezers-model: %s\n", e.what());
     return 2;

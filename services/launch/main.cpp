@@ -127,7 +127,10 @@ int main(int argc, char** argv) {
       log.set_level(*level);
     }
     if (cli.positionals().size() != 1) {
-      throw common::CliError("expected exactly one launch file (see --help)");
+      std::string given;
+      for (const auto& p : cli.positionals()) given += " '" + p + "'";
+      throw common::CliError("expected exactly one launch file, got " +
+                             std::to_string(cli.positionals().size()) + given + " (see --help)");
     }
     spec = launch::load_launch_file(cli.positionals()[0]);
     if (cli.has("domain")) launch::set_domain(spec, cli.get_int("domain"));

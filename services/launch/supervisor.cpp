@@ -234,10 +234,24 @@ bool Supervisor::spawn(Instance& inst) {
 
 void Supervisor::write_line(const Stream& s, std::string_view line) {
   const std::string& name = instances_[s.process].spec->name;
-  std::string text = name;
+  // Every line of the combined log starts with its wall-clock time: a child's Logger line
+  // brings its own (ISO 8601, moved to the front), any other line (Fast DDS's, a tool's
+  // table) gets the time it reached the launcher.
+  std::string_view rest = line;
+  std::string text;
+  if (line.size() > 28 && line[4] == '-' && line[10] == 'T' && line[26] == 'Z' && line[27] == ' ') {
+    text.assign(line.substr(0, 27));
+    rest = line.substr(28);
+  } else {
+    char now[64];
+    const int n = common::format_log_time(now, sizeof now);
+    if (n > 0) text.assign(now, static_cast<std::size_t>(n));
+  }
+  text += ' ';
+  text += name;
   text.append(name_width_ - name.size(), ' ');
   text += " | ";
-  text += line;
+  text += rest;
   text += '\n';
   write_all(s.is_stderr ? 2 : 1, text);
   Instance& inst = instances_[s.process];

@@ -13,6 +13,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/log.hpp"
+#include "common/provenance.hpp"
 #include "services/monitor/config.hpp"
 #include "services/monitor/http_server.hpp"
 #include "services/monitor/prometheus.hpp"
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
       config.set_deadline(topic, d ? static_cast<std::uint64_t>(d->count()) : 0);
     }
     if (cli.has("json-out")) config.json_out = cli.get("json-out");
+    const std::string provenance = common::provenance_json(common::collect_provenance(
+        {cli.get("config"), runtime::resolve_qos_file(node_options.qos_file)}));
     if (cli.has("metrics-port")) {
       const long long port = cli.get_int("metrics-port");
       if (port < 0 || port > 65535) throw common::CliError("--metrics-port must be in [0, 65535]");
@@ -114,6 +117,7 @@ int main(int argc, char** argv) {
         stages.clear_period();
       });
       report.time_base = common::time_base_name(common::process_time_base());
+      report.provenance_json = provenance;
       if (metrics) metrics->publish(monitor::format_prometheus(report));
       if (json_out.is_open()) json_out << monitor::to_json(report) << '\n' << std::flush;
       if (live) {

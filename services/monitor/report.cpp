@@ -141,7 +141,9 @@ std::string to_json(const Report& r) {
     for (const auto& [name, value] : n.counters) j.key(name).value(value);
     j.end_object().end_object();
   }
-  j.end_array().end_object();
+  j.end_array();
+  if (!r.provenance_json.empty()) j.key("provenance").raw(r.provenance_json);
+  j.end_object();
   return j.str();
 }
 

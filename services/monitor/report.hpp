@@ -96,6 +96,8 @@ struct Report {
   // The monitor's $TWEEZERS_CLOCK: cross-host stages are valid only when every host runs
   // tai under PTP.
   std::string time_base = "monotonic";
+  // The "provenance" object (common/provenance.hpp) as JSON; "" leaves it out.
+  std::string provenance_json;
   std::vector<TopicReport> topics;
   std::vector<StageReport> stages;
   std::vector<NodeReport> nodes;

@@ -26,6 +26,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "process: normal (default; the readers' data-sharing threads keep the process's "
              "policy) or realtime (for a node whose input comes over UDP from another host)",
              "normal");
+  cli.environment("TWEEZERS_DOMAIN", "DDS domain id when --domain is not given")
+      .environment("FASTRTPS_DEFAULT_PROFILES_FILE",
+                   "Fast DDS XML profiles when --qos is not given")
+      .environment("TWEEZERS_LOG_LEVEL", "log level when --log-level is not given")
+      .environment("TWEEZERS_CAMERA_RATE_HZ", "camera rate when --camera-rate is not given");
 }
 
 NodeOptions node_options(const common::Cli& cli) {

@@ -108,6 +108,8 @@ void add_security_options(common::Cli& cli) {
   cli.option("security-identity", "NAME",
              "identity whose certificate and key DIR holds (default: "
              "$TWEEZERS_SECURITY_IDENTITY, else the node name)");
+  cli.environment("TWEEZERS_SECURITY_DIR", "DDS Security directory when --security is not given")
+      .environment("TWEEZERS_SECURITY_IDENTITY", "DDS Security identity when not given");
 }
 
 SecurityOptions security_options(const common::Cli& cli) {

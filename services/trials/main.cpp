@@ -25,11 +25,13 @@
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
 #include "services/trials/cycle_stats.hpp"
+#include "services/trials/figures.hpp"
 #include "services/trials/floor_priority.hpp"
 #include "services/trials/outcome_stats.hpp"
 #include "services/trials/pipeline_process.hpp"
-#include "services/trials/plot.hpp"
+#include "services/trials/progress.hpp"
 #include "services/trials/report.hpp"
+#include "services/trials/run_configs.hpp"
 
 namespace fs = std::filesystem;
 namespace tr = tweezers::runtime;
@@ -60,45 +62,22 @@ Outcome from_msg(msgs::TrialOutcome o) {
   }
 }
 
-// One trial's image-plane and 3-D trajectories, for the report's plots.
-struct Trajectory {
-  std::vector<double> t, target_u, target_v, tip_u, tip_v, target_z, tip_z, target_x, tip_x;
-  void add(const msgs::GroundTruth& g) {
-    const double nan = std::nan("");
-    t.push_back(g.sim_time());
-    target_u.push_back(g.target_visible() ? g.target_u() : nan);
-    target_v.push_back(g.target_visible() ? g.target_v() : nan);
-    tip_u.push_back(g.tip_u());
-    tip_v.push_back(g.tip_v());
-    target_x.push_back(g.target_pos().x());
-    target_z.push_back(g.target_pos().z());
-    tip_x.push_back(g.tip_pos().x());
-    tip_z.push_back(g.tip_pos().z());
-  }
-};
-
-class ProgressBar {
- public:
-  ProgressBar(std::size_t total, bool quiet)
-      : total_(total), tty_(isatty(STDERR_FILENO)), quiet_(quiet) {}
-  void update(std::size_t done, const std::string& what) {
-    if (quiet_) return;
-    if (tty_) {
-      const int width = 30;
-      const int filled = total_ ? static_cast<int>(width * done / total_) : width;
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done, total_, what.c_str());
-      if (done == total_) std::fprintf(stderr, "\n");
-    } else if (done == total_ || done % 10 == 0) {
-      std::fprintf(stderr, "trials: %zu/%zu %s\n", done, total_, what.c_str());
-    }
-  }
-
- private:
-  std::size_t total_;
-  bool tty_;
-  bool quiet_;
-};
+// One frame of a trial's ground truth into its trajectory (figures.hpp).
+void add_frame(Trajectory& tr, const msgs::GroundTruth& g) {
+  const double nan = std::nan("");
+  tr.t.push_back(g.sim_time());
+  tr.target_u.push_back(g.target_visible() ? g.target_u() : nan);
+  tr.target_v.push_back(g.target_visible() ? g.target_v() : nan);
+  tr.tip_u.push_back(g.tip_u());
+  tr.tip_v.push_back(g.tip_v());
+  tr.target_x.push_back(g.target_pos().x());
+  tr.target_z.push_back(g.target_pos().z());
+  tr.tip_x.push_back(g.tip_pos().x());
+  tr.tip_z.push_back(g.tip_pos().z());
+  tr.visible.push_back(g.target_visible() ? 1 : 0);
+  tr.on_table.push_back(g.tip_on_table() ? 1 : 0);
+  tr.outcome.push_back(static_cast<int>(g.outcome()));
+}
 
 struct Options {
   std::vector<std::string> scenarios;
@@ -199,7 +178,7 @@ class Runner {
       }
       while (truth_.take(g)) {
         if (g.trial_id() != trial_id) continue;
-        if (trajectory) trajectory->add(g);
+        if (trajectory) add_frame(*trajectory, g);
         if (o_.trace) truth_rows_.push_back(g);
         ++r.frames;
         if (g.outcome() != msgs::OUTCOME_RUNNING) {
@@ -227,7 +206,8 @@ class Runner {
     f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
          "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
          "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_us,"
-         "tracker_processing_us,sim_us,servo_us,command_us,e2e_us\n";
+         "tracker_processing_us,sim_us,servo_us,command_us,e2e_us,target_x,target_z,tip_x,"
+         "outcome\n";
     for (const auto& g : truth_rows_) {
       f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
         << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
@@ -276,7 +256,8 @@ class Runner {
       } else {
         f << ",,,,";
       }
-      f << '\n';
+      f << ',' << g.target_pos().x() << ',' << g.target_pos().z() << ',' << g.tip_pos().x() << ','
+        << static_cast<int>(g.outcome()) << '\n';
     }
     truth_rows_.clear();
     features_by_frame_.clear();
@@ -380,55 +361,6 @@ class Runner {
   std::map<std::string, std::uint64_t> counters_;
 };
 
-std::vector<std::string> write_plots(const std::string& dir,
-                                     const std::vector<std::pair<std::string, Trajectory>>& shown,
-                                     const std::vector<double>& latency_us) {
-  std::vector<std::string> written;
-  for (const auto& [scenario, tr] : shown) {
-    if (tr.t.empty()) continue;
-    std::vector<double> t_ms;
-    const double t0 = tr.t.front();
-    for (double t : tr.t) t_ms.push_back((t - t0) * 1e3);
-    const std::string image = dir + "/" + scenario + "_image_plane.png";
-    write_line_plot(image,
-                    {.title = scenario + ": target and tweezers tip in the image plane",
-                     .x_label = "u [px]",
-                     .y_label = "v [px]",
-                     .invert_y = true,
-                     .equal_aspect = true},
-                    {{"target", tr.target_u, tr.target_v, 0xd62728, false},
-                     {"tweezers tip", tr.tip_u, tr.tip_v, 0x1f77b4, false}});
-    written.push_back(image);
-    const std::string time = dir + "/" + scenario + "_vs_time.png";
-    std::vector<double> tx_mm, tz_mm, px_mm, pz_mm;
-    for (std::size_t i = 0; i < tr.t.size(); ++i) {
-      tx_mm.push_back(tr.target_x[i] * 1e3);
-      tz_mm.push_back(tr.target_z[i] * 1e3);
-      px_mm.push_back(tr.tip_x[i] * 1e3);
-      pz_mm.push_back(tr.tip_z[i] * 1e3);
-    }
-    write_line_plot(time,
-                    {.title = scenario + ": target and tip against time (cf. paper Figs. 9-10)",
-                     .x_label = "t [ms]",
-                     .y_label = "position [mm]"},
-                    {{"target x", t_ms, tx_mm, 0xd62728, false},
-                     {"tip x", t_ms, px_mm, 0x1f77b4, false},
-                     {"target z", t_ms, tz_mm, 0xff7f0e, true},
-                     {"tip z", t_ms, pz_mm, 0x2ca02c, true}});
-    written.push_back(time);
-  }
-  if (!latency_us.empty()) {
-    const std::string hist = dir + "/latency_histogram.png";
-    write_histogram(hist,
-                    {.title = "end-to-end latency: exposure to command applied",
-                     .x_label = "latency [us]",
-                     .y_label = "count"},
-                    latency_us, 40);
-    written.push_back(hist);
-  }
-  return written;
-}
-
 std::string bin_dir() {
   std::error_code ec;
   return fs::read_symlink("/proc/self/exe", ec).parent_path().string();
@@ -467,6 +399,8 @@ int main(int argc, char** argv) {
            "vCPU's wake-up is the largest part of a hop's tail; costs the CPUs' idle time");
   cli.option("domain", "ID", "DDS domain id of the pipeline", "0");
   cli.option("qos", "FILE", "Fast DDS XML profiles (default: the project's)");
+  cli.environment("FASTRTPS_DEFAULT_PROFILES_FILE",
+                  "Fast DDS XML profiles when --qos is not given");
   cli.option("log-level", "LEVEL", "debug, info, warn, error or off", "warn");
   cli.option("floor-priority", "P",
              "real time: SCHED_FIFO priority of the timer-floor loop; 0 = normal scheduling "
@@ -597,8 +531,10 @@ int main(int argc, char** argv) {
         }
       });
     }
-    const std::size_t total = o.scenarios.size() * static_cast<std::size_t>(o.trials);
-    ProgressBar bar(total, false);
+    Progress progress({.total_trials = o.scenarios.size() * static_cast<std::size_t>(o.trials),
+                       .duration_s = o.duration_s},
+                      isatty(STDERR_FILENO) != 0);
+    std::size_t grasped = 0;
     std::vector<ScenarioSummary> summaries;
     std::vector<std::pair<std::string, std::vector<TrialRecord>>> all_records;
     std::vector<std::pair<std::string, Trajectory>> shown;
@@ -627,7 +563,9 @@ int main(int argc, char** argv) {
         records.push_back(runner.run_trial(name, ++trial_id, seed, i == 0 ? &first : nullptr,
                                            pipeline ? &*pipeline : nullptr));
         all_decided = all_decided && records.back().outcome != Outcome::kNoResult;
-        bar.update(++done, name + ": " + outcome_name(records.back().outcome));
+        grasped += records.back().outcome == Outcome::kGrasped ? 1 : 0;
+        progress.update({++done, grasped, static_cast<double>(monotonic_ns() - run_t0) / 1e9,
+                         name + ": " + outcome_name(records.back().outcome)});
       }
       const double wall = static_cast<double>(monotonic_ns() - t0) / 1e9;
       // Deadlines exist only in real time; their counts reach the runner in the nodes'
@@ -651,10 +589,10 @@ int main(int argc, char** argv) {
       all_records.emplace_back(name, std::move(records));
       shown.emplace_back(name, std::move(first));
     }
+    progress.finish({done, grasped, static_cast<double>(monotonic_ns() - run_t0) / 1e9, ""});
     runner.stop_trials();
     trials_done.store(true);
     if (floor_thread.joinable()) floor_thread.join();
-    const auto plots = write_plots(o.out_dir, shown, all_latency);
     RunInfo info{o.seed,
                  o.realtime,
                  domain,
@@ -664,12 +602,20 @@ int main(int argc, char** argv) {
                  tweezers::common::summarize(floor_us),
                  floor_priority.load(),
                  o.idle_poll};
-    const std::string json = format_json(info, summaries, all_records, plots);
-    {
+    info.provenance = tweezers::common::collect_provenance(run_config_files(o.launch_file, qos));
+    const auto write_report = [&](const std::vector<std::string>& plots) {
+      const std::string json = format_json(info, summaries, all_records, plots);
       std::ofstream f(o.out_dir + "/report.json");
       f << json << "\n";
       if (!f) throw std::runtime_error("cannot write " + o.out_dir + "/report.json");
-    }
+      return json;
+    };
+    // The figures' script reads the report, whose list of plots it then completes.
+    write_report({});
+    write_figure_data(o.out_dir, shown, all_latency);
+    const auto plots =
+        write_figures(o.out_dir, plot_script_path(bin_dir()), shown, all_latency, log);
+    const std::string json = write_report(plots);
     if (o.json) {
       std::puts(json.c_str());
     } else {

@@ -158,6 +158,8 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
   }
   j.end_array();
   j.key("plots").array(plots);
+  j.key("provenance");
+  common::write_provenance(j, info.provenance);
   j.end_object();
   return j.str();
 }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "common/provenance.hpp"
 #include "services/trials/outcome_stats.hpp"
 
 namespace tweezers::trials {
@@ -22,6 +23,8 @@ struct RunInfo {
   int timer_floor_priority = 0;
   // --idle-poll: the CPUs were kept out of halt by SCHED_IDLE spinners (common/idle_poll.hpp).
   bool idle_poll = false;
+  // What produced the run (build, machine, command line, configs' hashes).
+  common::Provenance provenance;
 };
 
 std::string format_table(const std::vector<ScenarioSummary>& summaries);

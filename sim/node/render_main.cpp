@@ -92,26 +92,23 @@ int main(int argc, char** argv) {
                   "hardware bridge and the hand. Without a subcommand it runs as the sim node "
                   "(camera/frame, hand/joint_state, sim/ground_truth out; hand/joint_command, "
                   "system/trial in); 'render' draws one frame offline.");
-  cli.positional("[subcommand]", "render: draw one frame of a scenario offline");
   runtime::add_node_options(cli, "sim", "config/services/sim.yaml");
-  cli.flag("realtime", "node: wall-clock frame rate, commands applied when they arrive")
-      .flag("lockstep", "node: frame k+1 waits for the command of frame k (overrides the config)")
-      .option("scenario", "NAME", "config/scenarios/NAME.yaml (render)", "plane_slide")
-      .option("seed", "N", "trial seed (render)", "1")
-      .option("time", "T", "sim time of the frame [s] (render)", "0.1")
-      .option("out", "FILE", "image to write, .png or .pgm (render)", "frame.png")
+  cli.flag("realtime", "wall-clock frame rate, commands applied when they arrive")
+      .flag("lockstep", "frame k+1 waits for the command of frame k (overrides the config)")
+      .epilog("Exit codes: 0 ok, 1 bad configuration or file, 2 usage error.");
+  common::Cli& render_cli = cli.command("render", "draw one frame of a scenario offline");
+  render_cli.option("config", "FILE", "sim configuration (YAML)", "config/services/sim.yaml")
+      .option("scenario", "NAME", "config/scenarios/NAME.yaml", "plane_slide")
+      .option("seed", "N", "trial seed", "1")
+      .option("time", "T", "sim time of the frame [s]", "0.1")
+      .option("out", "FILE", "image to write, .png or .pgm", "frame.png")
       .flag("json", "print the result as JSON")
       .epilog(
           "Example:\n  tweezers-sim render --scenario upward --seed 3 --time 0.15 --out f.png "
           "--json\nExit codes: 0 ok, 1 bad configuration or file, 2 usage error.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
-  const auto& pos = cli.positionals();
-  if (pos.size() > 1 || (pos.size() == 1 && pos[0] != "render")) {
-    std::fprintf(stderr, "tweezers-sim: the only subcommand is 'render'\n%s", cli.usage().c_str());
-    return 2;
-  }
   try {
-    if (pos.empty()) {
+    if (cli.chosen_command().empty()) {
       common::Logger log("sim");
       runtime::configure_logger(cli, log);
       sim::SimConfig config = sim::load_sim_config(cli.get("config"));
@@ -122,7 +119,7 @@ int main(int argc, char** argv) {
       if (cli.has("lockstep")) config.lockstep = true;
       return sim::run_sim_node(config, runtime::node_options(cli), log, shutdown);
     }
-    return render(cli);
+    return render(cli.subcommand("render"));
   } catch (const common::CliError& e) {
     std::fprintf(stderr, "tweezers-sim: %s\n", e.what());
     return 2;

@@ -111,8 +111,13 @@ nlohmann::json stage(const nlohmann::json& monitor, const std::string& name) {
 }
 
 TEST(CrossHostClock, TaiKeepsFeaturesFreshAcrossHostsWhereMonotonicDoesNot) {
-  if (::geteuid() != 0) GTEST_SKIP() << "needs root (network and time namespaces)";
   const std::string base = ::testing::TempDir() + "cross_host_clock";
+  {
+    // The environment first: what the test needs and cannot make is a skip that says so.
+    fs::create_directories(base);
+    VirtualCell probe(kHosts, true, base + "/probe.log");
+    if (!probe.error().empty()) GTEST_SKIP() << probe.error();
+  }
 
   const RunResult mono = run_real_time(base + "/monotonic", {});
   const RunResult tai = run_real_time(base + "/tai", {"TWEEZERS_CLOCK=tai"});

@@ -147,6 +147,22 @@ class VirtualCell {
       down();
       return;
     }
+    // A command on each host goes through what HostProcess needs: ip netns exec (its own
+    // mount namespace, made a slave of the host's with mount --make-rslave /), a tmpfs on
+    // /dev/shm, and for a host with a clock offset a time namespace. A chroot or a
+    // container can make the namespaces yet refuse those mounts: say so, do not fail later.
+    for (const auto& host : hosts) {
+      const std::string name = host.substr(0, host.find('@'));
+      if (run_to_end({cell_script(), "exec", prefix_, name, "/bin/true"}, log_) != 0) {
+        error_ = "cannot run a command on host '" + name +
+                 "' of the cell: needs root, network namespaces, a mount namespace where "
+                 "'mount --make-rslave /' and a tmpfs on /dev/shm work" +
+                 (host.find('@') != std::string::npos ? ", and time namespaces" : "") + ": " +
+                 slurp(log_);
+        down();
+        return;
+      }
+    }
   }
   VirtualCell(const VirtualCell&) = delete;
   VirtualCell& operator=(const VirtualCell&) = delete;

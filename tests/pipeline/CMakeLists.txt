@@ -12,13 +12,13 @@ foreach(scenario plane_slide upward downward)
   add_test(NAME test_pipeline_trials_${scenario}
            COMMAND test_pipeline_trials_bin --gtest_filter=Pipeline.TenLockstepTrials*)
   set_tests_properties(test_pipeline_trials_${scenario} PROPERTIES TIMEOUT 400 LABELS integration
-    RUN_SERIAL TRUE ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};TWEEZERS_TRIAL_SCENARIO=${scenario};${pipeline_env}")
+    RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};TWEEZERS_TRIAL_SCENARIO=${scenario};${pipeline_env}")
 endforeach()
 tweezers_take_domain(domain)
 add_test(NAME test_pipeline_determinism
          COMMAND test_pipeline_trials_bin --gtest_filter=Pipeline.SameSeed*)
 set_tests_properties(test_pipeline_determinism PROPERTIES TIMEOUT 400 LABELS integration
-  RUN_SERIAL TRUE ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
+  RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
 
 tweezers_add_test(NAME test_pipeline_tracker_pause DDS SOURCES test_tracker_pause.cpp
   DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
@@ -32,3 +32,8 @@ tweezers_add_test(NAME test_pipeline_tracker_kill DDS SOURCES test_tracker_kill.
 tweezers_add_test(NAME test_pipeline_fault_drop DDS SOURCES test_fault_drop.cpp
   DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 240)
 set_tests_properties(test_pipeline_tracker_kill test_pipeline_fault_drop PROPERTIES RUN_SERIAL TRUE)
+
+# The main job in a terminal (a pseudo-terminal), where the progress bar is drawn.
+tweezers_add_test(NAME test_pipeline_trials_pty DDS SOURCES test_trials_pty.cpp
+  DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
+set_tests_properties(test_pipeline_trials_pty PROPERTIES RUN_SERIAL TRUE)

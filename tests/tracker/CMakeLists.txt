@@ -6,9 +6,9 @@ tweezers_add_test(NAME test_tracker_config SOURCES test_tracker_config.cpp
   DEPS tweezers::tracker LABELS unit)
 tweezers_add_test(NAME test_tracker_offline SOURCES test_tracker_offline.cpp
   DEPS tweezers::tracker_offline tweezers::sim_render opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
-  LABELS unit)
+  LABELS unit ci_required)
 # The executable under test must be built with the test.
 add_dependencies(test_tracker_offline tweezers-tracker)
 tweezers_add_test(NAME test_tracker_node DDS SOURCES test_tracker_node.cpp
-  DEPS tweezers::runtime LABELS integration TIMEOUT 60)
+  DEPS tweezers::runtime LABELS integration ci_required TIMEOUT 60)
 add_dependencies(test_tracker_node tweezers-tracker tweezers-frame-grabber)

@@ -1,3 +1,8 @@
 tweezers_add_test(NAME test_trials_stats SOURCES test_outcome_stats.cpp test_plot.cpp
   test_cycle_stats.cpp test_floor_priority.cpp
   DEPS tweezers::trials opencv_imgcodecs LABELS unit)
+tweezers_add_test(NAME test_trials_progress SOURCES test_progress.cpp
+  DEPS tweezers::trials LABELS unit)
+# ci_required: CI's machine has python3-matplotlib (scripts/setup.sh), so a skip is a fault.
+tweezers_add_test(NAME test_trials_figures SOURCES test_figures.cpp
+  DEPS tweezers::trials LABELS integration ci_required)
