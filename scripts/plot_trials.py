@@ -175,10 +175,9 @@ def scenario_figure(out_dir, report, scenario, rows, traced, trial, formats, wri
     handles, labels = b.get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False,
                bbox_to_anchor=(0.5, 0.045))
-    outcome = next((tr.get("outcome") for tr in report.get("trials", [])
-                    if tr.get("trial_id") == trial), "?")
+    record = next((tr for tr in report.get("trials", []) if tr.get("trial_id") == trial), {})
     missing = "" if traced else "; close and phase switch need --trace"
-    fig.suptitle("%s, trial %s: %s" % (scenario, trial, outcome), y=0.985)
+    fig.suptitle("%s: first trial, %s" % (scenario, record.get("outcome", "?")), y=0.985)
     fig.tight_layout(rect=(0, 0.12, 1, 0.97), w_pad=1.2)
     footer(fig, report, missing)
     save(fig, out_dir, "fig_" + scenario, formats, written)

@@ -6,3 +6,7 @@ tweezers_add_test(NAME test_cli_tools SOURCES test_cli_tools.cpp LABELS integrat
 add_dependencies(test_cli_tools tweezers-trials tweezers-servo tweezers-monitor tweezers-hw-bridge
   tweezers-hw-emulator tweezers-roundtrip tweezers-sim tweezers-tracker tweezers-finger
   tweezers-frame-grabber tweezers-launch tweezers-model)
+# scripts/test.sh's closing line and its CI rule for skipped ci_required tests.
+add_test(NAME test_scripts_test_summary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_summary_script.sh
+  ${PROJECT_SOURCE_DIR}/scripts/test_summary.sh)
+set_tests_properties(test_scripts_test_summary PROPERTIES LABELS unit TIMEOUT 60)
