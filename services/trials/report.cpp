@@ -164,6 +164,8 @@ std::string format_json(const RunInfo& info, const std::vector<ScenarioSummary>&
     j.key("restarts");
     restarts_json(j, *restarts, restarts_t0_s);
   }
+  j.key("provenance");
+  common::write_provenance(j, info.provenance);
   j.end_object();
   return j.str();
 }
