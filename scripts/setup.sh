@@ -17,8 +17,14 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps
+  libzstd-dev liblz4-dev zlib1g-dev  # MCAP chunk compression and CRC-32 (services/record)
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
+
+# Node and npm run the reference MCAP reader check (tests/record/js): Debian's packages
+# where no node is installed (a machine that has another build of node keeps it).
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,6 +43,16 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#packages[@]} Debian packages already installed"
+fi
+
+# The reference reader (@mcap/core) for tests/record, pinned by its package-lock.json.
+if [ ! -d tests/record/js/node_modules/@mcap/core ]; then
+  if command -v npm >/dev/null 2>&1; then
+    (cd tests/record/js && npm ci --no-audit --no-fund --loglevel=error) ||
+      echo "setup: npm ci in tests/record/js failed: the @mcap/core check will skip" >&2
+  else
+    echo "setup: no npm: the @mcap/core check in tests/record will skip" >&2
+  fi
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0
