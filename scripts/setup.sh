@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps
+  libaravis-dev libusb-1.0-0-dev aravis-tools  # GigE / USB3 Vision cameras; the fake camera for tests
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 

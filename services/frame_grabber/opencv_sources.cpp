@@ -81,6 +81,7 @@ GrabStatus CaptureSource::grab(std::span<std::uint8_t> out, FrameInfo& info) {
     return GrabStatus::kError;
   }
   info.capture_ns = captured;
+  info.seq = index_;
   info.index = index_++;
   return GrabStatus::kOk;
 }
@@ -133,6 +134,7 @@ GrabStatus ImageSequenceSource::grab(std::span<std::uint8_t> out, FrameInfo& inf
     return GrabStatus::kError;
   }
   info.capture_ns = captured;
+  info.seq = index_;
   info.index = index_++;
   return GrabStatus::kOk;
 }

@@ -10,11 +10,6 @@
 
 namespace tweezers::frame_grabber {
 
-class SourceError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // A camera ("0", "/dev/video2") through V4L2, or a video file. Throws SourceError naming
 // the device or file when it cannot be opened.
 class CaptureSource final : public FrameSource {

@@ -1,0 +1,297 @@
+// tweezers-frame-grabber against Aravis's fake GigE Vision camera (arv-fake-gv-camera-0.8,
+// the real GVCP/GVSP protocols over UDP on 127.0.0.1), all real processes: frames reach a
+// camera/frame reader and tweezers-tracker at the requested rate, size and format with
+// consecutive seq; the
+// camera killed gives a diagnostics fault at once; restarted, frames come again from the
+// same grabber process.
+//
+// The fake camera answers on the GVCP port 3956 of the address it is given, and only on
+// an address an interface has (127.0.0.1 on loopback): two at once would share it, so
+// the test holds a lock file while its camera runs and another run waits.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../test_env.hpp"
+#include "common/child_process.hpp"
+#include "common/clock.hpp"
+#include "common/log.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "services/frame_grabber/aravis_factory.hpp"
+#include "services/runtime/node.hpp"
+#include "services/runtime/observer.hpp"
+#include "services/runtime/role.hpp"
+
+namespace tweezers::frame_grabber {
+namespace {
+
+using namespace std::chrono_literals;
+namespace rt = tweezers::runtime;
+using common::monotonic_ns;
+
+constexpr const char* kFakeCamera = "arv-fake-gv-camera-0.8";
+constexpr int kWidth = 640, kHeight = 480;
+constexpr double kRate = 50.0;
+
+std::string find_in_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string p = path ? path : "/usr/bin:/bin";
+  for (std::size_t start = 0; start <= p.size();) {
+    const std::size_t end = std::min(p.find(':', start), p.size());
+    const std::string candidate = p.substr(start, end - start) + "/" + name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
+// A process this test started: stopped by its pid (SIGTERM, then SIGKILL) and reaped.
+class Process {
+ public:
+  Process(std::vector<std::string> argv, const std::string& log) {
+    fd_ = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    pid_ = common::spawn_process(argv, {.stdout_fd = fd_, .stderr_fd = fd_, .stdin_null = true});
+  }
+  ~Process() {
+    stop(SIGTERM, 30s);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  pid_t pid() const { return pid_; }
+  bool running() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) pid_ = -1;
+    return pid_ > 0;
+  }
+  // Returns the exit code, or -1 if it had to be killed (or was not running).
+  int stop(int sig, std::chrono::milliseconds grace) {
+    if (pid_ <= 0) return -1;
+    kill(pid_, sig);
+    const auto end = std::chrono::steady_clock::now() + grace;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < end) {
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+};
+
+// Holds the loopback GVCP port for this test (see the top of the file).
+class PortLock {
+ public:
+  PortLock() {
+    fd_ = ::open("/tmp/tweezers-arv-fake-gvcp-3956.lock", O_RDWR | O_CREAT, 0666);
+    if (fd_ >= 0) locked_ = flock(fd_, LOCK_EX) == 0;
+  }
+  ~PortLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool locked() const { return locked_; }
+
+ private:
+  int fd_ = -1;
+  bool locked_ = false;
+};
+
+std::uint64_t counter(const msgs::Diagnostics& d, const std::string& name) {
+  for (const auto& c : d.counters())
+    if (c.name().to_string() == name) return c.value();
+  return 0;
+}
+
+struct Observed {
+  int frames = 0;
+  int consecutive = 0;  // steps of seq by exactly 1
+  int bad_format = 0;
+  bool seq_backwards = false;
+  std::uint64_t first_seq = 0, last_seq = 0;
+  std::uint64_t first_ns = 0, last_ns = 0;
+};
+
+// Frames for `duration` (or until `enough`): size, the fake camera's diagonal ramp
+// (pixel (x, y) = (x + y + frame id) mod 255 at a 10 ms exposure), seq steps.
+Observed watch_frames(rt::Reader<msgs::FramePubSubType>& frames, std::chrono::milliseconds duration,
+                      int enough) {
+  Observed o;
+  const std::uint64_t end =
+      monotonic_ns() + static_cast<std::uint64_t>(duration.count()) * 1'000'000;
+  while (monotonic_ns() < end && o.frames < enough) {
+    if (!frames.wait(50ms)) continue;
+    frames.take_loaned(
+        [&](const msgs::Frame& f, const auto&) {
+          const std::uint64_t seq = f.trace().frame_seq();
+          if (o.frames == 0) {
+            o.first_seq = seq;
+            o.first_ns = monotonic_ns();
+          } else {
+            if (seq == o.last_seq + 1) ++o.consecutive;
+            if (seq <= o.last_seq) o.seq_backwards = true;
+          }
+          o.last_seq = seq;
+          o.last_ns = monotonic_ns();
+          ++o.frames;
+          const auto* p = f.data().data();
+          const bool ramp = p[1] == (p[0] + 1) % 255 && p[kWidth] == (p[0] + 1) % 255 &&
+                            p[kWidth + 3] == (p[0] + 4) % 255;
+          if (f.width() != kWidth || f.height() != kHeight || !ramp ||
+              f.trace().exposure_ns() == 0 || f.trace().exposure_ns() > f.trace().frame_pub_ns())
+            ++o.bad_format;
+        },
+        16);
+  }
+  return o;
+}
+
+// The samples `node`'s reader of `topic` counted, from its diagnostics, within timeout.
+std::uint64_t reader_samples(rt::Reader<msgs::DiagnosticsPubSubType>& diag, const std::string& node,
+                             const std::string& topic, std::uint64_t at_least,
+                             std::chrono::milliseconds timeout) {
+  msgs::Diagnostics d;
+  std::uint64_t samples = 0;
+  const std::uint64_t end =
+      monotonic_ns() + static_cast<std::uint64_t>(timeout.count()) * 1'000'000;
+  while (monotonic_ns() < end && samples < at_least) {
+    if (!diag.wait(50ms)) continue;
+    while (diag.take(d)) {
+      if (d.node().to_string() != node) continue;
+      for (const auto& t : d.topics())
+        if (t.topic().to_string() == "r:" + topic)
+          samples = std::max<std::uint64_t>(samples, t.samples());
+    }
+  }
+  return samples;
+}
+
+// The newest grabber diagnostics whose camera_fault equals `fault`, within timeout;
+// returns when it came (0 if it did not).
+std::uint64_t wait_fault(rt::Reader<msgs::DiagnosticsPubSubType>& diag, std::uint64_t fault,
+                         std::chrono::milliseconds timeout, msgs::Diagnostics* seen) {
+  msgs::Diagnostics d;
+  const std::uint64_t end =
+      monotonic_ns() + static_cast<std::uint64_t>(timeout.count()) * 1'000'000;
+  while (monotonic_ns() < end) {
+    if (!diag.wait(20ms)) continue;
+    while (diag.take(d)) {
+      if (d.node().to_string() != "frame_grabber") continue;
+      if (counter(d, "grabber.camera_fault") == fault) {
+        if (seen != nullptr) *seen = d;
+        return monotonic_ns();
+      }
+    }
+  }
+  return 0;
+}
+
+TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
+  const std::string fake = find_in_path(kFakeCamera);
+  if (fake.empty()) GTEST_SKIP() << kFakeCamera << " not found on PATH (Debian: aravis-tools)";
+  if (!aravis_built()) GTEST_SKIP() << "tweezers-frame-grabber was built without Aravis";
+  const std::string grabber_bin = test::bin_path("tweezers-frame-grabber");
+  ASSERT_EQ(access(grabber_bin.c_str(), X_OK), 0) << grabber_bin;
+  PortLock lock;
+  ASSERT_TRUE(lock.locked());
+
+  const int domain = test::test_domain();
+  const std::string serial = "TZ" + std::to_string(getpid());
+  const std::string id = "Aravis-Fake-" + serial;
+  const std::string dir = ::testing::TempDir();
+  const std::string config = dir + "aravis_fake_" + serial + ".yaml";
+  const std::string log = dir + "aravis_fake_" + serial + ".log";
+  std::ofstream(config) << "source: {type: aravis, location: " << id << "}\n"
+                        << "roi: {x: 0, y: 0, width: " << kWidth << ", height: " << kHeight << "}\n"
+                        << "rate_hz: " << kRate << "\nexposure_us: 10000\n"
+                        << "aravis: {pixel_format: Mono8, stall_reconnect_ms: 300,"
+                        << " reconnect_initial_ms: 100, reconnect_max_ms: 400}\n";
+  auto camera = std::make_unique<Process>(
+      std::vector<std::string>{fake, "-i", "127.0.0.1", "-s", serial}, log);
+  std::this_thread::sleep_for(500ms);
+  ASSERT_TRUE(camera->running()) << "the fake camera did not start: " << log;
+
+  common::Logger test_log("test", common::LogLevel::kWarn);
+  rt::Node node({.name = "aravis-test",
+                 .domain_id = domain,
+                 .qos_file = test::source_path("config/qos/tweezers.xml")},
+                test_log);
+  auto frames = node.make_reader<msgs::FramePubSubType>(
+      rt::topics::kFrame, rt::Role::kFrames,
+      rt::observer_overrides(rt::topics::kFrame, rt::Role::kFrames, true, false));
+  auto diag = node.make_reader<msgs::DiagnosticsPubSubType>(rt::topics::kDiagnostics,
+                                                            rt::Role::kDiagnostics);
+  Process grabber({grabber_bin, "--config", config, "--domain", std::to_string(domain),
+                   "--camera-rate", std::to_string(kRate), "--log-level", "info"},
+                  log);
+  Process tracker(
+      {test::bin_path("tweezers-tracker"), "--config",
+       test::source_path("config/services/tracker.yaml"), "--domain", std::to_string(domain),
+       "--camera-rate", std::to_string(kRate), "--log-level", "warn"},
+      log);
+  ASSERT_TRUE(frames.wait_for_matched(1, 30s)) << "no grabber on camera/frame: " << log;
+
+  // Frames at the requested rate, size and format, seq consecutive.
+  const Observed a = watch_frames(frames, 20s, 100);
+  ASSERT_GE(a.frames, 100) << "frames from the fake camera: " << a.frames << " (" << log << ")";
+  EXPECT_EQ(a.bad_format, 0);
+  EXPECT_FALSE(a.seq_backwards);
+  EXPECT_GE(a.consecutive, (a.frames - 1) * 9 / 10) << "seq steps of 1 among " << a.frames;
+  const double fps = (a.frames - 1) / (static_cast<double>(a.last_ns - a.first_ns) / 1e9);
+  EXPECT_GT(fps, kRate * 0.6) << "a machine this busy cannot judge the rate";
+  EXPECT_LT(fps, kRate * 1.2);
+  // The tracker takes them too (its reader's count on system/diagnostics).
+  EXPECT_GE(reader_samples(diag, "tracker", rt::topics::kFrame, 50, 10s), 50U);
+  tracker.stop(SIGTERM, 10s);
+
+  // Killed: a fault on system/diagnostics within a deadline (3 periods) plus slack for
+  // a shared machine, well before the periodic 1 Hz sample would say it.
+  const std::uint64_t killed = monotonic_ns();
+  camera->stop(SIGKILL, 5s);
+  msgs::Diagnostics d;
+  const std::uint64_t faulted = wait_fault(diag, 1, 5s, &d);
+  ASSERT_NE(faulted, 0U) << "no grabber.camera_fault after the camera was killed";
+  const double fault_ms = static_cast<double>(faulted - killed) / 1e6;
+  std::printf("fault published %.1f ms after the kill (deadline %.0f ms)\n", fault_ms, 3e3 / kRate);
+  EXPECT_LT(fault_ms, 500.0);
+  EXPECT_GE(counter(d, "grabber.camera_faults"), 1U);
+
+  // Restarted: frames again from the same grabber process, seq going on.
+  camera = std::make_unique<Process>(
+      std::vector<std::string>{fake, "-i", "127.0.0.1", "-s", serial}, log);
+  const Observed b = watch_frames(frames, 40s, 50);
+  ASSERT_GE(b.frames, 50) << "no frames after the camera came back (" << log << ")";
+  EXPECT_GT(b.first_seq, a.last_seq);
+  EXPECT_EQ(b.bad_format, 0);
+  EXPECT_TRUE(grabber.running()) << "the grabber exited";
+  const std::uint64_t cleared = wait_fault(diag, 0, 5s, &d);
+  EXPECT_NE(cleared, 0U) << "grabber.camera_fault not cleared";
+  EXPECT_GE(counter(d, "grabber.camera_reconnects"), 1U);
+
+  EXPECT_EQ(grabber.stop(SIGTERM, 30s), 0) << "the grabber did not stop cleanly";
+  camera->stop(SIGTERM, 5s);
+  std::remove(config.c_str());
+}
+
+}  // namespace
+}  // namespace tweezers::frame_grabber
