@@ -113,7 +113,8 @@ GrabStatus AravisSource::deliver(ArvBuffer* buffer, std::span<std::uint8_t> out,
   std::uint64_t end_ns = arrived;
   if (camera_ns != 0) {
     clock_.observe(camera_ns, arrived);
-    end_ns = clock_.to_host(camera_ns);
+    // The camera stamped before it sent: a mapping past the first packet is its error.
+    end_ns = std::min(clock_.to_host(camera_ns), arrived);
     if (!config_.aravis.stamp_at_exposure_end) end_ns += std::uint64_t{g.exposure_us} * 1000U;
   }
   const FrameIdTracker::Step step = ids_.next(arv_buffer_get_frame_id(buffer));

@@ -30,7 +30,9 @@ void CameraClock::observe(std::uint64_t camera_ns, std::uint64_t host_ns) noexce
   // Minima closer than half a window apart say more about the delay's noise than drift.
   if (have_window_ && window_min_host_ > ref_host_ + window_ / 2) {
     const double dt = static_cast<double>(window_min_host_ - ref_host_);
-    drift_ = std::clamp(static_cast<double>(window_min_ - offset_) / dt, -kMaxDrift, kMaxDrift);
+    const double measured = static_cast<double>(window_min_ - offset_) / dt;
+    // Averaged over windows: a loaded host moves the delay floor, not the crystal.
+    drift_ = std::clamp(0.5 * drift_ + 0.5 * measured, -kMaxDrift, kMaxDrift);
   }
   have_window_ = true;
   offset_ = window_min_;

@@ -14,7 +14,8 @@ class CameraClock {
   explicit CameraClock(std::uint64_t window_ns = 1'000'000'000ULL) noexcept : window_(window_ns) {}
 
   void observe(std::uint64_t camera_ns, std::uint64_t host_ns) noexcept;
-  // Host CLOCK_MONOTONIC of a camera stamp; 0 before the first observation.
+  // Host time of a camera stamp; 0 before the first observation. The caller keeps it
+  // no later than the frame's arrival (the camera stamps before it sends).
   std::uint64_t to_host(std::uint64_t camera_ns) const noexcept;
   bool ready() const noexcept { return have_; }
   std::int64_t offset_ns() const noexcept { return offset_; }  // host - camera, at ref_host_
@@ -23,7 +24,7 @@ class CameraClock {
   void reset() noexcept { *this = CameraClock(window_); }
 
  private:
-  static constexpr double kMaxDrift = 500e-6;  // crystals: +-100 ppm; beyond is a step
+  static constexpr double kMaxDrift = 200e-6;  // crystals: +-100 ppm; beyond is a step
   std::uint64_t window_;
   bool have_ = false;
   bool have_window_ = false;  // a whole window is behind us: drift can be estimated

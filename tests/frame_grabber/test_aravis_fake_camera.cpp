@@ -128,6 +128,7 @@ struct Observed {
   int consecutive = 0;  // steps of seq by exactly 1
   int bad_format = 0;
   bool seq_backwards = false;
+  std::string first_bad;  // what was wrong with the first bad frame
   std::uint64_t first_seq = 0, last_seq = 0;
   std::uint64_t first_ns = 0, last_ns = 0;
 };
@@ -157,9 +158,17 @@ Observed watch_frames(rt::Reader<msgs::FramePubSubType>& frames, std::chrono::mi
           const auto* p = f.data().data();
           const bool ramp = p[1] == (p[0] + 1) % 255 && p[kWidth] == (p[0] + 1) % 255 &&
                             p[kWidth + 3] == (p[0] + 4) % 255;
-          if (f.width() != kWidth || f.height() != kHeight || !ramp ||
-              f.trace().exposure_ns() == 0 || f.trace().exposure_ns() > f.trace().frame_pub_ns())
-            ++o.bad_format;
+          const bool stamped =
+              f.trace().exposure_ns() != 0 && f.trace().exposure_ns() <= f.trace().frame_pub_ns();
+          if (f.width() != kWidth || f.height() != kHeight || !ramp || !stamped) {
+            if (o.bad_format++ == 0)
+              o.first_bad = "seq " + std::to_string(seq) + ": " + std::to_string(f.width()) + "x" +
+                            std::to_string(f.height()) + " ramp " + std::to_string(ramp) + " (" +
+                            std::to_string(p[0]) + " " + std::to_string(p[1]) + " " +
+                            std::to_string(p[kWidth]) + ") exposure_ns - frame_pub_ns " +
+                            std::to_string(static_cast<std::int64_t>(f.trace().exposure_ns() -
+                                                                     f.trace().frame_pub_ns()));
+          }
         },
         16);
   }
@@ -254,7 +263,7 @@ TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
   // Frames at the requested rate, size and format, seq consecutive.
   const Observed a = watch_frames(frames, 20s, 100);
   ASSERT_GE(a.frames, 100) << "frames from the fake camera: " << a.frames << " (" << log << ")";
-  EXPECT_EQ(a.bad_format, 0);
+  EXPECT_EQ(a.bad_format, 0) << a.first_bad;
   EXPECT_FALSE(a.seq_backwards);
   EXPECT_GE(a.consecutive, (a.frames - 1) * 9 / 10) << "seq steps of 1 among " << a.frames;
   const double fps = (a.frames - 1) / (static_cast<double>(a.last_ns - a.first_ns) / 1e9);
@@ -282,7 +291,7 @@ TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
   const Observed b = watch_frames(frames, 40s, 50);
   ASSERT_GE(b.frames, 50) << "no frames after the camera came back (" << log << ")";
   EXPECT_GT(b.first_seq, a.last_seq);
-  EXPECT_EQ(b.bad_format, 0);
+  EXPECT_EQ(b.bad_format, 0) << b.first_bad;
   EXPECT_TRUE(grabber.running()) << "the grabber exited";
   const std::uint64_t cleared = wait_fault(diag, 0, 5s, &d);
   EXPECT_NE(cleared, 0U) << "grabber.camera_fault not cleared";
