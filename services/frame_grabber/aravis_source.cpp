@@ -109,7 +109,12 @@ GrabStatus AravisSource::deliver(ArvBuffer* buffer, std::span<std::uint8_t> out,
   const BufferStamps stamps = session_->stamps(buffer);
   const std::uint64_t camera_ns = arv_buffer_get_timestamp(buffer);
   const std::uint64_t now = common::monotonic_ns();
-  const std::uint64_t arrived = stamps.first_packet_ns != 0 ? stamps.first_packet_ns : now;
+  // The stream thread stamps a buffer's first packet; a buffer it did not (the first of
+  // a stream, at times) takes its completion, later by the transfer: the clock's
+  // window minimum passes over it.
+  const std::uint64_t arrived = stamps.first_packet_ns != 0 ? stamps.first_packet_ns
+                                : stamps.complete_ns != 0   ? stamps.complete_ns
+                                                            : now;
   std::uint64_t end_ns = arrived;
   if (camera_ns != 0) {
     clock_.observe(camera_ns, arrived);

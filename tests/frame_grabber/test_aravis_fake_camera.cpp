@@ -29,6 +29,7 @@
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/frame_grabber/aravis_factory.hpp"
+#include "services/frame_grabber/config.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/observer.hpp"
 #include "services/runtime/role.hpp"
@@ -266,9 +267,20 @@ TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
   EXPECT_EQ(a.bad_format, 0) << a.first_bad;
   EXPECT_FALSE(a.seq_backwards);
   EXPECT_GE(a.consecutive, (a.frames - 1) * 9 / 10) << "seq steps of 1 among " << a.frames;
-  const double fps = (a.frames - 1) / (static_cast<double>(a.last_ns - a.first_ns) / 1e9);
-  EXPECT_GT(fps, kRate * 0.6) << "a machine this busy cannot judge the rate";
-  EXPECT_LT(fps, kRate * 1.2);
+  // The camera's own rate from its frame ids (frames it sent, lost ones included), and
+  // what reached the reader of them.
+  const double seconds = static_cast<double>(a.last_ns - a.first_ns) / 1e9;
+  const double fps = (a.frames - 1) / seconds;
+  const double sent_fps = static_cast<double>(a.last_seq - a.first_seq) / seconds;
+  std::printf("camera sent %.1f fps, %.1f reached the reader (requested %.0f)\n", sent_fps, fps,
+              kRate);
+  EXPECT_GE(fps, 0.85 * sent_fps) << "frames the camera sent did not reach camera/frame";
+  EXPECT_LT(sent_fps, kRate * 1.2);
+  double load = 0.0;
+  if (getloadavg(&load, 1) == 1 && load > 2.0 * static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)))
+    std::printf("load average %.1f: the fake camera's own rate is not judged\n", load);
+  else
+    EXPECT_GT(sent_fps, kRate * 0.6) << "the camera did not run at the requested rate";
   // The tracker takes them too (its reader's count on system/diagnostics).
   EXPECT_GE(reader_samples(diag, "tracker", rt::topics::kFrame, 50, 10s), 50U);
   tracker.stop(SIGTERM, 10s);
@@ -300,6 +312,78 @@ TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
   EXPECT_EQ(grabber.stop(SIGTERM, 30s), 0) << "the grabber did not stop cleanly";
   camera->stop(SIGTERM, 5s);
   std::remove(config.c_str());
+}
+
+// The camera's own ranges and choices, in-process: what the fake camera refuses is named
+// with its range; --list's source finds it.
+TEST(AravisFakeCamera, FeaturesOutsideTheCameraRangeAreRefusedNamingIt) {
+  const std::string fake = find_in_path(kFakeCamera);
+  if (fake.empty()) GTEST_SKIP() << kFakeCamera << " not found on PATH (Debian: aravis-tools)";
+  if (!aravis_built()) GTEST_SKIP() << "tweezers-frame-grabber was built without Aravis";
+  PortLock lock;
+  ASSERT_TRUE(lock.locked());
+  const std::string serial = "TR" + std::to_string(getpid());
+  const std::string id = "Aravis-Fake-" + serial;
+  const std::string log = ::testing::TempDir() + "aravis_refuse_" + serial + ".log";
+  Process camera({fake, "-i", "127.0.0.1", "-s", serial}, log);
+  std::this_thread::sleep_for(500ms);
+  bool listed = false;
+  for (const auto& c : list_cameras())
+    listed = listed || (c.id == id && c.vendor == "Aravis" && c.interface == "GigEVision");
+  EXPECT_TRUE(listed) << id << " not in list_cameras()";
+
+  const auto refusal = [&](const std::string& yaml) -> std::string {
+    const auto c = parse_frame_grabber_config(common::ConfigMap::load_string(
+        "source: {type: aravis, location: " + id + "}\n" +
+            (yaml.rfind("roi", 0) == 0 ? "" : "roi: {x: 0, y: 0, width: 320, height: 240}\n") +
+            yaml,
+        "grabber.yaml"));
+    try {
+      make_source(c.source);
+    } catch (const SourceError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(refusal("exposure_us: 5\n"),
+            "camera " + id + ": ExposureTimeAbs 5 is outside the camera's range 10..1e+07");
+  EXPECT_EQ(refusal("rate_hz: 5000\n"),
+            "camera " + id + ": AcquisitionFrameRate 5000 is outside the camera's range 0.1..1000");
+  EXPECT_EQ(
+      refusal("aravis: {trigger_mode: \"On\", trigger_source: Line1}\n"),
+      "camera " + id + ": TriggerSource 'Line1' is not one the camera offers (Line0, Software)");
+  EXPECT_EQ(refusal("aravis: {pixel_format: Mono12}\n"),
+            "camera " + id +
+                ": PixelFormat 'Mono12' is not one the camera offers (BayerBG8, "
+                "BayerGB8, BayerGR8, BayerRG8, Mono8, RGB8, Mono16)");
+  EXPECT_EQ(refusal("roi: {x: 0, y: 0, width: 0, height: 0}\n"),
+            "camera " + id +
+                ": an image of 2048x2048 does not fit camera/frame (1280x1024): set "
+                "roi.width and roi.height");
+  EXPECT_EQ(refusal("aravis: {packet_size: 100}\n"),
+            "camera " + id + ": GevSCPSPacketSize 100 is outside the camera's range 220..16404");
+  EXPECT_EQ(refusal("roi: {x: 1000, y: 0, width: 1280, height: 1024}\n"),
+            "camera " + id + ": the ROI leaves the 2048x2048 sensor");
+  const auto ok = parse_frame_grabber_config(common::ConfigMap::load_string(
+      "source: {type: aravis, location: any}\nroi: {x: 16, y: 8, width: 320, height: 240}\n"
+      "rate_hz: 100\nexposure_us: 10000\n",
+      "grabber.yaml"));
+  auto source = make_source(ok.source);
+  std::vector<std::uint8_t> out(320 * 240);
+  FrameInfo info;
+  GrabStatus status = GrabStatus::kNone;
+  for (int i = 0; i < 200 && status != GrabStatus::kOk; ++i) status = source->grab(out, info);
+  ASSERT_EQ(status, GrabStatus::kOk) << source->error();
+  EXPECT_EQ(info.width, 320);
+  EXPECT_EQ(info.roi_x, 16);
+  EXPECT_EQ(info.roi_y, 8);
+  EXPECT_EQ(info.sensor_width, 2048);
+  EXPECT_EQ(info.exposure_us, 10000U);
+  EXPECT_GT(info.camera_ns, 0U);
+  // The exposure's start (the fake camera stamps as it sends) is before the buffer was complete.
+  EXPECT_LE(info.capture_ns - 10'000'000ULL, info.ready_ns)
+      << "ready " << info.ready_ns << " capture " << info.capture_ns << " camera "
+      << info.camera_ns;
 }
 
 }  // namespace
