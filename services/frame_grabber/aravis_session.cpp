@@ -26,9 +26,7 @@ void on_stream_event(void*, ArvStreamCallbackType type, ArvBuffer* buffer) {
   if (buffer == nullptr) return;
   auto* slot = static_cast<BufferSlot*>(const_cast<void*>(arv_buffer_get_user_data(buffer)));
   if (slot == nullptr) return;
-  if (type == ARV_STREAM_CALLBACK_TYPE_START_BUFFER)
-    slot->first_packet_ns.store(common::monotonic_ns(), std::memory_order_release);
-  else if (type == ARV_STREAM_CALLBACK_TYPE_BUFFER_DONE)
+  if (type == ARV_STREAM_CALLBACK_TYPE_BUFFER_DONE)
     slot->complete_ns.store(common::monotonic_ns(), std::memory_order_release);
 }
 
@@ -109,14 +107,18 @@ ArvBuffer* AravisSession::pop(std::uint64_t timeout_us) noexcept {
 }
 
 void AravisSession::requeue(ArvBuffer* buffer) noexcept {
+  // Cleared: a stamp the stream thread does not write for the next frame (it skips some)
+  // must read as missing, not as the previous frame's.
+  if (auto* slot = static_cast<BufferSlot*>(const_cast<void*>(arv_buffer_get_user_data(buffer)))) {
+    slot->complete_ns.store(0, std::memory_order_relaxed);
+  }
   arv_stream_push_buffer(stream_, buffer);
 }
 
 BufferStamps AravisSession::stamps(ArvBuffer* buffer) const noexcept {
   const auto* slot = static_cast<const BufferSlot*>(arv_buffer_get_user_data(buffer));
   if (slot == nullptr) return {};
-  return {slot->first_packet_ns.load(std::memory_order_acquire),
-          slot->complete_ns.load(std::memory_order_acquire)};
+  return {slot->complete_ns.load(std::memory_order_acquire)};
 }
 
 std::vector<CameraListing> list_cameras() {

@@ -34,13 +34,11 @@ struct CameraGeometry {
 
 // Host stamps of a buffer, taken by Aravis's stream thread (the grabber's time base).
 struct BufferStamps {
-  std::uint64_t first_packet_ns = 0;  // the buffer started filling
-  std::uint64_t complete_ns = 0;      // the buffer was complete
+  std::uint64_t complete_ns = 0;  // the buffer was complete (0: not stamped)
 };
 
 // Per pool buffer, written by Aravis's stream thread.
 struct BufferSlot {
-  std::atomic<std::uint64_t> first_packet_ns{0};
   std::atomic<std::uint64_t> complete_ns{0};
 };
 

@@ -3,6 +3,7 @@
 #include <arv.h>
 
 #include <algorithm>
+#include <ctime>
 #include <thread>
 
 #include "common/clock.hpp"
@@ -13,6 +14,13 @@ namespace {
 
 constexpr std::uint64_t kMs = 1'000'000ULL;
 constexpr std::uint64_t kFirstFrameNs = 1000 * kMs;
+
+std::uint64_t realtime_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ULL +
+         static_cast<std::uint64_t>(ts.tv_nsec);
+}
 
 // One deadline: camera/frame's is three frame periods (services/runtime/deadlines.hpp).
 std::uint64_t timeout_for(const SourceConfig& c) {
@@ -109,12 +117,15 @@ GrabStatus AravisSource::deliver(ArvBuffer* buffer, std::span<std::uint8_t> out,
   const BufferStamps stamps = session_->stamps(buffer);
   const std::uint64_t camera_ns = arv_buffer_get_timestamp(buffer);
   const std::uint64_t now = common::monotonic_ns();
-  // The stream thread stamps a buffer's first packet; a buffer it did not (the first of
-  // a stream, at times) takes its completion, later by the transfer: the clock's
-  // window minimum passes over it.
-  const std::uint64_t arrived = stamps.first_packet_ns != 0 ? stamps.first_packet_ns
-                                : stamps.complete_ns != 0   ? stamps.complete_ns
-                                                            : now;
+  // The host's stamp of the frame's arrival is Aravis's own, in the buffer with the
+  // camera's (CLOCK_REALTIME, moved to the time base here): the stream callback's
+  // stamps are not written for every frame, and one left from an earlier fill of the
+  // buffer would set the clock's minimum wrong.
+  std::uint64_t arrived = now;
+  if (const std::uint64_t system_ns = arv_buffer_get_system_timestamp(buffer); system_ns != 0) {
+    const std::uint64_t realtime = realtime_ns();
+    if (system_ns <= realtime && realtime - system_ns < now) arrived = now - (realtime - system_ns);
+  }
   std::uint64_t end_ns = arrived;
   if (camera_ns != 0) {
     clock_.observe(camera_ns, arrived);
@@ -122,6 +133,8 @@ GrabStatus AravisSource::deliver(ArvBuffer* buffer, std::span<std::uint8_t> out,
     end_ns = std::min(clock_.to_host(camera_ns), arrived);
     if (!config_.aravis.stamp_at_exposure_end) end_ns += std::uint64_t{g.exposure_us} * 1000U;
   }
+  // Completion as the stream callback stamped it, when that stamp is this frame's.
+  const bool complete_valid = stamps.complete_ns >= arrived && stamps.complete_ns <= now;
   const FrameIdTracker::Step step = ids_.next(arv_buffer_get_frame_id(buffer));
   health_.lost.fetch_add(step.lost, std::memory_order_relaxed);
   info = FrameInfo{};
@@ -136,7 +149,7 @@ GrabStatus AravisSource::deliver(ArvBuffer* buffer, std::span<std::uint8_t> out,
   info.seq = step.seq;
   info.lost_before = step.lost;
   info.exposure_us = g.exposure_us;
-  info.ready_ns = stamps.complete_ns != 0 ? stamps.complete_ns : now;
+  info.ready_ns = complete_valid ? stamps.complete_ns : now;
   info.camera_ns = camera_ns;
   last_frame_ns_ = now;
   first_frame_ = false;
