@@ -129,7 +129,7 @@ GrabStatus AravisSource::deliver(ArvBuffer* buffer, std::span<std::uint8_t> out,
   std::uint64_t end_ns = arrived;
   if (camera_ns != 0) {
     clock_.observe(camera_ns, arrived);
-    // The camera stamped before it sent: a mapping past the first packet is its error.
+    // The camera stamped before it sent: a mapping past the arrival is its error.
     end_ns = std::min(clock_.to_host(camera_ns), arrived);
     if (!config_.aravis.stamp_at_exposure_end) end_ns += std::uint64_t{g.exposure_us} * 1000U;
   }

@@ -1,6 +1,6 @@
 #pragma once
 // Camera timestamps -> host CLOCK_MONOTONIC (docs/design/camera-clock.md). Each frame
-// gives a pair (camera stamp, host stamp of its first packet); the host stamp is the
+// gives a pair (camera stamp, host stamp of its arrival); the host stamp is the
 // camera stamp plus the offset plus a one-sided delay (readout, transfer, scheduling),
 // so the smallest host - camera difference over a window is the offset plus the
 // smallest delay. The first window measures the offset at start; later windows track
