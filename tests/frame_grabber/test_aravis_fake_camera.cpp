@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -129,7 +130,8 @@ struct Observed {
   int consecutive = 0;  // steps of seq by exactly 1
   int bad_format = 0;
   bool seq_backwards = false;
-  std::string first_bad;  // what was wrong with the first bad frame
+  std::string first_bad;                // what was wrong with the first bad frame
+  std::vector<double> stamp_to_pub_ms;  // frame_pub_ns - exposure_ns
   std::uint64_t first_seq = 0, last_seq = 0;
   std::uint64_t first_ns = 0, last_ns = 0;
 };
@@ -155,6 +157,8 @@ Observed watch_frames(rt::Reader<msgs::FramePubSubType>& frames, std::chrono::mi
           }
           o.last_seq = seq;
           o.last_ns = monotonic_ns();
+          o.stamp_to_pub_ms.push_back(
+              static_cast<double>(f.trace().frame_pub_ns() - f.trace().exposure_ns()) / 1e6);
           ++o.frames;
           const auto* p = f.data().data();
           const bool ramp = p[1] == (p[0] + 1) % 255 && p[kWidth] == (p[0] + 1) % 255 &&
@@ -275,6 +279,13 @@ TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
   std::printf("camera sent %.1f fps, %.1f reached the reader (requested %.0f)\n", sent_fps, fps,
               kRate);
   EXPECT_GE(fps, 0.85 * sent_fps) << "frames the camera sent did not reach camera/frame";
+  // The exposure stamps are the camera's, mapped: the fake camera stamps as it starts
+  // sending, so a frame is published a few milliseconds after its stamp, not seconds.
+  std::vector<double> lag = a.stamp_to_pub_ms;
+  std::sort(lag.begin(), lag.end());
+  ASSERT_FALSE(lag.empty());
+  std::printf("exposure stamp -> published: median %.2f ms\n", lag[lag.size() / 2]);
+  EXPECT_LT(lag[lag.size() / 2], 50.0);
   EXPECT_LT(sent_fps, kRate * 1.2);
   double load = 0.0;
   if (getloadavg(&load, 1) == 1 && load > 2.0 * static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)))
