@@ -19,6 +19,7 @@ packages=(
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps
   libzstd-dev liblz4-dev zlib1g-dev  # MCAP chunk compression and CRC-32 (services/record)
+  libaravis-dev libusb-1.0-0-dev aravis-tools  # GigE / USB3 Vision cameras; the fake camera for tests
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 
