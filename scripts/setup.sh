@@ -17,6 +17,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps
+  libcpp-httplib-dev  # the monitor's HTTP server (dashboard, /metrics)
+  chromium prometheus  # tests: the dashboard in a headless browser, promtool check metrics
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 

@@ -11,6 +11,6 @@ report_period_s: 1.0
 reader_depth: 32      # samples queued per topic for the monitor, so bursts are not lost to it
 outputs:
   json_out: ""        # JSON lines file (--json-out); "" = none
-  metrics_port: 0     # Prometheus /metrics port (--metrics-port); 0 = off
+  metrics_port: 0     # HTTP port: dashboard at /, Prometheus at /metrics (--http-port); 0 = off
   metrics_bind: 127.0.0.1
   live: auto          # live table: auto (when stdout is a terminal), on, off

@@ -14,7 +14,7 @@
 #include "common/clock.hpp"
 #include "common/log.hpp"
 #include "services/monitor/config.hpp"
-#include "services/monitor/http_server.hpp"
+#include "services/monitor/dashboard.hpp"
 #include "services/monitor/prometheus.hpp"
 #include "services/monitor/report.hpp"
 #include "services/monitor/topics.hpp"
@@ -36,10 +36,12 @@ int main(int argc, char** argv) {
   runtime::add_node_options(cli, "monitor", "config/services/monitor.yaml");
   cli.option("json-out", "FILE",
              "append one JSON report per period to FILE (overrides outputs.json_out)");
-  cli.option("metrics-port", "PORT",
-             "serve GET /metrics (Prometheus text) on this TCP port; 0 = off (overrides "
-             "outputs.metrics_port)");
-  cli.option("metrics-bind", "ADDR", "address of the metrics endpoint (default 127.0.0.1)");
+  cli.option("http-port", "PORT",
+             "serve the dashboard (GET /) and GET /metrics (Prometheus text) on this TCP port; "
+             "0 = off (overrides outputs.metrics_port)");
+  cli.option("metrics-port", "PORT", "the same as --http-port");
+  cli.option("http-bind", "ADDR", "address of the HTTP server (default 127.0.0.1)");
+  cli.option("metrics-bind", "ADDR", "the same as --http-bind");
   cli.option("duration", "S", "stop after S seconds (default: until SIGINT/SIGTERM)");
   cli.flag("live", "show the live table even when stdout is not a terminal");
   cli.flag("json", "print the final summary as JSON on stdout at exit");
@@ -62,12 +64,17 @@ int main(int argc, char** argv) {
       config.set_deadline(topic, d ? static_cast<std::uint64_t>(d->count()) : 0);
     }
     if (cli.has("json-out")) config.json_out = cli.get("json-out");
-    if (cli.has("metrics-port")) {
-      const long long port = cli.get_int("metrics-port");
-      if (port < 0 || port > 65535) throw common::CliError("--metrics-port must be in [0, 65535]");
+    for (const char* name : {"metrics-port", "http-port"}) {  // the later wins
+      if (!cli.has(name)) continue;
+      const long long port = cli.get_int(name);
+      if (port < 0 || port > 65535) {
+        throw common::CliError(std::string("--") + name + " must be in [0, 65535]");
+      }
       config.metrics_port = static_cast<int>(port);
     }
-    if (cli.has("metrics-bind")) config.metrics_bind = cli.get("metrics-bind");
+    for (const char* name : {"metrics-bind", "http-bind"}) {
+      if (cli.has(name)) config.metrics_bind = cli.get(name);
+    }
     if (cli.has("live")) config.live = monitor::LiveMode::kOn;
     double duration_s = 0.0;
     if (cli.has("duration")) {
@@ -82,14 +89,15 @@ int main(int argc, char** argv) {
       json_out.open(config.json_out, std::ios::app);
       if (!json_out) throw std::runtime_error("cannot open '" + config.json_out + "' for writing");
     }
-    std::unique_ptr<monitor::MetricsServer> metrics;
+    std::unique_ptr<monitor::Dashboard> dashboard;
     if (config.metrics_port > 0) {
-      metrics = std::make_unique<monitor::MetricsServer>(config.metrics_bind, config.metrics_port);
-      log.info("metrics at http://%s:%d/metrics", config.metrics_bind.c_str(), metrics->port());
+      dashboard = std::make_unique<monitor::Dashboard>(config.metrics_bind, config.metrics_port);
+      log.info("dashboard at http://%s:%d/, metrics at /metrics", config.metrics_bind.c_str(),
+               dashboard->port());
     }
 
     runtime::Node node(node_options, log);
-    monitor::TopicWatchers watchers(node, config);
+    monitor::TopicWatchers watchers(node, config, dashboard ? dashboard->taps() : monitor::Taps{});
     node.start_diagnostics();
     const std::uint64_t start_ns = common::monotonic_ns();
     monitor::ReportBuilder builder(config, start_ns);
@@ -114,7 +122,7 @@ int main(int argc, char** argv) {
         stages.clear_period();
       });
       report.time_base = common::time_base_name(common::process_time_base());
-      if (metrics) metrics->publish(monitor::format_prometheus(report));
+      if (dashboard) dashboard->publish(report, monitor::format_prometheus(report));
       if (json_out.is_open()) json_out << monitor::to_json(report) << '\n' << std::flush;
       if (live) {
         const std::string screen = "\x1b[H\x1b[2J" + monitor::format_table(report);

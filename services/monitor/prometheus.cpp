@@ -66,6 +66,24 @@ class Writer {
     if (!labels.empty()) out_ += "{" + labels + "}";
     out_ += ' ' + std::to_string(value) + '\n';
   }
+  // A histogram's cumulative _bucket series (le in seconds), _sum and _count.
+  void histogram(const std::string& name, const std::string& labels,
+                 const LatencyBucketCounts& counts, double sum_s) {
+    std::uint64_t cumulative = 0;
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      cumulative += counts[i];
+      char le[32];
+      if (i < common::kLatencyBounds) {
+        std::snprintf(le, sizeof le, "%.9g",
+                      static_cast<double>(common::kLatencyBoundsNs[i]) / 1e9);
+      } else {
+        std::snprintf(le, sizeof le, "+Inf");
+      }
+      sample(name + "_bucket", labels + ",le=\"" + le + "\"", cumulative);
+    }
+    sample(name + "_sum", labels, sum_s);
+    sample(name + "_count", labels, cumulative);
+  }
   std::string take() { return std::move(out_); }
 
  private:
@@ -74,6 +92,28 @@ class Writer {
 
 std::string label(const char* key, std::string_view value) {
   return std::string(key) + "=\"" + escape_label(value) + "\"";
+}
+
+// Deadline misses per topic, reader and cause: the monitor's own reader of every topic
+// and every node's readers (from system/diagnostics). The monitor does not attribute a
+// cause to a miss, so every series says so rather than guessing one.
+void write_deadline_misses(Writer& w, const Report& r) {
+  w.family("tweezers_deadline_misses_total", "counter",
+           "Requested-deadline misses per topic, reader (node) and cause.");
+  std::string cause = ",";  // appended: GCC 12 warns falsely on "," + std::string
+  cause += label("cause", kCauseNotAttributed);
+  for (const auto& t : r.topics) {
+    w.sample("tweezers_deadline_misses_total",
+             label("topic", t.topic) + "," + label("reader", "monitor") + cause,
+             t.total.deadline_missed);
+  }
+  for (const auto& n : r.nodes) {
+    for (const auto& t : n.topics) {
+      if (t.is_writer) continue;
+      w.sample("tweezers_deadline_misses_total",
+               label("topic", t.topic) + "," + label("reader", n.node) + cause, t.deadline_missed);
+    }
+  }
 }
 
 }  // namespace
@@ -124,16 +164,12 @@ std::string format_prometheus(const Report& r) {
     for (const auto& t : r.topics) w.sample(m.name, label("topic", t.topic), m.get(t));
   }
 
-  w.family("tweezers_stage_latency_seconds", "summary",
+  w.family("tweezers_stage_latency_seconds", "histogram",
            "Per-stage and end-to-end latency from the message stamps since start (one host or "
            "PTP).");
   for (const auto& s : r.stages) {
-    const std::string stage = label("stage", s.stage);
-    w.sample("tweezers_stage_latency_seconds", stage + ",quantile=\"0.5\"", s.total.p50_us / 1e6);
-    w.sample("tweezers_stage_latency_seconds", stage + ",quantile=\"0.99\"", s.total.p99_us / 1e6);
-    w.sample("tweezers_stage_latency_seconds", stage + ",quantile=\"1\"", s.total.max_us / 1e6);
-    w.sample("tweezers_stage_latency_seconds_sum", stage, s.total.sum_s);
-    w.sample("tweezers_stage_latency_seconds_count", stage, s.total.count);
+    w.histogram("tweezers_stage_latency_seconds", label("stage", s.stage), s.total_buckets,
+                s.total.sum_s);
   }
   w.family("tweezers_stage_invalid_stamps_total", "counter",
            "Traces with a stamp missing or out of order for the stage.");
@@ -154,14 +190,14 @@ std::string format_prometheus(const Report& r) {
   for (const auto& n : r.nodes) {
     w.sample("tweezers_node_loop_overruns_total", label("node", n.node), n.loop_overruns);
   }
-  w.family("tweezers_node_loop_lateness_seconds", "gauge", "Wake-up lateness of the node's loop.");
+  w.family("tweezers_node_loop_lateness_seconds", "histogram",
+           "Wake-up lateness of the node's loop since the node started.");
   for (const auto& n : r.nodes) {
-    const std::string node = label("node", n.node);
-    w.sample("tweezers_node_loop_lateness_seconds", node + ",quantile=\"0.99\"",
-             n.loop_lateness_p99_us / 1e6);
-    w.sample("tweezers_node_loop_lateness_seconds", node + ",quantile=\"1\"",
-             n.loop_lateness_max_us / 1e6);
+    if (n.loop_iterations == 0) continue;  // a node without a loop has no lateness
+    w.histogram("tweezers_node_loop_lateness_seconds", label("node", n.node),
+                n.loop_lateness_buckets, n.loop_lateness_sum_s);
   }
+  write_deadline_misses(w, r);
   w.family("tweezers_node_topic_deadline_missed_total", "counter",
            "Deadline misses a node counted on its own endpoints.");
   for (const auto& n : r.nodes) {
@@ -182,10 +218,10 @@ std::string format_prometheus(const Report& r) {
                t.samples);
     }
   }
-  w.family("tweezers_node_counter_total", "counter", "Named event counters of every node.");
+  w.family("tweezers_node_events_total", "counter", "Named event counters of every node.");
   for (const auto& n : r.nodes) {
     for (const auto& [name, value] : n.counters) {
-      w.sample("tweezers_node_counter_total", label("node", n.node) + "," + label("name", name),
+      w.sample("tweezers_node_events_total", label("node", n.node) + "," + label("name", name),
                value);
     }
   }

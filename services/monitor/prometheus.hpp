@@ -1,7 +1,9 @@
 #pragma once
 // A report in the Prometheus text exposition format (version 0.0.4), for Grafana:
-// counters are running totals since the monitor started, latencies are summaries over
-// the whole run, gauges are the latest values.
+// counters are running totals since the monitor started; latencies and loop lateness are
+// histograms (cumulative _bucket, _sum, _count) on the bounds of
+// common/latency_buckets.hpp, so rate() and sums across hosts work; gauges are the
+// latest values.
 #include <string>
 #include <string_view>
 
@@ -10,6 +12,9 @@
 namespace tweezers::monitor {
 
 std::string format_prometheus(const Report& r);
+
+// The cause label of a deadline miss the monitor has not attributed to anything.
+inline constexpr const char* kCauseNotAttributed = "not_attributed";
 
 // Escapes a label value: backslash, double quote and newline.
 std::string escape_label(std::string_view value);

@@ -63,8 +63,8 @@ Report ReportBuilder::build(std::uint64_t now_ns, const std::vector<TopicInput>&
   for (std::size_t i = 0; i < kStageCount; ++i) {
     const auto s = static_cast<Stage>(i);
     const StageHistograms& h = stages.stage(s);
-    r.stages.push_back(
-        {std::string(stage_name(s)), summarize(h.period), summarize(h.total), h.invalid});
+    r.stages.push_back({std::string(stage_name(s)), summarize(h.period), summarize(h.total),
+                        h.invalid, h.period_buckets, h.total_buckets});
   }
   for (auto& n : nodes) {
     n.age_s = now_ns > n.received_ns ? static_cast<double>(now_ns - n.received_ns) / 1e9 : 0.0;

@@ -61,6 +61,8 @@ struct StageReport {
   LatencySummary period;
   LatencySummary total;
   std::uint64_t invalid = 0;
+  LatencyBucketCounts period_buckets{};  // common::kLatencyBoundsNs, not cumulative
+  LatencyBucketCounts total_buckets{};
 };
 
 struct NodeTopicHealth {
@@ -81,6 +83,8 @@ struct NodeReport {
   double loop_period_us = 0.0;
   double loop_lateness_p99_us = 0.0;
   double loop_lateness_max_us = 0.0;
+  LatencyBucketCounts loop_lateness_buckets{};  // since the node started, not cumulative
+  double loop_lateness_sum_s = 0.0;
   std::vector<NodeTopicHealth> topics;
   std::vector<std::pair<std::string, std::uint64_t>> counters;
 };

@@ -23,6 +23,9 @@ void StageLatencies::add(Stage s, std::uint64_t earlier, std::uint64_t later) no
   if (const auto d = stamp_delta(earlier, later)) {
     h.period.record(*d);
     h.total.record(*d);
+    const std::size_t b = common::latency_bucket(*d);
+    ++h.period_buckets[b];
+    ++h.total_buckets[b];
   } else {
     ++h.invalid;
   }
@@ -50,7 +53,10 @@ void StageLatencies::on_applied(const TraceStamps& t) noexcept {
 }
 
 void StageLatencies::clear_period() noexcept {
-  for (auto& s : stages_) s.period.clear();
+  for (auto& s : stages_) {
+    s.period.clear();
+    s.period_buckets.fill(0);
+  }
 }
 
 }  // namespace tweezers::monitor

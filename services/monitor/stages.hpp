@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 
+#include "common/latency_buckets.hpp"
 #include "common/trace_stamps.hpp"
 #include "services/monitor/histogram.hpp"
 
@@ -28,9 +29,15 @@ enum class Stage : std::size_t {
 inline constexpr std::size_t kStageCount = 5;
 std::string_view stage_name(Stage s) noexcept;
 
+// Fixed-bound counts (common/latency_buckets.hpp) beside the fine histograms: Prometheus
+// histograms need exact counts at their bounds, which the log-linear buckets do not have.
+using LatencyBucketCounts = std::array<std::uint64_t, common::kLatencyBuckets>;
+
 struct StageHistograms {
   LatencyHistogram period;  // since the last report
   LatencyHistogram total;   // since start
+  LatencyBucketCounts period_buckets{};
+  LatencyBucketCounts total_buckets{};
   std::uint64_t invalid = 0;
 };
 

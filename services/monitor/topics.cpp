@@ -1,6 +1,8 @@
 #include "services/monitor/topics.hpp"
 #include "services/runtime/observer.hpp"
 
+#include <algorithm>
+
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 
@@ -26,6 +28,9 @@ NodeReport node_report(const msgs::Diagnostics& d, std::uint64_t received_ns) {
   n.loop_period_us = d.loop_period_us();
   n.loop_lateness_p99_us = d.loop_lateness_p99_us();
   n.loop_lateness_max_us = d.loop_lateness_max_us();
+  std::copy(d.loop_lateness_buckets().begin(), d.loop_lateness_buckets().end(),
+            n.loop_lateness_buckets.begin());
+  n.loop_lateness_sum_s = d.loop_lateness_sum_s();
   for (const auto& h : d.topics()) {
     NodeTopicHealth t = split_endpoint(h.topic().to_string());
     t.samples = h.samples();
@@ -77,18 +82,21 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   watches_.push_back(std::move(w));
 }
 
-TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config) : config_(config) {
+TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config, const Taps& taps)
+    : config_(config), taps_(taps) {
   const int depth = config.reader_depth;
   // Frames keep the profile's depth: each held frame may be 1.3 MB off data-sharing.
   watch<msgs::FramePubSubType>(node, topics::kFrame, Role::kFrames, std::nullopt,
                                [this](const msgs::Frame& f) {
                                  const TraceStamps t = stamps_of(f.trace());
+                                 if (taps_.frame) taps_.frame(f);
                                  std::lock_guard lock(stages_mutex_);
                                  stages_.on_frame(t);
                                });
   watch<msgs::FeaturesPubSubType>(node, topics::kFeatures, Role::kFeatures, depth,
                                   [this](const msgs::Features& f) {
                                     const TraceStamps t = stamps_of(f.trace());
+                                    if (taps_.features) taps_.features(f);
                                     std::lock_guard lock(stages_mutex_);
                                     stages_.on_features(t);
                                   });
@@ -105,9 +113,13 @@ TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config) :
                                       stages_.on_applied(t);
                                     });
   watch<msgs::ServoStatusPubSubType>(node, topics::kServoStatus, Role::kStatus, depth,
-                                     [](const msgs::ServoStatus&) {});
+                                     [this](const msgs::ServoStatus& s) {
+                                       if (taps_.servo_status) taps_.servo_status(s);
+                                     });
   watch<msgs::GroundTruthPubSubType>(node, topics::kGroundTruth, Role::kStatus, depth,
-                                     [](const msgs::GroundTruth&) {});
+                                     [this](const msgs::GroundTruth& g) {
+                                       if (taps_.ground_truth) taps_.ground_truth(g);
+                                     });
   watch<msgs::DiagnosticsPubSubType>(node, topics::kDiagnostics, Role::kDiagnostics, depth,
                                      [this](const msgs::Diagnostics& d) {
                                        NodeReport n = node_report(d, common::monotonic_ns());

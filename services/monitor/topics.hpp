@@ -14,13 +14,15 @@
 #include "services/monitor/config.hpp"
 #include "services/monitor/report.hpp"
 #include "services/monitor/stages.hpp"
+#include "services/monitor/taps.hpp"
 #include "services/runtime/node.hpp"
 
 namespace tweezers::monitor {
 
 class TopicWatchers {
  public:
-  TopicWatchers(runtime::Node& node, const MonitorConfig& config);
+  // taps (may be empty) also receive the samples; they must outlive this object.
+  TopicWatchers(runtime::Node& node, const MonitorConfig& config, const Taps& taps = {});
   ~TopicWatchers();
   TopicWatchers(const TopicWatchers&) = delete;
   TopicWatchers& operator=(const TopicWatchers&) = delete;
@@ -45,6 +47,7 @@ class TopicWatchers {
   void arrived(Watch& w, std::uint64_t now_ns);
 
   const MonitorConfig& config_;
+  const Taps taps_;
   std::vector<std::shared_ptr<void>> readers_;  // type-erased runtime::Reader<...>
   // After readers_, so the watches' callbacks stop before any reader goes.
   std::vector<std::unique_ptr<Watch>> watches_;

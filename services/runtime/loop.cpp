@@ -49,6 +49,8 @@ void LoopStats::record(std::uint64_t lateness_ns, bool overrun) noexcept {
   std::size_t bucket = static_cast<std::size_t>(lateness_ns / 1000);
   if (bucket >= kBuckets) bucket = kBuckets - 1;
   buckets_[bucket].fetch_add(1, std::memory_order_relaxed);
+  export_buckets_[common::latency_bucket(lateness_ns)].fetch_add(1, std::memory_order_relaxed);
+  sum_ns_.fetch_add(lateness_ns, std::memory_order_relaxed);
   iterations_.fetch_add(1, std::memory_order_relaxed);
   if (overrun) overruns_.fetch_add(1, std::memory_order_relaxed);
   std::uint64_t prev = max_ns_.load(std::memory_order_relaxed);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "common/latency_buckets.hpp"
 #include "common/log.hpp"
 
 namespace tweezers::runtime {
@@ -32,11 +33,21 @@ class LoopStats {
   std::uint64_t overruns() const noexcept { return overruns_.load(); }
   double max_lateness_us() const noexcept { return static_cast<double>(max_ns_.load()) / 1e3; }
   double lateness_percentile_us(double q) const noexcept;
+  // Wake-ups per common::kLatencyBoundsNs bucket and the sum of lateness, since start
+  // (exported as a Prometheus histogram through system/diagnostics).
+  std::uint64_t lateness_bucket(std::size_t i) const noexcept {
+    return export_buckets_[i].load(std::memory_order_relaxed);
+  }
+  double lateness_sum_s() const noexcept {
+    return static_cast<double>(sum_ns_.load(std::memory_order_relaxed)) / 1e9;
+  }
   double period_us() const noexcept { return period_us_.load(); }
   void set_period_us(double p) noexcept { period_us_.store(p); }
 
  private:
   std::array<std::atomic<std::uint32_t>, kBuckets> buckets_{};
+  std::array<std::atomic<std::uint64_t>, common::kLatencyBuckets> export_buckets_{};
+  std::atomic<std::uint64_t> sum_ns_{0};
   std::atomic<std::uint64_t> iterations_{0};
   std::atomic<std::uint64_t> overruns_{0};
   std::atomic<std::uint64_t> max_ns_{0};

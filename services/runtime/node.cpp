@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <type_traits>
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
@@ -200,6 +201,12 @@ void Node::publish_diagnostics() {
     d.loop_period_us(s->period_us());
     d.loop_lateness_p99_us(s->lateness_percentile_us(0.99));
     d.loop_lateness_max_us(s->max_lateness_us());
+    static_assert(std::tuple_size_v<std::remove_reference_t<decltype(d.loop_lateness_buckets())>> ==
+                  common::kLatencyBuckets);
+    for (std::size_t i = 0; i < d.loop_lateness_buckets().size(); ++i) {
+      d.loop_lateness_buckets()[i] = s->lateness_bucket(i);
+    }
+    d.loop_lateness_sum_s(s->lateness_sum_s());
   }
   for (const auto& t : health_.topics()) {
     if (d.topics().size() >= 16) break;

@@ -1,16 +1,19 @@
-// Prometheus text formatting and the /metrics HTTP endpoint (a real socket on
-// 127.0.0.1, no DDS).
-#include <arpa/inet.h>
+// Prometheus text formatting on plain data, and the text as Prometheus's own tooling
+// reads it (promtool check metrics).
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 
-#include "services/monitor/http_server.hpp"
+#include <nlohmann/json.hpp>
+
+#include "../test_env.hpp"
 #include "services/monitor/prometheus.hpp"
 
 namespace m = tweezers::monitor;
@@ -32,33 +35,18 @@ m::Report sample_report() {
   m::StageReport s;
   s.stage = "end_to_end";
   s.total = {1000, 640.0, 620.0, 910.0, 1500.0, 0.64};
+  s.total_buckets = {0, 0, 0, 0, 100, 800, 90, 10, 0, 0, 0, 0};
   r.stages.push_back(s);
   m::NodeReport n;
   n.node = "trac\"ker";  // quotes must be escaped in labels
   n.loop_overruns = 2;
+  n.loop_iterations = 60;
+  n.loop_lateness_buckets = {50, 5, 3, 0, 0, 0, 0, 0, 0, 1, 0, 1};
+  n.loop_lateness_sum_s = 0.25;
   n.topics.push_back({"camera/frame", false, 6000, 3, 0, 1, 0, 0});
   n.counters.emplace_back("frames_dropped", 4);
   r.nodes.push_back(n);
   return r;
-}
-
-std::string get(int port, const std::string& request) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<std::uint16_t>(port));
-  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
-    ::close(fd);
-    return "connect failed";
-  }
-  ::send(fd, request.data(), request.size(), 0);
-  std::string out;
-  char buf[4096];
-  ssize_t n = 0;
-  while ((n = ::recv(fd, buf, sizeof buf, 0)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  ::close(fd);
-  return out;
 }
 
 }  // namespace
@@ -94,47 +82,112 @@ TEST(Prometheus, CarriesTheFiguresOfTheReport) {
            "tweezers_topic_rate_hz{topic=\"vision/features\"} 499.5\n",
            "tweezers_topic_deadline_seconds{topic=\"vision/features\"} 0.004\n",
            "tweezers_topic_alive_writers{topic=\"vision/features\"} 1\n",
-           "# TYPE tweezers_stage_latency_seconds summary\n",
-           "tweezers_stage_latency_seconds{stage=\"end_to_end\",quantile=\"0.99\"} 0.00091\n",
-           "tweezers_stage_latency_seconds{stage=\"end_to_end\",quantile=\"1\"} 0.0015\n",
+           "# TYPE tweezers_stage_latency_seconds histogram\n",
+           // Cumulative, with bounds from 10 us to 100 ms and +Inf.
+           "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"1e-05\"} 0\n",
+           "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.0002\"} 100\n",
+           "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.0005\"} 900\n",
+           "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.002\"} 1000\n",
+           "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"+Inf\"} 1000\n",
+           "tweezers_stage_latency_seconds_sum{stage=\"end_to_end\"} 0.64\n",
            "tweezers_stage_latency_seconds_count{stage=\"end_to_end\"} 1000\n",
+           "# TYPE tweezers_node_loop_lateness_seconds histogram\n",
+           "tweezers_node_loop_lateness_seconds_bucket{node=\"trac\\\"ker\",le=\"2e-05\"} 55\n",
+           "tweezers_node_loop_lateness_seconds_bucket{node=\"trac\\\"ker\",le=\"0.01\"} 59\n",
+           "tweezers_node_loop_lateness_seconds_bucket{node=\"trac\\\"ker\",le=\"+Inf\"} 60\n",
+           "tweezers_node_loop_lateness_seconds_count{node=\"trac\\\"ker\"} 60\n",
+           "# TYPE tweezers_deadline_misses_total counter\n",
+           "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
+           "cause=\"not_attributed\"} 12\n",
+           "tweezers_deadline_misses_total{topic=\"camera/frame\",reader=\"trac\\\"ker\","
+           "cause=\"not_attributed\"} 3\n",
            "tweezers_node_loop_overruns_total{node=\"trac\\\"ker\"} 2\n",
            "tweezers_node_topic_deadline_missed_total{node=\"trac\\\"ker\",topic=\"camera/frame\","
            "endpoint=\"reader\"} 3\n",
-           "tweezers_node_counter_total{node=\"trac\\\"ker\",name=\"frames_dropped\"} 4\n",
+           "tweezers_node_events_total{node=\"trac\\\"ker\",name=\"frames_dropped\"} 4\n",
        }) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected;
   }
 }
 
-TEST(Http, AnswersOnlyGetMetrics) {
-  EXPECT_EQ(m::answer_request("GET /metrics HTTP/1.1\r\nHost: x\r\n", "m 1\n").status, 200);
-  EXPECT_EQ(m::answer_request("GET /metrics?x=1 HTTP/1.1\r\n", "m 1\n").body, "m 1\n");
-  EXPECT_EQ(m::answer_request("GET / HTTP/1.1\r\n", "").status, 404);
-  EXPECT_EQ(m::answer_request("GET /metricsx HTTP/1.1\r\n", "").status, 404);
-  EXPECT_EQ(m::answer_request("POST /metrics HTTP/1.1\r\n", "").status, 405);
-  EXPECT_EQ(m::answer_request("garbage", "").status, 400);
-  EXPECT_TRUE(m::answer_request("HEAD /metrics HTTP/1.1\r\n", "m 1\n").body.empty());
-  const std::string wire = m::serialize_response({200, "text/plain", "abc"});
-  EXPECT_EQ(wire.rfind("HTTP/1.0 200 OK\r\n", 0), 0u);
-  EXPECT_NE(wire.find("Content-Length: 3\r\n"), std::string::npos);
-  EXPECT_EQ(wire.substr(wire.size() - 7), "\r\n\r\nabc");
+TEST(Prometheus, NoQuantileOrSummaryIsLeft) {
+  const std::string text = m::format_prometheus(sample_report());
+  EXPECT_EQ(text.find("quantile="), std::string::npos);
+  EXPECT_EQ(text.find(" summary\n"), std::string::npos);
+  // A node without a loop (no iterations) has no lateness histogram at all.
+  m::Report r = sample_report();
+  r.nodes[0].loop_iterations = 0;
+  EXPECT_EQ(m::format_prometheus(r).find("tweezers_node_loop_lateness_seconds_bucket"),
+            std::string::npos);
 }
 
-TEST(Http, ServesThePublishedTextOverASocket) {
-  m::MetricsServer server("127.0.0.1", 0);
-  ASSERT_GT(server.port(), 0);
-  server.publish("tweezers_x 1\n");
-  const std::string ok = get(server.port(), "GET /metrics HTTP/1.1\r\nHost: localhost\r\n\r\n");
-  EXPECT_EQ(ok.rfind("HTTP/1.0 200 OK", 0), 0u) << ok;
-  EXPECT_NE(ok.find("Content-Type: text/plain; version=0.0.4"), std::string::npos);
-  EXPECT_EQ(ok.substr(ok.size() - 13), "tweezers_x 1\n");
-  server.publish("tweezers_x 2\n");
-  EXPECT_NE(get(server.port(), "GET /metrics HTTP/1.0\r\n\r\n").find("tweezers_x 2"),
-            std::string::npos);
-  EXPECT_EQ(get(server.port(), "GET /other HTTP/1.0\r\n\r\n").rfind("HTTP/1.0 404", 0), 0u);
-  EXPECT_EQ(server.requests(), 3u);
-  EXPECT_THROW(m::MetricsServer("not-an-address", 0), std::runtime_error);
-  // The port is taken: a clear error, not a silent failure.
-  EXPECT_THROW(m::MetricsServer("127.0.0.1", server.port()), std::runtime_error);
+std::string run(const std::string& command, int& status) {
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  std::string out;
+  if (p == nullptr) {
+    status = -1;
+    return out;
+  }
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  status = pclose(p);
+  return out;
+}
+
+bool have_promtool() {
+  return std::system("command -v promtool > /dev/null 2>&1") == 0;
+}
+
+// Prometheus's own linter and parser: exit 0 and no complaint.
+TEST(Prometheus, PromtoolChecksTheTextClean) {
+  if (!have_promtool()) {
+    GTEST_SKIP() << "needs promtool (Debian package prometheus; scripts/setup.sh installs it)";
+  }
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("tweezers_metrics_" + std::to_string(getpid()) + ".prom");
+  std::ofstream(path) << m::format_prometheus(sample_report());
+  int status = -1;
+  const std::string out = run("promtool check metrics < " + path.string(), status);
+  std::filesystem::remove(path);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_EQ(out, "") << out;
+}
+
+TEST(Prometheus, TheCellsScrapeConfigIsValid) {
+  if (!have_promtool()) {
+    GTEST_SKIP() << "needs promtool (Debian package prometheus; scripts/setup.sh installs it)";
+  }
+  int status = -1;
+  const std::string out = run(
+      "promtool check config " + tweezers::test::source_path("config/prometheus/prometheus.yml"),
+      status);
+  EXPECT_EQ(status, 0) << out;
+}
+
+// The Grafana dashboard imports as it is (a datasource variable, no fixed datasource) and
+// queries only metrics the monitor exports.
+TEST(Grafana, TheDashboardQueriesOnlyExportedMetrics) {
+  std::ifstream in(tweezers::test::source_path("config/grafana/tweezers.json"));
+  ASSERT_TRUE(in) << "config/grafana/tweezers.json";
+  const auto dash = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(dash.is_discarded()) << "not JSON";
+  EXPECT_EQ(dash["templating"]["list"][0]["type"], "datasource");
+  const std::string text = m::format_prometheus(sample_report());
+  const std::regex metric("tweezers_[a-z_]+");
+  int queries = 0;
+  for (const auto& panel : dash["panels"]) {
+    if (panel["type"] == "row") continue;
+    EXPECT_EQ(panel["datasource"]["uid"], "${datasource}") << panel["title"];
+    for (const auto& target : panel["targets"]) {
+      const std::string expr = target["expr"];
+      ++queries;
+      for (std::sregex_iterator it(expr.begin(), expr.end(), metric), end; it != end; ++it) {
+        std::string line_start = "\n";  // appended: GCC 12 warns falsely on "\n" + string
+        line_start += it->str();
+        EXPECT_NE(text.find(line_start), std::string::npos)
+            << it->str() << " in " << panel["title"];
+      }
+    }
+  }
+  EXPECT_GE(queries, 10);
 }

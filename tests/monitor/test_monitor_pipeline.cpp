@@ -143,19 +143,26 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // 1.2 s more at 500 Hz
 
   const std::string metrics = http_get(port, "/metrics");
-  EXPECT_EQ(metrics.rfind("HTTP/1.0 200 OK", 0), 0u)
+  EXPECT_EQ(metrics.rfind("HTTP/1.1 200 OK", 0), 0u)
       << metrics.substr(0, 200) << read_file(dir_ / "monitor.err");
-  for (const char* name : {"# TYPE tweezers_topic_deadline_missed_total counter",
-                           "tweezers_topic_samples_total{topic=\"vision/features\"}",
-                           "tweezers_topic_rate_hz{topic=\"hand/joint_state\"}",
-                           "tweezers_topic_liveliness_changes_total{topic=\"vision/features\"}",
-                           "tweezers_topic_samples_lost_total{topic=\"camera/frame\"}",
-                           "# TYPE tweezers_stage_latency_seconds summary",
-                           "tweezers_stage_latency_seconds{stage=\"end_to_end\",quantile=\"0.99\"}",
-                           "tweezers_node_loop_overruns_total{node=\"test-publisher\"}"}) {
+  for (const char* name :
+       {"# TYPE tweezers_topic_deadline_missed_total counter",
+        "tweezers_topic_samples_total{topic=\"vision/features\"}",
+        "tweezers_topic_rate_hz{topic=\"hand/joint_state\"}",
+        "tweezers_topic_liveliness_changes_total{topic=\"vision/features\"}",
+        "tweezers_topic_samples_lost_total{topic=\"camera/frame\"}",
+        "# TYPE tweezers_stage_latency_seconds histogram",
+        "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.001\"}",
+        "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
+        "cause=\"not_attributed\"}",
+        "tweezers_node_loop_overruns_total{node=\"test-publisher\"}"}) {
     EXPECT_NE(metrics.find(name), std::string::npos) << name;
   }
-  EXPECT_EQ(http_get(port, "/").rfind("HTTP/1.0 404", 0), 0u);
+  // The same port serves the dashboard, and answers what it does not have with 404.
+  const std::string page = http_get(port, "/");
+  EXPECT_EQ(page.rfind("HTTP/1.1 200 OK", 0), 0u) << page.substr(0, 200);
+  EXPECT_NE(page.find("<title>tweezers"), std::string::npos);
+  EXPECT_EQ(http_get(port, "/nothing").rfind("HTTP/1.1 404", 0), 0u);
 
   kill(monitor_pid_, SIGTERM);
   ASSERT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(15)), 0)

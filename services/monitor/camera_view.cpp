@@ -1,0 +1,123 @@
+#include "services/monitor/camera_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace tweezers::monitor {
+
+namespace {
+
+// How long a JPEG request keeps frames coming without another.
+constexpr std::uint64_t kWatchNs = 3'000'000'000ULL;
+
+}  // namespace
+
+CameraView::CameraView(std::size_t max_bytes, double max_fps, int max_width)
+    : min_interval_ns_(max_fps > 0.0 ? static_cast<std::uint64_t>(1e9 / max_fps) : 100'000'000ULL),
+      max_width_(std::max(16, max_width)),
+      buffer_(max_bytes) {
+  thread_ = std::thread([this] { run(); });
+}
+
+CameraView::~CameraView() {
+  {
+    std::lock_guard lock(frame_mutex_);
+    stop_ = true;
+  }
+  frame_ready_.notify_all();
+  thread_.join();
+}
+
+bool CameraView::offer(const FrameView& f, std::uint64_t now_ns) noexcept {
+  if (now_ns > watched_until_ns_.load(std::memory_order_relaxed)) return false;
+  if (now_ns < last_copy_ns_.load(std::memory_order_relaxed) + min_interval_ns_) return false;
+  const std::size_t bytes = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
+  if (f.data == nullptr || f.width <= 0 || f.height <= 0 || bytes > buffer_.size()) return false;
+  std::unique_lock lock(frame_mutex_, std::try_to_lock);
+  if (!lock.owns_lock() || has_pending_) return false;  // the worker is busy: skip this one
+  std::memcpy(buffer_.data(), f.data, bytes);
+  pending_ = f;
+  pending_.data = buffer_.data();
+  has_pending_ = true;
+  last_copy_ns_.store(now_ns, std::memory_order_relaxed);
+  lock.unlock();
+  frame_ready_.notify_one();
+  return true;
+}
+
+void CameraView::on_features(const OverlayPoints& p) noexcept {
+  std::unique_lock lock(overlay_mutex_, std::try_to_lock);
+  if (lock.owns_lock()) overlay_ = p;
+}
+
+std::shared_ptr<const CameraImage> CameraView::latest(std::uint64_t now_ns) {
+  watched_until_ns_.store(now_ns + kWatchNs, std::memory_order_relaxed);
+  std::lock_guard lock(image_mutex_);
+  return image_;
+}
+
+void CameraView::run() {
+  std::unique_lock lock(frame_mutex_);
+  for (;;) {
+    frame_ready_.wait(lock, [this] { return stop_ || has_pending_; });
+    if (stop_) return;
+    const FrameView f = pending_;
+    lock.unlock();  // the buffer stays ours until has_pending_ is cleared
+    OverlayPoints p;
+    {
+      std::lock_guard overlay(overlay_mutex_);
+      p = overlay_;
+    }
+    try {
+      encode(f, p);
+    } catch (const std::exception&) {
+      // An encoder failure loses one picture of a view; the next frame tries again.
+    }
+    lock.lock();
+    has_pending_ = false;
+  }
+}
+
+void CameraView::encode(const FrameView& f, const OverlayPoints& p) {
+  const cv::Mat gray(f.height, f.width, CV_8UC1, const_cast<std::uint8_t*>(f.data));
+  const double scale = f.width > max_width_ ? static_cast<double>(max_width_) / f.width : 1.0;
+  cv::Mat small;
+  if (scale < 1.0) {
+    cv::resize(gray, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  } else {
+    small = gray;
+  }
+  cv::Mat color;
+  cv::cvtColor(small, color, cv::COLOR_GRAY2BGR);
+  const auto at = [&](double u, double v) {
+    return cv::Point(static_cast<int>((u - f.roi_x) * scale),
+                     static_cast<int>((v - f.roi_y) * scale));
+  };
+  const int thick = std::max(1, static_cast<int>(std::lround(2 * std::max(scale, 0.5))));
+  if (p.target_valid) {
+    const int r = std::max(6, static_cast<int>(static_cast<double>(p.target_radius_px) * scale) + 3);
+    cv::circle(color, at(p.target_u, p.target_v), r, cv::Scalar(80, 220, 80), thick, cv::LINE_AA);
+  }
+  if (p.tip_valid) {
+    const cv::Point c = at(p.tip_u, p.tip_v);
+    cv::drawMarker(color, c, cv::Scalar(60, 90, 255), cv::MARKER_CROSS, 14, thick, cv::LINE_AA);
+  }
+  auto image = std::make_shared<CameraImage>();
+  std::vector<uchar> jpeg;
+  cv::imencode(".jpg", color, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80});
+  image->jpeg.assign(jpeg.begin(), jpeg.end());
+  image->frame_seq = f.seq;
+  image->width = color.cols;
+  image->height = color.rows;
+  {
+    std::lock_guard lock(image_mutex_);
+    image_ = std::move(image);
+  }
+  encoded_.fetch_add(1);
+}
+
+}  // namespace tweezers::monitor

@@ -1,0 +1,87 @@
+#pragma once
+// The dashboard's camera view: at most max_fps frames a second, and only while someone
+// is looking (a JPEG was asked for within the last few seconds), the delivery thread
+// copies a frame out of its loan into a buffer allocated at start-up and hands it to
+// this object's own thread, which downsamples it, draws the tracked target and tip over
+// it and encodes a JPEG. The delivery thread never waits: when the worker is still busy
+// with the previous frame, the new one is skipped.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace tweezers::monitor {
+
+// A frame as the delivery thread sees it (camera/frame: mono8, stride == width, the ROI's
+// origin on the sensor).
+struct FrameView {
+  const std::uint8_t* data = nullptr;
+  int width = 0;
+  int height = 0;
+  int roi_x = 0;
+  int roi_y = 0;
+  std::uint64_t seq = 0;
+};
+
+// vision/features' two points in full-sensor pixels.
+struct OverlayPoints {
+  bool target_valid = false;
+  double target_u = 0.0, target_v = 0.0;
+  float target_radius_px = 0.0f;
+  bool tip_valid = false;
+  double tip_u = 0.0, tip_v = 0.0;
+  std::uint64_t frame_seq = 0;
+};
+
+struct CameraImage {
+  std::string jpeg;  // empty: no frame yet
+  std::uint64_t frame_seq = 0;
+  int width = 0, height = 0;  // of the JPEG
+};
+
+class CameraView {
+ public:
+  // max_bytes: the largest frame (msgs::FRAME_MAX_BYTES); max_width: the JPEG's width cap.
+  CameraView(std::size_t max_bytes, double max_fps, int max_width);
+  ~CameraView();
+  CameraView(const CameraView&) = delete;
+  CameraView& operator=(const CameraView&) = delete;
+
+  // Delivery thread: one clock read and one atomic unless a copy is due. True if copied.
+  bool offer(const FrameView& f, std::uint64_t now_ns) noexcept;
+  void on_features(const OverlayPoints& p) noexcept;
+
+  // The latest JPEG (shared, never copied); counts as someone looking at now_ns.
+  std::shared_ptr<const CameraImage> latest(std::uint64_t now_ns);
+  std::uint64_t frames_encoded() const noexcept { return encoded_.load(); }
+
+ private:
+  void run();
+  void encode(const FrameView& f, const OverlayPoints& p);
+
+  const std::uint64_t min_interval_ns_;
+  const int max_width_;
+  std::atomic<std::uint64_t> last_copy_ns_{0};
+  std::atomic<std::uint64_t> watched_until_ns_{0};
+  std::atomic<std::uint64_t> encoded_{0};
+
+  std::mutex frame_mutex_;  // try-locked by the delivery thread
+  std::condition_variable frame_ready_;
+  std::vector<std::uint8_t> buffer_;  // allocated once
+  FrameView pending_;                 // data points into buffer_
+  bool has_pending_ = false;
+  bool stop_ = false;
+
+  std::mutex overlay_mutex_;
+  OverlayPoints overlay_;
+
+  std::mutex image_mutex_;
+  std::shared_ptr<const CameraImage> image_;
+  std::thread thread_;
+};
+
+}  // namespace tweezers::monitor
