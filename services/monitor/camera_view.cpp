@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <opencv2/core.hpp>
+
+#include "common/clock.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -60,6 +62,15 @@ std::shared_ptr<const CameraImage> CameraView::latest(std::uint64_t now_ns) {
   return image_;
 }
 
+std::shared_ptr<const CameraImage> CameraView::next_after(std::uint64_t after_id,
+                                                          std::chrono::milliseconds timeout) {
+  const auto now = std::chrono::steady_clock::now();
+  watched_until_ns_.store(common::monotonic_ns() + kWatchNs, std::memory_order_relaxed);
+  std::unique_lock lock(image_mutex_);
+  image_ready_.wait_until(lock, now + timeout, [&] { return image_ && image_->id > after_id; });
+  return image_;
+}
+
 void CameraView::run() {
   std::unique_lock lock(frame_mutex_);
   for (;;) {
@@ -110,14 +121,16 @@ void CameraView::encode(const FrameView& f, const OverlayPoints& p) {
   std::vector<uchar> jpeg;
   cv::imencode(".jpg", color, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80});
   image->jpeg.assign(jpeg.begin(), jpeg.end());
+  image->id = encoded_.load() + 1;
   image->frame_seq = f.seq;
   image->width = color.cols;
   image->height = color.rows;
   {
     std::lock_guard lock(image_mutex_);
     image_ = std::move(image);
+    encoded_.fetch_add(1);
   }
-  encoded_.fetch_add(1);
+  image_ready_.notify_all();
 }
 
 }  // namespace tweezers::monitor

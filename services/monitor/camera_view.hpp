@@ -6,6 +6,7 @@
 // it and encodes a JPEG. The delivery thread never waits: when the worker is still busy
 // with the previous frame, the new one is skipped.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -39,6 +40,7 @@ struct OverlayPoints {
 
 struct CameraImage {
   std::string jpeg;  // empty: no frame yet
+  std::uint64_t id = 0;  // 1, 2, ... in encoding order
   std::uint64_t frame_seq = 0;
   int width = 0, height = 0;  // of the JPEG
 };
@@ -57,6 +59,11 @@ class CameraView {
 
   // The latest JPEG (shared, never copied); counts as someone looking at now_ns.
   std::shared_ptr<const CameraImage> latest(std::uint64_t now_ns);
+  // The same, once there is one newer than image after_id, or the latest (maybe null)
+  // when timeout passes first: a client asks for the next picture and gets it when it
+  // is there, at the view's rate, without timers of its own.
+  std::shared_ptr<const CameraImage> next_after(std::uint64_t after_id,
+                                                std::chrono::milliseconds timeout);
   std::uint64_t frames_encoded() const noexcept { return encoded_.load(); }
 
  private:
@@ -80,6 +87,7 @@ class CameraView {
   OverlayPoints overlay_;
 
   std::mutex image_mutex_;
+  std::condition_variable image_ready_;
   std::shared_ptr<const CameraImage> image_;
   std::thread thread_;
 };

@@ -43,20 +43,10 @@ std::string render_report(const Report& r) {
     j.key("samples_lost").value(t.total.samples_lost).end_object();
   }
   j.end_array().key("readers").begin_array();
-  // The same series as tweezers_deadline_misses_total: the monitor's readers, then
-  // every node's own readers.
-  for (const auto& t : r.topics) {
-    j.begin_object().key("topic").value(t.topic).key("reader").value("monitor");
-    j.key("missed").value(t.total.deadline_missed).key("cause").value(kCauseNotAttributed);
-    j.end_object();
-  }
-  for (const auto& n : r.nodes) {
-    for (const auto& t : n.topics) {
-      if (t.is_writer) continue;
-      j.begin_object().key("topic").value(t.topic).key("reader").value(n.node);
-      j.key("missed").value(t.deadline_missed).key("cause").value(kCauseNotAttributed);
-      j.end_object();
-    }
+  // The same series as tweezers_deadline_misses_total.
+  for (const auto& m : reader_misses(r)) {
+    j.begin_object().key("topic").value(m.topic).key("reader").value(m.reader);
+    j.key("missed").value(m.missed).key("cause").value(kCauseNotAttributed).end_object();
   }
   j.end_array().key("stages").begin_array();
   for (const auto& s : r.stages) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <utility>
 
 namespace tweezers::monitor {
 
@@ -94,29 +96,35 @@ std::string label(const char* key, std::string_view value) {
   return std::string(key) + "=\"" + escape_label(value) + "\"";
 }
 
-// Deadline misses per topic, reader and cause: the monitor's own reader of every topic
-// and every node's readers (from system/diagnostics). The monitor does not attribute a
-// cause to a miss, so every series says so rather than guessing one.
+// Deadline misses per topic, reader and cause (reader_misses()). The monitor does not
+// attribute a cause to a miss, so every series says so rather than guessing one.
 void write_deadline_misses(Writer& w, const Report& r) {
   w.family("tweezers_deadline_misses_total", "counter",
            "Requested-deadline misses per topic, reader (node) and cause.");
   std::string cause = ",";  // appended: GCC 12 warns falsely on "," + std::string
   cause += label("cause", kCauseNotAttributed);
-  for (const auto& t : r.topics) {
+  for (const auto& m : reader_misses(r)) {
     w.sample("tweezers_deadline_misses_total",
-             label("topic", t.topic) + "," + label("reader", "monitor") + cause,
-             t.total.deadline_missed);
-  }
-  for (const auto& n : r.nodes) {
-    for (const auto& t : n.topics) {
-      if (t.is_writer) continue;
-      w.sample("tweezers_deadline_misses_total",
-               label("topic", t.topic) + "," + label("reader", n.node) + cause, t.deadline_missed);
-    }
+             label("topic", m.topic) + "," + label("reader", m.reader) + cause, m.missed);
   }
 }
 
 }  // namespace
+
+std::vector<ReaderMisses> reader_misses(const Report& r) {
+  std::vector<ReaderMisses> out;
+  std::set<std::pair<std::string, std::string>> seen;
+  const auto add = [&](const std::string& topic, const std::string& reader, std::uint64_t n) {
+    if (seen.emplace(topic, reader).second) out.push_back({topic, reader, n});
+  };
+  for (const auto& t : r.topics) add(t.topic, "monitor", t.total.deadline_missed);
+  for (const auto& n : r.nodes) {
+    for (const auto& t : n.topics) {
+      if (!t.is_writer) add(t.topic, n.node, t.deadline_missed);
+    }
+  }
+  return out;
+}
 
 std::string format_prometheus(const Report& r) {
   Writer w;

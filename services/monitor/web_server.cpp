@@ -5,6 +5,7 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 #include "common/clock.hpp"
@@ -20,6 +21,18 @@ constexpr std::size_t kThreads = 32;
 // A comment line on a quiet event stream once a second, so a closed client is noticed
 // (a write to it fails) within a second or two.
 constexpr int kKeepAliveRounds = 4;
+
+constexpr std::chrono::milliseconds kCameraWait{1000};
+
+// A picture id from the query; anything else counts as 0 (any picture is newer).
+std::uint64_t parse_id(const std::string& text) {
+  std::uint64_t id = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9' || id > UINT64_MAX / 10 - 1) return 0;
+    id = id * 10 + static_cast<std::uint64_t>(c - '0');
+  }
+  return id;
+}
 
 struct StreamCursor {
   bool first = true;
@@ -102,8 +115,15 @@ void WebServer::routes() {
     res.set_header("Cache-Control", "no-cache");
     res.set_content(state_.snapshot_json(common::monotonic_ns()), "application/json");
   });
-  server_->Get("/camera.jpg", [this](const httplib::Request&, httplib::Response& res) {
-    const auto image = camera_ ? camera_->latest(common::monotonic_ns()) : nullptr;
+  // /camera.jpg?after=ID waits (up to 1 s) for a picture newer than ID: the page asks
+  // for the next one as soon as it has one, and gets them at the view's rate.
+  server_->Get("/camera.jpg", [this](const httplib::Request& req, httplib::Response& res) {
+    std::shared_ptr<const CameraImage> image;
+    if (camera_ != nullptr && req.has_param("after")) {
+      image = camera_->next_after(parse_id(req.get_param_value("after")), kCameraWait);
+    } else if (camera_ != nullptr) {
+      image = camera_->latest(common::monotonic_ns());
+    }
     res.set_header("Cache-Control", "no-store");
     if (!image || image->jpeg.empty()) {
       res.status = 503;
@@ -112,6 +132,7 @@ void WebServer::routes() {
       return;
     }
     res.set_header("X-Frame-Seq", std::to_string(image->frame_seq));
+    res.set_header("X-Image-Id", std::to_string(image->id));
     res.set_content(image->jpeg.data(), image->jpeg.size(), "image/jpeg");
   });
   route_events();

@@ -44,8 +44,10 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// Runs the browser headless on url for about page_ms of page time, with its own profile
-// in work_dir (so runs never share state). extra: --dump-dom, --screenshot=..., ...
+// Runs the browser headless on url until page_ms after its start (--timeout: the dump or
+// screenshot is taken then, so the page has had page_ms less the browser's start-up to
+// receive events), with its own profile in work_dir (runs never share state).
+// extra: --dump-dom, --screenshot=..., ...
 inline BrowserRun run_chromium(const std::string& chromium, const std::string& url,
                                const std::filesystem::path& work_dir, const std::string& tag,
                                int page_ms, const std::vector<std::string>& extra) {
@@ -55,6 +57,10 @@ inline BrowserRun run_chromium(const std::string& chromium, const std::string& u
   std::string cmd = "timeout 90 " + chromium +
                     " --headless --no-sandbox --disable-gpu --no-first-run"
                     " --disable-extensions --disable-background-networking --mute-audio"
+                    // A headless page counts as in the background: without these its
+                    // timers (the camera view's refresh) run once a second at most.
+                    " --disable-background-timer-throttling --disable-renderer-backgrounding"
+                    " --disable-backgrounding-occluded-windows"
                     " --enable-logging=stderr --v=0 --user-data-dir=" +
                     profile.string() + " --timeout=" + std::to_string(page_ms);
   for (const auto& e : extra) cmd += " " + e;

@@ -125,8 +125,17 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
   httplib::Client http("127.0.0.1", port);
   http.set_connection_timeout(1, 0);
   http.set_read_timeout(5, 0);
-  // Up, and frames flowing into the camera view (a request is what starts the copies).
+  // Up, then trials under way (the sim renders frames in a trial), and frames flowing
+  // into the camera view (a request for it is what starts the copies).
   const auto end = std::chrono::steady_clock::now() + 60s;
+  bool up = false;
+  while (!up && std::chrono::steady_clock::now() < end) {
+    auto r = http.Get("/metrics");
+    up = r && r->status == 200;
+    if (!up) std::this_thread::sleep_for(250ms);
+  }
+  ASSERT_TRUE(up) << "no monitor:\n" << tweezers::test::slurp(launch.path());
+  Trials trials(domain, dir);
   bool camera = false;
   while (!camera && std::chrono::steady_clock::now() < end) {
     auto r = http.Get("/camera.jpg");
@@ -134,17 +143,17 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
     if (!camera) std::this_thread::sleep_for(250ms);
   }
   ASSERT_TRUE(camera) << "no camera view from the monitor:\n"
-                      << tweezers::test::slurp(launch.path());
-  Trials trials(domain, dir);
-  std::this_thread::sleep_for(3s);  // a trial under way
+                      << tweezers::test::slurp(launch.path())
+                      << tweezers::test::slurp(dir / "trials.log");
+  std::this_thread::sleep_for(2s);  // a trial under way
 
   const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
   // Two browsers at once, and a scrape while they hold their event streams.
   auto second = std::async(std::launch::async, [&] {
-    return tweezers::test::run_chromium(chromium, url, dir, "second", 6000, {"--dump-dom"});
+    return tweezers::test::run_chromium(chromium, url, dir, "second", 15000, {"--dump-dom"});
   });
   const auto first =
-      tweezers::test::run_chromium(chromium, url, dir, "first", 6000, {"--dump-dom"});
+      tweezers::test::run_chromium(chromium, url, dir, "first", 15000, {"--dump-dom"});
   const auto scrape = http.Get("/metrics");
   const auto other = second.get();
   ASSERT_TRUE(scrape);
@@ -175,7 +184,7 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
   const fs::path shot = artifacts / "dashboard.png";
   fs::remove(shot);
   const auto later =
-      tweezers::test::run_chromium(chromium, url, dir, "later", 6000,
+      tweezers::test::run_chromium(chromium, url, dir, "later", 15000,
                                    {"--dump-dom", "--hide-scrollbars", "--window-size=1600,1300",
                                     "--screenshot=" + shot.string()});
   const PageCheck a = check_of(first.out), b = check_of(later.out);

@@ -110,6 +110,23 @@ TEST(Prometheus, CarriesTheFiguresOfTheReport) {
   }
 }
 
+// The monitor's own diagnostics repeat its readers' counts: one series per topic and
+// reader all the same (Prometheus refuses a duplicate series).
+TEST(Prometheus, EachMissSeriesAppearsOnce) {
+  m::Report r = sample_report();
+  m::NodeReport self;
+  self.node = "monitor";
+  self.topics.push_back({"vision/features", false, 6000, 12, 0, 1, 0, 0});
+  r.nodes.push_back(self);
+  const std::string text = m::format_prometheus(r);
+  const std::string series =
+      "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\",";
+  const auto first = text.find(series);
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(text.find(series, first + 1), std::string::npos) << text;
+  EXPECT_EQ(m::reader_misses(r).size(), 2u);
+}
+
 TEST(Prometheus, NoQuantileOrSummaryIsLeft) {
   const std::string text = m::format_prometheus(sample_report());
   EXPECT_EQ(text.find("quantile="), std::string::npos);

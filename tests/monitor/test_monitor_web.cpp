@@ -162,6 +162,20 @@ TEST(WebServer, ServesThePageMetricsAndCamera) {
   EXPECT_EQ(jpeg->status, 200);
   EXPECT_EQ(jpeg->get_header_value("Content-Type"), "image/jpeg");
   EXPECT_EQ(jpeg->get_header_value("X-Frame-Seq"), "5");
+  // The next picture after the one a client has: none newer within the wait, so the
+  // same one; a newer one as soon as it is encoded.
+  auto same = c.Get("/camera.jpg?after=1");
+  ASSERT_TRUE(same);
+  EXPECT_EQ(same->get_header_value("X-Image-Id"), "1");
+  std::thread later([&] {
+    std::this_thread::sleep_for(150ms);
+    camera.offer({frame.data(), 64, 64, 0, 0, 6}, monotonic_ns());
+  });
+  auto next = c.Get("/camera.jpg?after=1");
+  later.join();
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->get_header_value("X-Image-Id"), "2");
+  EXPECT_EQ(next->get_header_value("X-Frame-Seq"), "6");
   auto missing = c.Get("/nope");
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);

@@ -175,7 +175,8 @@ function renderStages() {
 }
 
 function renderReaders() {
-  const rows = view.report.readers.map(r => {
+  const readers = view.report.readers.slice().sort((a, b) => b.missed - a.missed);
+  const rows = readers.map(r => {
     const tr = document.createElement('tr');
     cell(tr, r.topic);
     cell(tr, r.reader);
@@ -200,6 +201,7 @@ function renderReaders() {
 function renderReport() {
   const r = view.report;
   if (!r) return;
+  $('selfcheck').dataset.pageMs = String(Math.round(performance.now()));
   $('uptime').textContent = fmtDuration(r.uptime_s);
   $('time-base').textContent = r.time_base;
   renderTopics();
@@ -235,8 +237,8 @@ function renderLive() {
   }
   const rows = live.trials.map(t => {
     const tr = document.createElement('tr');
-    cell(tr, String(t.trial_id));
-    cell(tr, String(t.seed));
+    tr.title = 'trial ' + t.trial_id + ', seed ' + t.seed;
+    cell(tr, String(t.trial_id), 'id');
     tr.appendChild(document.createElement('td')).appendChild(badge(t.outcome));
     cell(tr, fmt(t.outcome_time >= 0 ? t.outcome_time : t.sim_time, 2) + ' s', 'num');
     cell(tr, fmtDuration(t.ended_s >= 0 ? t.ended_s : t.started_s), 'num');
@@ -288,30 +290,47 @@ function connect() {
   source.addEventListener('live', e => { view.live = JSON.parse(e.data); ++view.lives; renderLive(); });
 }
 
-function camera() {
+// The camera view: each request asks for the picture after the last one shown, and the
+// monitor answers when it has it (at most 10 a second), so no timer paces this loop.
+async function camera() {
   const img = $('camera');
-  let started = 0;
-  const next = delay => setTimeout(() => { started = Date.now(); img.src = '/camera.jpg?t=' + started; }, delay);
-  img.addEventListener('load', () => {
+  let after = 0;
+  let shown = null;
+  for (;;) {
+    let response = null, blob = null;
+    try {
+      response = await fetch('/camera.jpg?after=' + after, { cache: 'no-store' });
+      blob = await response.blob();
+    } catch (e) {
+      response = null;
+    }
+    if (!response) {  // the monitor is gone: try again in a while
+      $('camera-none').hidden = false;
+      await new Promise(resolve => setTimeout(resolve, 1000));
+      continue;
+    }
+    if (!response.ok) continue;  // no picture yet: the monitor waited a second already
+    after = Number(response.headers.get('X-Image-Id')) || 0;
+    const url = URL.createObjectURL(blob);
+    await new Promise(resolve => { img.onload = resolve; img.onerror = resolve; img.src = url; });
+    if (shown) URL.revokeObjectURL(shown);
+    shown = url;
     $('camera-none').hidden = true;
+    img.hidden = false;
     ++view.cameraLoads;
-    const now = Date.now();
+    const now = performance.now();
     view.cameraTimes.push(now);
     while (view.cameraTimes.length && now - view.cameraTimes[0] > 2000) view.cameraTimes.shift();
     $('camera-rate').textContent = fmt(view.cameraTimes.length / 2, 1) + ' fps';
-    $('camera-info').textContent = img.naturalWidth + '×' + img.naturalHeight + ', downsampled';
+    $('camera-info').textContent = img.naturalWidth + '×' + img.naturalHeight +
+      ', downsampled · frame ' + (response.headers.get('X-Frame-Seq') || '?');
     $('selfcheck').dataset.camera = String(view.cameraLoads);
-    next(Math.max(0, CAMERA_PERIOD_MS - (now - started)));
-  });
-  img.addEventListener('error', () => {  // no frame yet (503) or the monitor is gone
-    $('camera-none').hidden = false;
-    next(1000);
-  });
-  next(0);
+  }
 }
 
 function ageTicker() {
   setInterval(() => {
+    $('selfcheck').dataset.pageMs = String(Math.round(performance.now()));
     if (!view.lastReportAt) return;
     const age = (Date.now() - view.lastReportAt) / 1000;
     $('report-age').textContent = fmt(age, 1) + ' s ago';
