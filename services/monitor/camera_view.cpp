@@ -5,9 +5,9 @@
 #include <cstring>
 #include <opencv2/core.hpp>
 
-#include "common/clock.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include "common/clock.hpp"
 
 namespace tweezers::monitor {
 
@@ -110,7 +110,8 @@ void CameraView::encode(const FrameView& f, const OverlayPoints& p) {
   };
   const int thick = std::max(1, static_cast<int>(std::lround(2 * std::max(scale, 0.5))));
   if (p.target_valid) {
-    const int r = std::max(6, static_cast<int>(static_cast<double>(p.target_radius_px) * scale) + 3);
+    const int r =
+        std::max(6, static_cast<int>(static_cast<double>(p.target_radius_px) * scale) + 3);
     cv::circle(color, at(p.target_u, p.target_v), r, cv::Scalar(80, 220, 80), thick, cv::LINE_AA);
   }
   if (p.tip_valid) {

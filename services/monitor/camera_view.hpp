@@ -39,7 +39,7 @@ struct OverlayPoints {
 };
 
 struct CameraImage {
-  std::string jpeg;  // empty: no frame yet
+  std::string jpeg;      // empty: no frame yet
   std::uint64_t id = 0;  // 1, 2, ... in encoding order
   std::uint64_t frame_seq = 0;
   int width = 0, height = 0;  // of the JPEG

@@ -1,8 +1,8 @@
 #include "services/monitor/web_server.hpp"
 
 #include <arpa/inet.h>
-#include <sys/socket.h>
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <cstdint>

@@ -23,7 +23,8 @@ tweezers_add_test(NAME test_monitor_web SOURCES test_monitor_web.cpp
 # The dashboard in headless Chromium against a running sim pipeline; the screenshot is
 # kept in the build tree (test-artifacts/dashboard.png).
 tweezers_add_test(NAME test_dashboard_browser DDS SOURCES test_dashboard_browser.cpp
-  DEPS tweezers::common PkgConfig::CPPHTTPLIB LABELS integration TIMEOUT 240)
+  DEPS tweezers::common PkgConfig::CPPHTTPLIB nlohmann_json::nlohmann_json LABELS integration
+  TIMEOUT 240)
 target_compile_definitions(test_dashboard_browser PRIVATE
   DASHBOARD_ARTIFACT_DIR="${PROJECT_BINARY_DIR}/test-artifacts")
 add_dependencies(test_dashboard_browser tweezers-monitor tweezers-launch tweezers-trials

@@ -1,8 +1,8 @@
 // The dashboard in a real browser against a running sim pipeline (tweezers-launch
 // config/launch/sim.yaml, real time, trials driven by tweezers-trials --attach): two
-// headless Chromiums load the page at once while the test scrapes /metrics; the figures
-// must change over a few seconds, no script error may be logged, and a screenshot is
-// kept in the build tree (DASHBOARD_ARTIFACT_DIR).
+// headless Chromiums (DevTools protocol, devtools.hpp) load the page at once while the
+// test scrapes /metrics; the figures must change over a few seconds, no script error may
+// be logged, and a screenshot is kept in the build tree (DASHBOARD_ARTIFACT_DIR).
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <signal.h>
@@ -12,13 +12,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include "../pipeline/launch_log.hpp"
 #include "browser.hpp"
 #include "common/child_process.hpp"
+#include "devtools.hpp"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -90,20 +91,6 @@ PageCheck check_of(const std::string& dom) {
   return c;
 }
 
-// Console lines Chromium logs for a script error on the page.
-std::string script_errors_in(const std::string& log) {
-  std::string found;
-  std::istringstream in(log);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.find("CONSOLE") != std::string::npos &&
-        (line.find("Uncaught") != std::string::npos || line.find("Error") != std::string::npos)) {
-      found += line + "\n";
-    }
-  }
-  return found;
-}
-
 }  // namespace
 
 TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
@@ -116,6 +103,10 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
   const int port = 21000 + domain;
   const fs::path dir = fs::path(::testing::TempDir()) / ("dashboard_" + std::to_string(getpid()));
   fs::create_directories(dir);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};  // first made, last gone: after the browsers and the pipeline
   LaunchLog launch(realtime_pipeline_args(domain, (dir / "monitor.jsonl").string(),
                                           {"--set", "monitor.arg=--http-port", "--set",
                                            "monitor.arg=" + std::to_string(port)}),
@@ -149,51 +140,46 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
 
   const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
   // Two browsers at once, and a scrape while they hold their event streams.
-  auto second = std::async(std::launch::async, [&] {
-    return tweezers::test::run_chromium(chromium, url, dir, "second", 15000, {"--dump-dom"});
-  });
-  const auto first =
-      tweezers::test::run_chromium(chromium, url, dir, "first", 15000, {"--dump-dom"});
+  tweezers::test::DevTools a(chromium, dir / "profile-a", dir / "a.log", url, 1600, 1300);
+  tweezers::test::DevTools b(chromium, dir / "profile-b", dir / "b.log", url, 1600, 1300);
+  const auto run_both = [&](std::chrono::milliseconds how_long) {
+    for (auto t = 0ms; t < how_long; t += 200ms) {
+      a.pump(100ms);
+      b.pump(100ms);
+    }
+  };
+  run_both(6s);
+  const std::string a1 = a.dom(), b1 = b.dom();
   const auto scrape = http.Get("/metrics");
-  const auto other = second.get();
   ASSERT_TRUE(scrape);
   EXPECT_EQ(scrape->status, 200);
   EXPECT_NE(scrape->body.find("tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\""),
             std::string::npos);
   std::ofstream(dir / "metrics.prom") << scrape->body;
+  run_both(4s);  // a few seconds later: the figures moved on
+  const std::string a2 = a.dom(), b2 = b.dom();
 
-  for (const auto* run : {&first, &other}) {
-    ASSERT_NE(run->out.find("id=\"selfcheck\""), std::string::npos)
-        << "no page: exit " << run->exit_code << "\n"
-        << run->err.substr(0, 4000);
-    const PageCheck c = check_of(run->out);
-    // Within one page load the figures moved: several reports, a later uptime.
-    EXPECT_GE(c.reports, 3) << run->out.substr(0, 2000);
-    EXPECT_GT(c.last_uptime, c.first_uptime);
-    EXPECT_GE(c.camera, 3) << "the camera view did not refresh";
-    EXPECT_EQ(c.errors, 0) << dom_text(run->out, "script-errors");
-    EXPECT_EQ(script_errors_in(run->err), "");
-    EXPECT_NE(run->out.find(">camera/frame<"), std::string::npos);
-    EXPECT_NE(run->out.find("not attributed"), std::string::npos);
+  for (const auto& [first, later, browser] : {std::tuple{&a1, &a2, &a}, std::tuple{&b1, &b2, &b}}) {
+    ASSERT_NE(later->find("id=\"selfcheck\""), std::string::npos) << later->substr(0, 2000);
+    const PageCheck c1 = check_of(*first), c2 = check_of(*later);
+    EXPECT_GE(c1.reports, 2) << first->substr(0, 2000);
+    EXPECT_GT(c2.reports, c1.reports);
+    EXPECT_GT(c2.last_uptime, c1.last_uptime + 2.0);
+    EXPECT_NE(c2.samples, c1.samples);
+    EXPECT_GT(c2.camera, c1.camera) << "the camera view did not refresh";
+    EXPECT_EQ(c2.errors, 0) << dom_text(*later, "script-errors");
+    EXPECT_EQ(browser->script_errors(), "");
+    EXPECT_NE(later->find(">camera/frame<"), std::string::npos);
+    EXPECT_NE(later->find("not attributed"), std::string::npos);
+    EXPECT_NE(dom_text(*later, "strategy"), "–") << "no servo/status on the page";
   }
 
-  // A second look a few seconds later: the pipeline's figures went on.
-  std::this_thread::sleep_for(2s);
   const fs::path artifacts = DASHBOARD_ARTIFACT_DIR;
   fs::create_directories(artifacts);
   const fs::path shot = artifacts / "dashboard.png";
   fs::remove(shot);
-  const auto later =
-      tweezers::test::run_chromium(chromium, url, dir, "later", 15000,
-                                   {"--dump-dom", "--hide-scrollbars", "--window-size=1600,1300",
-                                    "--screenshot=" + shot.string()});
-  const PageCheck a = check_of(first.out), b = check_of(later.out);
-  EXPECT_GT(b.last_uptime, a.last_uptime + 2.0);
-  EXPECT_NE(b.samples, a.samples);
-  EXPECT_EQ(b.errors, 0);
-  EXPECT_EQ(script_errors_in(later.err), "");
-  EXPECT_NE(dom_text(later.out, "strategy"), "–") << "no servo/status on the page";
-  ASSERT_TRUE(fs::exists(shot)) << later.err.substr(0, 4000);
+  a.screenshot(shot);
+  ASSERT_TRUE(fs::exists(shot));
   EXPECT_GT(fs::file_size(shot), 20000u);
   std::printf("screenshot: %s\n", shot.c_str());
 
@@ -203,5 +189,4 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
   } else {
     std::printf("promtool missing: the live /metrics text was not linted\n");
   }
-  fs::remove_all(dir);
 }

@@ -86,10 +86,10 @@ function sparkline(canvas, values, color, asBars) {
   }
   ctx.fillStyle = '#7d8b99';
   ctx.font = '10px sans-serif';
-  ctx.fillText(asBars ? 'max ' + max.toFixed(0) : fmt(max, 0) + ' Hz', 3, 10);
+  ctx.fillText(asBars ? 'max ' + max.toFixed(0) : fmt(max, 0) + ' Hz', 3, 11);
 }
 
-function histogram(canvas, buckets, bounds) {
+function histogram(canvas, buckets, bounds, what) {
   const { ctx, w, h } = context2d(canvas);
   ctx.fillStyle = '#111820';
   ctx.fillRect(0, 0, w, h);
@@ -113,9 +113,7 @@ function histogram(canvas, buckets, bounds) {
     ctx.fillText(label, 4 + (i + 0.5) * bw, h - 4);
   }
   ctx.textAlign = 'left';
-  if (total === 0) {
-    ctx.fillText('no samples this period', 8, 14);
-  }
+  ctx.fillText(total === 0 ? 'no samples yet' : what, 8, 12);
 }
 
 function buildStages() {
@@ -168,9 +166,15 @@ function renderStages() {
   for (const [key] of STAGES) {
     const s = report.stages.find(x => x.stage === key);
     if (!s) continue;
+    if (s.count === 0 && s.total_count > 0) {  // a quiet period: show the whole run
+      $('fig-' + key).innerHTML = 'none this period · since start n <b>' + s.total_count +
+        '</b> · p99 <b>' + fmtUs(s.total_p99_us) + '</b>';
+      histogram($('hist-' + key), s.total_buckets, report.bounds_us, 'since start');
+      continue;
+    }
     $('fig-' + key).innerHTML = 'n <b>' + s.count + '</b> · p50 <b>' + fmtUs(s.p50_us) +
       '</b> · p99 <b>' + fmtUs(s.p99_us) + '</b> · max <b>' + fmtUs(s.max_us) + '</b>';
-    histogram($('hist-' + key), s.buckets, report.bounds_us);
+    histogram($('hist-' + key), s.buckets, report.bounds_us, 'last period');
   }
 }
 
