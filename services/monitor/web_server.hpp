@@ -3,7 +3,8 @@
 // dashboard page and its assets (built into the binary), GET /metrics (Prometheus text),
 // GET /events (server-sent events: a snapshot, then a report event per report period and
 // a live event at most every 250 ms while the servo or a trial changes), GET /camera.jpg
-// (the latest downsampled frame), GET /api/state (the snapshot as plain JSON). Every
+// (the latest downsampled frame; ?after=ID waits up to 1 s for a newer one), GET
+// /api/state (the snapshot as plain JSON). Every
 // answer is rendered from state the report loop and the delivery threads keep, so a
 // client never reaches the DDS side and the DDS side never waits on a client.
 #include <atomic>

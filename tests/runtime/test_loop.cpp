@@ -37,6 +37,22 @@ TEST(LoopStats, PercentilesFromHistogram) {
   EXPECT_DOUBLE_EQ(s.max_lateness_us(), 500.0);
 }
 
+// The counts system/diagnostics exports as a Prometheus histogram: per bound of
+// common/latency_buckets.hpp (a value on a bound counts in it), and the sum.
+TEST(LoopStats, CountsLatenessOnTheExportBounds) {
+  tr::LoopStats s;
+  s.record(5'000, false);        // <= 10 us
+  s.record(10'000, false);       // on the bound: still <= 10 us
+  s.record(10'001, false);       // <= 20 us
+  s.record(3'000'000, true);     // <= 5 ms
+  s.record(500'000'000, false);  // above every bound
+  EXPECT_EQ(s.lateness_bucket(0), 2u);
+  EXPECT_EQ(s.lateness_bucket(1), 1u);
+  EXPECT_EQ(s.lateness_bucket(8), 1u);
+  EXPECT_EQ(s.lateness_bucket(tweezers::common::kLatencyBounds), 1u);
+  EXPECT_NEAR(s.lateness_sum_s(), 0.503025001, 1e-12);
+}
+
 TEST(Realtime, NotPermittedIsAWarningNotAFailure) {
   tweezers::common::Logger log("test", tweezers::common::LogLevel::kOff);
   // Whatever this machine permits, the call returns and the thread keeps running.
