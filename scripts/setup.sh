@@ -20,6 +20,8 @@ packages=(
   iproute2 openssl procps
   libzstd-dev liblz4-dev zlib1g-dev  # MCAP chunk compression and CRC-32 (services/record)
   libaravis-dev libusb-1.0-0-dev aravis-tools  # GigE / USB3 Vision cameras; the fake camera for tests
+  libcpp-httplib-dev  # the monitor's HTTP server (dashboard, /metrics)
+  chromium prometheus  # tests: the dashboard in a headless browser, promtool check metrics
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 
