@@ -22,6 +22,8 @@ if(ARAVIS_FOUND)
   target_link_libraries(tweezers_frame_grabber PUBLIC PkgConfig::ARAVIS)
   target_compile_definitions(tweezers_frame_grabber PUBLIC TWEEZERS_HAVE_ARAVIS)
 endif()
+# For links that name libraries themselves (fuzz/config: clang++ against archives).
+set_property(GLOBAL PROPERTY TWEEZERS_FRAME_GRABBER_SYSTEM_LIBS "${ARAVIS_LINK_LIBRARIES}")
 
 tweezers_add_executable(NAME tweezers-frame-grabber
   SOURCES main.cpp
