@@ -135,6 +135,9 @@ int main(int argc, char** argv) {
       }
     }
     return 0;
+  } catch (const common::CliError& e) {  // a bad option value: a usage error
+    log.error("%s", e.what());
+    return 2;
   } catch (const std::exception& e) {
     log.error("%s", e.what());
     return 1;

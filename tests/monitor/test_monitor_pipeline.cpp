@@ -291,6 +291,16 @@ TEST_F(MonitorPipeline, BadConfigurationIsRefusedWithFileAndKey) {
   EXPECT_NE(read_file(dir_ / "err").find("bad.yaml:2: key 'report_period': unknown key"),
             std::string::npos)
       << read_file(dir_ / "err");
+  // A bad option value is a usage error (exit 2), under either name of the port option.
+  for (const char* option : {"--http-port", "--metrics-port"}) {
+    monitor_pid_ =
+        spawn({monitor_, "--domain", domain_, option, "70000"}, dir_ / "out", dir_ / "err");
+    EXPECT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(10)), 2) << option;
+    monitor_pid_ = -1;
+    EXPECT_NE(read_file(dir_ / "err").find(std::string(option) + " must be in [0, 65535]"),
+              std::string::npos)
+        << read_file(dir_ / "err");
+  }
 }
 
 }  // namespace
