@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -124,6 +126,16 @@ TEST(CameraView, CopiesOnlyWhenWatchedAndAtMostTenTimesASecond) {
   ASSERT_GT(image->jpeg.size(), 100u);
   EXPECT_EQ(static_cast<unsigned char>(image->jpeg[0]), 0xFF);
   EXPECT_EQ(static_cast<unsigned char>(image->jpeg[1]), 0xD8);
+  // The tracked target (green circle) and tip (red cross) are drawn over the frame, at
+  // half scale: the target at (160, 120) with radius 10 * 0.5 + 3, the tip at (50, 50).
+  const std::vector<uchar> bytes(image->jpeg.begin(), image->jpeg.end());
+  const cv::Mat bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  ASSERT_EQ(bgr.cols, 320);
+  const cv::Vec3b ring = bgr.at<cv::Vec3b>(120, 168), tip = bgr.at<cv::Vec3b>(50, 50);
+  const cv::Vec3b plain = bgr.at<cv::Vec3b>(200, 280);
+  EXPECT_GT(ring[1], ring[2] + 40) << "no green ring at the target";
+  EXPECT_GT(tip[2], tip[1] + 40) << "no red cross at the tip";
+  EXPECT_NEAR(plain[0], plain[2], 8) << "the frame itself stays grey";
   const m::FrameView too_big{frame.data(), 2000, 2000, 0, 0, 12};
   EXPECT_FALSE(view.offer(too_big, now + 400'000'000));
 }
