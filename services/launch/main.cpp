@@ -6,10 +6,14 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <string>
+#include <thread>
 
 #include "common/cli.hpp"
 #include "common/idle_poll.hpp"
@@ -67,6 +71,25 @@ void print_commands(const launch::LaunchSpec& spec, const std::vector<std::strin
   }
   j.end_array().end_object();
   if (json) std::puts(j.str().c_str());
+}
+
+// The parent has died: re-parented already, or its main thread is a zombie (a process
+// being killed), in which case its other threads' exit is waited for (up to 2 s), so that
+// its files, locks included, are closed before anything is judged a zombie.
+bool parent_died(pid_t parent) {
+  const auto dead = [parent] {
+    std::ifstream stat("/proc/" + std::to_string(parent) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) return true;
+    const auto close = line.rfind(')');
+    return close == std::string::npos || close + 2 >= line.size() || line[close + 2] == 'Z' ||
+           line[close + 2] == 'X';
+  };
+  if (getppid() == parent && !dead()) return false;
+  for (int i = 0; i < 200 && getppid() == parent; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return getppid() != parent;
 }
 
 }  // namespace
@@ -176,14 +199,15 @@ int main(int argc, char** argv) {
   launch::Supervisor supervisor(spec, executables, signal_fd, log);
   if (parent > 0) supervisor.set_parent(parent);
   const launch::LaunchResult result = supervisor.run();
-  if (parent > 0 && getppid() != parent) {
+  if (parent > 0 && parent_died(parent)) {
     // The parent died (a SIGKILLed runner): its own Fast DDS segments and ports are left
     // behind with nobody to remove them; our nodes have stopped and removed theirs.
-    const launch::ZombieClean z = launch::remove_fastdds_zombies();
+    const launch::ZombieClean z = launch::remove_fastdds_zombies("/dev/shm", spec.domain);
+    const int pools = launch::remove_datasharing_of(parent);
     log.info(
-        "the parent (pid %d) died: removed %d segments and %d ports of dead processes "
-        "from /dev/shm",
-        static_cast<int>(parent), z.segments, z.ports);
+        "the parent (pid %d) died: removed %d segments, %d ports and %d data-sharing pools "
+        "of dead processes from /dev/shm",
+        static_cast<int>(parent), z.segments, z.ports, pools);
   }
   for (const auto& p : result.processes) {
     log.info("%s: %s (started %d, restarted %d)", p.name.c_str(), p.last_status.c_str(), p.starts,

@@ -39,7 +39,15 @@ class Writer {
 
   bool write(const Sample& sample) noexcept {
     // write() takes a non-const void*; it does not modify the sample.
-    const bool ok = writer_->write(const_cast<Sample*>(&sample));
+    bool ok = false;
+    try {
+      ok = writer_->write(const_cast<Sample*>(&sample));
+    } catch (...) {
+      // The shared-memory transport throws when a reader's process died holding its
+      // port's lock (boost::interprocess "mutex timeout"): that reader is lost, not the
+      // writer's process (a SIGKILLed servo used to abort the bridge here).
+      return false;
+    }
     if (ok) health_->samples.fetch_add(1, std::memory_order_relaxed);
     return ok;
   }
@@ -54,7 +62,13 @@ class Writer {
     return static_cast<Sample*>(sample);
   }
   bool publish_loan(Sample* sample) noexcept {
-    if (writer_->write(sample)) {
+    bool ok = false;
+    try {
+      ok = writer_->write(sample);
+    } catch (...) {
+      // As in write(): a dead reader's port, not ours to die of.
+    }
+    if (ok) {
       health_->samples.fetch_add(1, std::memory_order_relaxed);
       return true;
     }

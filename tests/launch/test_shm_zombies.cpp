@@ -50,3 +50,42 @@ TEST(ShmZombies, RemovesOnlyFilesWhoseLockNobodyHolds) {
   ::close(held);
   fs::remove_all(dir);
 }
+
+TEST(ShmZombies, ClosedPortsOfTheDomainOnlyAreRemovedWhenOneIsGiven) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("zombie_ports_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  // Domain 42: ports 17900..18149. 17910 closed (no lock), 17912 listened on, 7410 another
+  // domain's.
+  for (const char* n : {"fastrtps_port17910", "sem.fastrtps_port17910_mutex", "fastrtps_port17912",
+                        "fastrtps_port17912_el", "fastrtps_port7410"}) {
+    touch(dir / n);
+  }
+  const int held = ::open((dir / "fastrtps_port17912_el").c_str(), O_RDWR);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX | LOCK_NB), 0);
+  EXPECT_EQ(tweezers::launch::remove_fastdds_zombies(dir.string()).ports, 0);
+  EXPECT_TRUE(fs::exists(dir / "fastrtps_port17910"));
+  EXPECT_EQ(tweezers::launch::remove_fastdds_zombies(dir.string(), 42).ports, 1);
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_port17910"));
+  EXPECT_FALSE(fs::exists(dir / "sem.fastrtps_port17910_mutex"));
+  EXPECT_TRUE(fs::exists(dir / "fastrtps_port17912"));
+  EXPECT_TRUE(fs::exists(dir / "fastrtps_port7410"));
+  ::close(held);
+  fs::remove_all(dir);
+}
+
+TEST(ShmZombies, DataSharingPoolsOfADeadPidOnly) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("zombie_pools_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  // pid 15814 = 0x3dc6: bytes c6.3d after vendor (01.0f) and host (78.fd).
+  const std::string dead = "fast_datasharing_01.0f.78.fd.c6.3d.75.eb.00.00.00.00_0.0.4.4";
+  const std::string other = "fast_datasharing_01.0f.78.fd.c7.3d.75.eb.00.00.00.00_0.0.4.4";
+  touch(dir / dead);
+  touch(dir / other);
+  EXPECT_EQ(tweezers::launch::remove_datasharing_of(15814, dir.string()), 1);
+  EXPECT_FALSE(fs::exists(dir / dead));
+  EXPECT_TRUE(fs::exists(dir / other));
+  fs::remove_all(dir);
+}

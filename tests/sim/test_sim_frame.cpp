@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <iterator>
+#include <sstream>
 
 #include <cmath>
 #include <vector>
@@ -92,7 +92,9 @@ TEST(SimConfig, BadWorldKeyIsRefusedWithFileAndKey) {
 std::string edited_sim_yaml(const std::string& from, const std::string& to,
                             const std::string& name) {
   std::ifstream in(testing::source_dir() + "/config/services/sim.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ostringstream read;
+  read << in.rdbuf();
+  std::string text = read.str();
   const std::string abs = testing::source_dir() + "/config/";
   for (auto pos = text.find("../"); pos != std::string::npos; pos = text.find("../")) {
     text.replace(pos, 3, abs);
