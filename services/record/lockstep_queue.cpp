@@ -1,6 +1,7 @@
 #include "services/record/lockstep_queue.hpp"
 
 #include <cstring>
+#include <utility>
 
 namespace tweezers::record {
 
@@ -41,15 +42,26 @@ std::optional<Pending> LockstepQueue::take(std::size_t i) {
 
 std::optional<Pending> LockstepQueue::pop() {
   if (q_.empty()) return std::nullopt;
-  if (q_.front().kind != TopicKind::kFrame) return take(0);
-  const std::uint64_t exposure = q_.front().stamp_ns;
-  bool covered = false;  // a joint state stamped at or after the exposure has been read
-  for (std::size_t i = 1; i < q_.size(); ++i) {
-    if (q_[i].kind != TopicKind::kJointState) continue;
-    if (q_[i].stamp_ns <= exposure) return take(i);  // belongs before the frame
-    covered = true;
+  const auto ordered = [](const Pending& p) {
+    return p.kind == TopicKind::kFrame || p.kind == TopicKind::kJointState;
+  };
+  if (!ordered(q_.front())) return take(0);
+  // Among the frames and joint states before the next other message, the one with the
+  // smallest (stamp, joint state first); it goes once something later has been read.
+  const auto key = [](const Pending& p) {
+    return std::make_pair(p.stamp_ns, p.kind == TopicKind::kFrame ? 1 : 0);
+  };
+  std::size_t first = 0;
+  bool covered = false;
+  for (std::size_t i = 1; i < q_.size() && ordered(q_[i]); ++i) {
+    if (key(q_[i]) < key(q_[first])) {
+      first = i;
+      covered = true;  // the one it displaces is later
+    } else if (key(q_[first]) < key(q_[i])) {
+      covered = true;
+    }
   }
-  if (covered || finished_ || q_.size() > window_) return take(0);
+  if (covered || finished_ || q_.size() > window_) return take(first);
   return std::nullopt;
 }
 

@@ -1,12 +1,12 @@
 #pragma once
 // The order lockstep replay publishes a recording in (no DDS). The simulator writes frame
-// k's joint state before frame k, but the recorder takes them on different paths (joint
-// states by the transport, frames by data-sharing), so a frame may precede its joint
-// state in the file. The servo answers a frame's features only once it has a joint state
-// stamped at or after the frame's exposure, so replay puts them back in the simulator's
-// order: a frame goes out only after every joint state stamped up to its exposure, and
-// only once one stamped at or after it has been read (or `window` messages follow it, or
-// the file ended). Everything else keeps the file's order.
+// k's joint state before frame k, and frame k+1's only once frame k was answered; the
+// servo answers frame k's features only with a joint state stamped at or after its
+// exposure, and takes one stamped after it as from the future. The recorder takes joint
+// states by the transport and frames by data-sharing, so the file may hold them out of
+// that order: replay puts frames and joint states back in stamp order (a joint state
+// before the frame of the same stamp), releasing the earliest once a later one has been
+// read (or `window` messages wait, or the file ended). Other topics keep the file's order.
 #include <cstddef>
 #include <cstdint>
 #include <deque>

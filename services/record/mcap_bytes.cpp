@@ -18,4 +18,8 @@ std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t n) n
   return crc;
 }
 
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t len_b) noexcept {
+  return static_cast<std::uint32_t>(::crc32_combine(crc_a, crc_b, static_cast<z_off_t>(len_b)));
+}
+
 }  // namespace tweezers::record

@@ -140,5 +140,7 @@ class ByteReader {
 // CRC-32 (IEEE 802.3, zlib's), which MCAP uses for chunks, the data section and the
 // summary. crc is the value so far (0 to start).
 std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t n) noexcept;
+// The CRC of A followed by B, from crc(A), crc(B) and B's length (zlib's crc32_combine).
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t len_b) noexcept;
 
 }  // namespace tweezers::record

@@ -129,7 +129,10 @@ void McapWriter::write_chunk_out(const std::uint8_t* head, std::size_t head_n,
                                  const std::uint8_t* body, std::size_t body_n,
                                  const std::uint8_t* tail, std::size_t tail_n) {
   data_crc_ = crc32_update(data_crc_, head, head_n);
-  data_crc_ = crc32_update(data_crc_, body, body_n);
+  // An uncompressed chunk's body is the records whose CRC the chunk already carries:
+  // combine it rather than read 1.3 MB per frame again.
+  data_crc_ = body_crc_known_ ? crc32_combine(data_crc_, body_crc_, body_n)
+                              : crc32_update(data_crc_, body, body_n);
   data_crc_ = crc32_update(data_crc_, tail, tail_n);
   iovec iov[3] = {{const_cast<std::uint8_t*>(head), head_n},
                   {const_cast<std::uint8_t*>(body), body_n},
@@ -158,6 +161,8 @@ void McapWriter::flush_chunk() {
   std::size_t body_n = 0;
   const std::uint8_t* body = compressor_.compress(chunk_.data(), chunk_.size(), body_n);
   const char* compression = compression_name(compressor_.kind());
+  body_crc_known_ = body == chunk_.data();
+  body_crc_ = crc;
 
   head_.clear();
   ByteWriter h(head_);

@@ -97,7 +97,8 @@ class McapWriter {
   std::uint64_t chunk_messages_ = 0;
   std::vector<std::uint8_t> head_;
   std::vector<std::uint8_t> tail_;
-  std::vector<std::uint8_t> scratch_;
+  bool body_crc_known_ = false;  // the chunk body written is its uncompressed records
+  std::uint32_t body_crc_ = 0;
 };
 
 }  // namespace tweezers::record

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
@@ -23,6 +24,7 @@
 #include "services/record/record_queue.hpp"
 #include "services/record/record_sink.hpp"
 #include "services/record/tap.hpp"
+#include "services/runtime/loop.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
 
@@ -42,8 +44,15 @@ record::RecordOptions read_options(const common::Cli& cli) {
   o.duration_s = cli.get_double("duration");
   if (o.duration_s < 0) throw common::CliError("--duration must be >= 0");
   o.frame_every = record::parse_frames(cli.get("frames"));
+  const std::string compression = cli.get("compression");
+  const bool all_frames = o.frame_every == 1 && std::find(o.topics.begin(), o.topics.end(),
+                                                          "camera/frame") != o.topics.end();
   try {
-    o.compression = record::parse_compression(cli.get("compression"));
+    // auto: full-rate frames (655 MB/s at 500 fps) go uncompressed, which one writer thread
+    // keeps up with; lz4 otherwise.
+    o.compression = compression == "auto"
+                        ? (all_frames ? record::Compression::kNone : record::Compression::kLz4)
+                        : record::parse_compression(compression);
   } catch (const record::McapError& e) {
     throw common::CliError(std::string("--compression: ") + e.what());
   }
@@ -54,6 +63,9 @@ record::RecordOptions read_options(const common::Cli& cli) {
   const long long qf = cli.get_int("queue-frames");
   if (qf < 1 || qf > 4096) throw common::CliError("--queue-frames must be 1..4096");
   o.queue_frames = static_cast<std::size_t>(qf);
+  const long long prio = cli.get_int("rt-priority");
+  if (prio < 0 || prio > 99) throw common::CliError("--rt-priority must be 0..99");
+  o.rt_priority = static_cast<int>(prio);
   return o;
 }
 
@@ -149,6 +161,10 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   record::RecordSink sink(writer, queue, std::chrono::milliseconds(500));
   sink.start();
 
+  // --rt-priority: the readers' delivery threads (created below, after the writer thread)
+  // run SCHED_FIFO, so a pipeline at real-time priority does not starve the copy out of
+  // the loan past the frame writer's four-frame pool; the writer thread stays normal.
+  if (o.rt_priority > 0) rt::apply_realtime({.fifo_priority = o.rt_priority}, log);
   rt::Node node(node_options, log);
   Recording r;
   for (const auto& [topic, channel] : channel_ids) {
@@ -160,6 +176,10 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   }
   node.start_diagnostics();
   r.started_ns = common::monotonic_ns();
+  // Scripts and tests start the pipeline once every reader exists.
+  if (cli.has("ready-file") && !std::ofstream(cli.get("ready-file")).good()) {
+    throw std::runtime_error("cannot write --ready-file " + cli.get("ready-file"));
+  }
   log.info("recording %zu topics of domain %d into %s", r.taps.size(), node_options.domain_id,
            o.out.c_str());
   const auto deadline = r.started_ns + static_cast<std::uint64_t>(o.duration_s * 1e9);
@@ -188,9 +208,15 @@ int main(int argc, char** argv) {
       .option("topics", "T1,T2", "topics to record (default: every topic of the pipeline)")
       .option("duration", "S", "stop after S seconds (0: at SIGINT/SIGTERM)", "0")
       .option("frames", "MODE", "camera/frame: all, every:N (frame_seq % N == 0) or none", "all")
-      .option("compression", "C", "chunk compression: lz4, zstd or none", "lz4")
+      .option("compression", "C",
+              "chunk compression: auto (none when every frame is recorded, else lz4), lz4, "
+              "zstd or none",
+              "auto")
       .option("chunk-kib", "KIB", "close a chunk at this many KiB of records", "8192")
       .option("queue-frames", "N", "frames the queue to the writer thread holds", "64")
+      .option("rt-priority", "P",
+              "SCHED_FIFO priority of the readers' delivery threads (0: normal)", "0")
+      .option("ready-file", "FILE", "created once every reader exists (for scripts)")
       .flag("json", "print the report as JSON")
       .epilog(
           "Exit codes: 0 recorded (drops are reported, not failures), 1 could not write or "

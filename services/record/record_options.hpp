@@ -18,6 +18,7 @@ struct RecordOptions {
   std::size_t chunk_bytes = 8u << 20;
   std::size_t queue_frames = 64;
   std::size_t queue_small = 4096;
+  int rt_priority = 0;  // SCHED_FIFO of the delivery threads; 0 = normal
 };
 
 // "all" -> 1, "none" -> 0, "every:N" (N >= 1) -> N; throws common::CliError naming --frames.

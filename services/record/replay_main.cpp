@@ -115,7 +115,9 @@ class Player {
     if (it == r_.channel_topic.end()) return true;
     const double at_s =
         static_cast<double>(static_cast<std::int64_t>(m.log_time - first_log_)) * 1e-9;
-    if (at_s < o_.start_s) return true;
+    // A lockstep recording's frames and joint states are on the image clock, behind the
+    // wall-clock stamps of the rest: without --start nothing is skipped for that.
+    if (o_.start_s > 0 && at_s < o_.start_s) return true;
     if (o_.end_s >= 0 && at_s > o_.end_s) return false;
     if (answers_ == nullptr) {
       pace(m.log_time);
@@ -251,9 +253,9 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   Options o = read_options(cli);
   rt::NodeOptions node_options = rt::node_options(cli);
   if (o.lockstep) node_options.deadlines.camera_rate_hz = 0.0;  // lockstep has no deadlines
-  Replay r;
   const auto channels = channels_of(o.file);
   rt::Node node(node_options, log);
+  Replay r;  // after the node: its writers go first
   for (const auto& [id, c] : channels) {
     const rec::TopicInfo* t = rec::find_topic(c.topic);
     if (t == nullptr || c.message_encoding != "cdr") {

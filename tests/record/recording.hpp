@@ -6,6 +6,7 @@
 
 #include <fcntl.h>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -43,12 +44,30 @@ inline int wait_exit(pid_t pid, std::chrono::seconds timeout) {
   return -1;
 }
 
+// The recorder's arguments; it creates out + ".ready" once its readers exist.
 inline std::vector<std::string> record_args(int domain, const std::string& out,
                                             const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> a = {
-      bin_path("tweezers-record"), "--domain", std::to_string(domain), "--out", out, "--json"};
+  std::remove((out + ".ready").c_str());
+  std::vector<std::string> a = {bin_path("tweezers-record"),
+                                "--domain",
+                                std::to_string(domain),
+                                "--out",
+                                out,
+                                "--json",
+                                "--ready-file",
+                                out + ".ready"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
+}
+
+// True once the recorder writing out has its readers (false after timeout).
+inline bool wait_ready(const std::string& out, std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (::access((out + ".ready").c_str(), F_OK) == 0) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
 }
 
 inline std::string publisher_path() {

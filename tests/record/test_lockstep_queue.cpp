@@ -30,11 +30,27 @@ TEST(LockstepQueue, JointStateRecordedAfterItsFrameGoesFirst) {
   EXPECT_TRUE(drain(q).empty()) << "a frame waits for its joint state";
   q.push(msg(TopicKind::kJointState, 100));
   q.push(msg(TopicKind::kJointState, 200));
+  q.finish();
   const auto out = drain(q);
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[0], std::make_pair(TopicKind::kJointState, std::uint64_t{100}));
   EXPECT_EQ(out[1], std::make_pair(TopicKind::kFrame, std::uint64_t{100}));
   EXPECT_EQ(out[2], std::make_pair(TopicKind::kJointState, std::uint64_t{200}));
+}
+
+TEST(LockstepQueue, NextJointStateReadBeforeItsFrameWaitsForTheFrame) {
+  rec::LockstepQueue q;
+  q.push(msg(TopicKind::kJointState, 100));
+  q.push(msg(TopicKind::kJointState, 200));  // taken before frame 100 by the recorder
+  q.push(msg(TopicKind::kFrame, 100));
+  q.push(msg(TopicKind::kFrame, 200));
+  q.finish();
+  const auto out = drain(q);
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(out[0], std::make_pair(TopicKind::kJointState, std::uint64_t{100}));
+  EXPECT_EQ(out[1], std::make_pair(TopicKind::kFrame, std::uint64_t{100}));
+  EXPECT_EQ(out[2], std::make_pair(TopicKind::kJointState, std::uint64_t{200}));
+  EXPECT_EQ(out[3], std::make_pair(TopicKind::kFrame, std::uint64_t{200}));
 }
 
 TEST(LockstepQueue, FileOrderKeptWhenAlreadyRight) {

@@ -1,7 +1,7 @@
-// tweezers-record on a live domain: known samples published on five topics are recorded,
-// read back by the project's reader and by the reference reader (@mcap/core, through
-// js/check.js), and a recorder killed mid-run leaves a file readable up to its last
-// complete chunk.
+// tweezers-record on a live domain: known samples published on five topics are recorded
+// (zstd chunks), read back by the project's reader and by the reference reader
+// (@mcap/core, through js/check.js), and a recorder killed mid-run (lz4 chunks) leaves a
+// file readable up to its last complete chunk.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -34,7 +34,8 @@ Recorded& recording() {
     out.expected = dir + "/expected.json";
     out.report = dir + "/report.json";
     const int domain = tt::test_domain();
-    const pid_t recorder = tt::start_process(tt::record_args(domain, out.file), out.report);
+    const pid_t recorder =
+        tt::start_process(tt::record_args(domain, out.file, {"--compression", "zstd"}), out.report);
     const pid_t publisher =
         tt::start_process({tt::publisher_path(), std::to_string(domain), "150", out.expected}, "");
     const int pub_rc = tt::wait_exit(publisher, 60s);
@@ -113,8 +114,8 @@ TEST(Record, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   const std::string dir = ::testing::TempDir();
   const std::string file = dir + "killed_" + std::to_string(::getpid()) + ".mcap";
   const int domain = tt::test_domain() + 1;
-  const pid_t recorder =
-      tt::start_process(tt::record_args(domain, file, {"--chunk-kib", "256"}), "/dev/null");
+  const pid_t recorder = tt::start_process(
+      tt::record_args(domain, file, {"--chunk-kib", "256", "--compression", "lz4"}), "/dev/null");
   const pid_t publisher = tt::start_process(
       {tt::publisher_path(), std::to_string(domain), "1500", dir + "killed_expected.json"}, "");
   // Past discovery and into the stream of frames (the publisher sends 1500 at 250 Hz).

@@ -87,8 +87,12 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
       tt::record_args(rec_domain, dir + "run.mcap",
                       {"--topics",
                        "camera/frame,hand/joint_state,system/trial,vision/features,"
-                       "hand/joint_command"}),
+                       "hand/joint_command",
+                       // Every frame must be in the file: the copy keeps up with a
+                       // pipeline at SCHED_FIFO, the queue holds the whole trial.
+                       "--rt-priority", "95", "--queue-frames", "512"}),
       dir + "run_report.json");
+  ASSERT_TRUE(tt::wait_ready(dir + "run.mcap", 60s)) << "the recorder did not come up";
   const pid_t trials = tt::start_process(
       {tt::bin_path("tweezers-trials"), "--scenario", "plane_slide", "--trials", "1", "--seed", "3",
        "--json", "--domain", std::to_string(rec_domain), "--out", dir + "trials", "--launch",
@@ -117,6 +121,7 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
       tt::start_process(tt::record_args(play_domain, dir + "replayed.mcap",
                                         {"--topics", "vision/features,hand/joint_command"}),
                         dir + "replayed_report.json");
+  ASSERT_TRUE(tt::wait_ready(dir + "replayed.mcap", 60s)) << "the recorder did not come up";
   const pid_t replay =
       tt::start_process(with({tt::bin_path("tweezers-replay"), dir + "run.mcap", "--lockstep",
                               "--json", "--topics", "camera/frame,hand/joint_state,system/trial"}),
