@@ -1,5 +1,6 @@
 #include "services/record/lockstep_queue.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -34,35 +35,14 @@ std::uint64_t joint_state_stamp_of(const std::uint8_t* cdr, std::size_t n) noexc
   return u64_at(cdr, n, 6 * 8 + 8);  // after last_applied (a Trace) and seq
 }
 
-std::optional<Pending> LockstepQueue::take(std::size_t i) {
-  Pending p = std::move(q_[i]);
-  q_.erase(q_.begin() + static_cast<std::ptrdiff_t>(i));
-  return p;
+void JointStateFeed::add(std::uint64_t stamp_ns, const std::uint8_t* data, std::size_t size) {
+  all_.push_back({stamp_ns, {data, data + size}});
 }
 
-std::optional<Pending> LockstepQueue::pop() {
-  if (q_.empty()) return std::nullopt;
-  const auto ordered = [](const Pending& p) {
-    return p.kind == TopicKind::kFrame || p.kind == TopicKind::kJointState;
-  };
-  if (!ordered(q_.front())) return take(0);
-  // Among the frames and joint states before the next other message, the one with the
-  // smallest (stamp, joint state first); it goes once something later has been read.
-  const auto key = [](const Pending& p) {
-    return std::make_pair(p.stamp_ns, p.kind == TopicKind::kFrame ? 1 : 0);
-  };
-  std::size_t first = 0;
-  bool covered = false;
-  for (std::size_t i = 1; i < q_.size() && ordered(q_[i]); ++i) {
-    if (key(q_[i]) < key(q_[first])) {
-      first = i;
-      covered = true;  // the one it displaces is later
-    } else if (key(q_[first]) < key(q_[i])) {
-      covered = true;
-    }
-  }
-  if (covered || finished_ || q_.size() > window_) return take(first);
-  return std::nullopt;
+void JointStateFeed::seal() {
+  std::stable_sort(all_.begin(), all_.end(),
+                   [](const Pending& a, const Pending& b) { return a.stamp_ns < b.stamp_ns; });
+  next_ = 0;
 }
 
 }  // namespace tweezers::record

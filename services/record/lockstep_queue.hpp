@@ -1,46 +1,42 @@
 #pragma once
-// The order lockstep replay publishes a recording in (no DDS). The simulator writes frame
-// k's joint state before frame k, and frame k+1's only once frame k was answered; the
-// servo answers frame k's features only with a joint state stamped at or after its
+// The order lockstep replay publishes joint states in (no DDS). The simulator writes frame
+// k's joint state just before frame k, and frame k+1's only once frame k was answered;
+// the servo answers frame k's features only with a joint state stamped at or after its
 // exposure, and takes one stamped after it as from the future. The recorder takes joint
-// states by the transport and frames by data-sharing, so the file may hold them out of
-// that order: replay puts frames and joint states back in stamp order (a joint state
-// before the frame of the same stamp), releasing the earliest once a later one has been
-// read (or `window` messages wait, or the file ended). Other topics keep the file's order.
+// states by the transport and frames by data-sharing, on threads the pipeline's
+// real-time ones may starve, so the file can hold them far apart. Replay therefore reads
+// a recording's joint states first (small), in stamp order, and before each frame
+// publishes those stamped up to its exposure.
 #include <cstddef>
 #include <cstdint>
-#include <deque>
-#include <optional>
 #include <vector>
-
-#include "services/record/catalog.hpp"
 
 namespace tweezers::record {
 
 struct Pending {
-  TopicKind kind = TopicKind::kFrame;
-  std::uint16_t channel = 0;
-  std::uint64_t log_time = 0;
-  // Frames: the exposure stamp; joint states: stamp_ns; 0 for the rest.
   std::uint64_t stamp_ns = 0;
   std::vector<std::uint8_t> data;
 };
 
-class LockstepQueue {
+class JointStateFeed {
  public:
-  explicit LockstepQueue(std::size_t window = 32) : window_(window) {}
-  void push(Pending p) { q_.push_back(std::move(p)); }
-  void finish() noexcept { finished_ = true; }
-  // The next message whose turn has come, or nullopt (push more, or finish()).
-  std::optional<Pending> pop();
-  bool empty() const noexcept { return q_.empty(); }
-  std::size_t size() const noexcept { return q_.size(); }
+  void add(std::uint64_t stamp_ns, const std::uint8_t* data, std::size_t size);
+  // Sorts what was added by stamp (stable: equal stamps keep the file's order).
+  void seal();
+  // Calls fn(const Pending&) for each joint state not yet given stamped up to stamp_ns.
+  template <class Fn>
+  void take_until(std::uint64_t stamp_ns, Fn&& fn) {
+    while (next_ < all_.size() && all_[next_].stamp_ns <= stamp_ns) fn(all_[next_++]);
+  }
+  template <class Fn>
+  void take_rest(Fn&& fn) {
+    while (next_ < all_.size()) fn(all_[next_++]);
+  }
+  std::size_t size() const noexcept { return all_.size(); }
 
  private:
-  std::optional<Pending> take(std::size_t i);
-  std::deque<Pending> q_;
-  std::size_t window_;
-  bool finished_ = false;
+  std::vector<Pending> all_;
+  std::size_t next_ = 0;
 };
 
 // Stamps read from a payload at their fixed CDR offsets (these types begin with fixed

@@ -87,32 +87,31 @@ struct Replay {
   std::uint64_t misses = 0, trial_misses = 0, undecodable = 0;
 };
 
-void publish_lockstep(const rec::Pending& p, Replay& r, Answers& answers, const Options& o,
-                      rt::ShutdownSignal& s) {
-  const rec::TopicInfo& t = *r.channel_topic.at(p.channel);
-  if (!r.outs.at(t.topic)->publish(p.data.data(), p.data.size())) return;
+// Lockstep: publishes one message and waits for what answers it.
+void publish_lockstep(const rec::TopicInfo& t, const std::uint8_t* data, std::size_t size,
+                      Replay& r, Answers& answers, const Options& o, rt::ShutdownSignal& s) {
+  if (!r.outs.at(t.topic)->publish(data, size)) return;
   const std::uint64_t until = common::monotonic_ns() + o.answer_timeout_ns;
   if (t.kind == rec::TopicKind::kFrame) {
-    if (!answers.frame_answered(rec::frame_seq_of(p.data.data(), p.data.size()), until, s)) {
-      ++r.misses;
-    }
+    if (!answers.frame_answered(rec::frame_seq_of(data, size), until, s)) ++r.misses;
   } else if (t.kind == rec::TopicKind::kTrial) {
-    if (!answers.trial_answered(rec::trial_id_of(p.data.data(), p.data.size()), until, s)) {
-      ++r.trial_misses;
-    }
+    if (!answers.trial_answered(rec::trial_id_of(data, size), until, s)) ++r.trial_misses;
   }
 }
 
-// Publishes a message of the file, paced by its log time, or queues it for lockstep.
+// Publishes the file's messages, paced by log time, or in lockstep (joint states from the
+// feed, each before the frames stamped at or after it).
 class Player {
  public:
-  Player(const Options& o, Replay& r, Answers* answers, rt::ShutdownSignal& s)
-      : o_(o), r_(r), answers_(answers), s_(s) {}
+  Player(const Options& o, Replay& r, Answers* answers, rec::JointStateFeed* feed,
+         rt::ShutdownSignal& s)
+      : o_(o), r_(r), answers_(answers), feed_(feed), s_(s) {}
   bool on_message(const rec::ChannelInfo& c, const rec::MessageView& m) {
     if (s_.requested()) return false;
     if (!have_first_) first_log_ = m.log_time, have_first_ = true;
     const auto it = r_.channel_topic.find(c.id);
     if (it == r_.channel_topic.end()) return true;
+    const rec::TopicInfo& t = *it->second;
     const double at_s =
         static_cast<double>(static_cast<std::int64_t>(m.log_time - first_log_)) * 1e-9;
     // A lockstep recording's frames and joint states are on the image clock, behind the
@@ -121,22 +120,25 @@ class Player {
     if (o_.end_s >= 0 && at_s > o_.end_s) return false;
     if (answers_ == nullptr) {
       pace(m.log_time);
-      r_.outs.at(it->second->topic)->publish(m.data, m.size);
+      r_.outs.at(t.topic)->publish(m.data, m.size);
       return true;
     }
-    rec::Pending p{it->second->kind, c.id, m.log_time, 0, {m.data, m.data + m.size}};
-    if (p.kind == rec::TopicKind::kFrame) p.stamp_ns = rec::frame_exposure_of(m.data, m.size);
-    if (p.kind == rec::TopicKind::kJointState) {
-      p.stamp_ns = rec::joint_state_stamp_of(m.data, m.size);
+    if (t.kind == rec::TopicKind::kJointState) return true;  // from the feed
+    if (t.kind == rec::TopicKind::kFrame) {
+      feed_->take_until(rec::frame_exposure_of(m.data, m.size), [&](const rec::Pending& p) {
+        publish_lockstep(*joint_state_, p.data.data(), p.data.size(), r_, *answers_, o_, s_);
+      });
     }
-    queue_.push(std::move(p));
-    drain();
+    publish_lockstep(t, m.data, m.size, r_, *answers_, o_, s_);
     return true;
   }
   void finish() {
-    queue_.finish();
-    drain();
+    if (feed_ == nullptr || joint_state_ == nullptr) return;
+    feed_->take_rest([&](const rec::Pending& p) {
+      publish_lockstep(*joint_state_, p.data.data(), p.data.size(), r_, *answers_, o_, s_);
+    });
   }
+  void set_joint_state_topic(const rec::TopicInfo* t) { joint_state_ = t; }
 
  private:
   // Sleeps until the message's recorded offset from the first one played, over --rate.
@@ -152,21 +154,30 @@ class Player {
     const auto offset = static_cast<std::uint64_t>(static_cast<double>(log_time - log0_) / o_.rate);
     common::sleep_until_ns(wall0_ + offset);
   }
-  void drain() {
-    while (!s_.requested()) {
-      auto next = queue_.pop();
-      if (!next) return;
-      publish_lockstep(*next, r_, *answers_, o_, s_);
-    }
-  }
   const Options& o_;
   Replay& r_;
   Answers* answers_;
+  rec::JointStateFeed* feed_;
   rt::ShutdownSignal& s_;
-  rec::LockstepQueue queue_;
+  const rec::TopicInfo* joint_state_ = nullptr;
   bool have_first_ = false, pacing_ = false;
   std::uint64_t first_log_ = 0, log0_ = 0, wall0_ = 0;
 };
+
+// Lockstep's first pass: every joint state of the file, in stamp order.
+void read_joint_states(const std::string& file, const Replay& r, rec::JointStateFeed& feed) {
+  rec::McapReader reader(file);
+  rec::McapReader::Handlers h;
+  h.on_message = [&](const rec::ChannelInfo& c, const rec::MessageView& m) {
+    const auto it = r.channel_topic.find(c.id);
+    if (it != r.channel_topic.end() && it->second->kind == rec::TopicKind::kJointState) {
+      feed.add(rec::joint_state_stamp_of(m.data, m.size), m.data, m.size);
+    }
+    return true;
+  };
+  reader.read(h);
+  feed.seal();
+}
 
 Options read_options(const common::Cli& cli) {
   Options o;
@@ -274,8 +285,11 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   if (o.lockstep) answers = std::make_unique<Answers>(node);
   wait_for_readers(r, answers.get(), o.wait_s, log, shutdown);
 
+  rec::JointStateFeed feed;
+  if (o.lockstep) read_joint_states(o.file, r, feed);
   const std::uint64_t t0 = common::monotonic_ns();
-  Player player(o, r, answers.get(), shutdown);
+  Player player(o, r, answers.get(), o.lockstep ? &feed : nullptr, shutdown);
+  player.set_joint_state_topic(rec::find_topic(rt::topics::kJointState));
   rec::McapReader reader(o.file);
   rec::McapReader::Handlers h;
   h.on_message = [&](const rec::ChannelInfo& c, const rec::MessageView& m) {

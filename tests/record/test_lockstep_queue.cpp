@@ -1,96 +1,54 @@
-// The order lockstep replay publishes in: a frame after the joint states stamped up to
-// its exposure, even when the file has them after it.
+// The order lockstep replay publishes joint states in: by stamp, each before the frames
+// stamped at or after it, however far from them the file holds it.
 #include <gtest/gtest.h>
 
 #include "services/record/lockstep_queue.hpp"
 
 namespace rec = tweezers::record;
-using rec::TopicKind;
 
 namespace {
 
-rec::Pending msg(TopicKind k, std::uint64_t stamp) {
-  rec::Pending p;
-  p.kind = k;
-  p.stamp_ns = stamp;
-  return p;
-}
-
-std::vector<std::pair<TopicKind, std::uint64_t>> drain(rec::LockstepQueue& q) {
-  std::vector<std::pair<TopicKind, std::uint64_t>> out;
-  while (auto p = q.pop()) out.emplace_back(p->kind, p->stamp_ns);
+std::vector<std::uint64_t> until(rec::JointStateFeed& f, std::uint64_t stamp) {
+  std::vector<std::uint64_t> out;
+  f.take_until(stamp, [&](const rec::Pending& p) { out.push_back(p.stamp_ns); });
   return out;
 }
 
 }  // namespace
 
-TEST(LockstepQueue, JointStateRecordedAfterItsFrameGoesFirst) {
-  rec::LockstepQueue q;
-  q.push(msg(TopicKind::kFrame, 100));
-  EXPECT_TRUE(drain(q).empty()) << "a frame waits for its joint state";
-  q.push(msg(TopicKind::kJointState, 100));
-  q.push(msg(TopicKind::kJointState, 200));
-  q.finish();
-  const auto out = drain(q);
-  ASSERT_EQ(out.size(), 3u);
-  EXPECT_EQ(out[0], std::make_pair(TopicKind::kJointState, std::uint64_t{100}));
-  EXPECT_EQ(out[1], std::make_pair(TopicKind::kFrame, std::uint64_t{100}));
-  EXPECT_EQ(out[2], std::make_pair(TopicKind::kJointState, std::uint64_t{200}));
+TEST(JointStateFeed, GivesJointStatesUpToEachFrameInStampOrder) {
+  rec::JointStateFeed f;
+  const std::uint8_t b = 0;
+  for (std::uint64_t s : {300u, 100u, 200u, 400u}) f.add(s, &b, 1);  // file order shuffled
+  f.seal();
+  EXPECT_EQ(until(f, 50), std::vector<std::uint64_t>{});
+  EXPECT_EQ(until(f, 100), std::vector<std::uint64_t>{100});
+  EXPECT_EQ(until(f, 100), std::vector<std::uint64_t>{}) << "each is given once";
+  EXPECT_EQ(until(f, 350), (std::vector<std::uint64_t>{200, 300}));
+  std::vector<std::uint64_t> rest;
+  f.take_rest([&](const rec::Pending& p) { rest.push_back(p.stamp_ns); });
+  EXPECT_EQ(rest, std::vector<std::uint64_t>{400});
 }
 
-TEST(LockstepQueue, NextJointStateReadBeforeItsFrameWaitsForTheFrame) {
-  rec::LockstepQueue q;
-  q.push(msg(TopicKind::kJointState, 100));
-  q.push(msg(TopicKind::kJointState, 200));  // taken before frame 100 by the recorder
-  q.push(msg(TopicKind::kFrame, 100));
-  q.push(msg(TopicKind::kFrame, 200));
-  q.finish();
-  const auto out = drain(q);
-  ASSERT_EQ(out.size(), 4u);
-  EXPECT_EQ(out[0], std::make_pair(TopicKind::kJointState, std::uint64_t{100}));
-  EXPECT_EQ(out[1], std::make_pair(TopicKind::kFrame, std::uint64_t{100}));
-  EXPECT_EQ(out[2], std::make_pair(TopicKind::kJointState, std::uint64_t{200}));
-  EXPECT_EQ(out[3], std::make_pair(TopicKind::kFrame, std::uint64_t{200}));
+TEST(JointStateFeed, EqualStampsKeepTheFileOrder) {
+  rec::JointStateFeed f;
+  const std::uint8_t first = 1, second = 2;
+  f.add(100, &first, 1);
+  f.add(100, &second, 1);
+  f.seal();
+  std::vector<std::uint8_t> order;
+  f.take_until(100, [&](const rec::Pending& p) { order.push_back(p.data[0]); });
+  EXPECT_EQ(order, (std::vector<std::uint8_t>{1, 2}));
 }
 
-TEST(LockstepQueue, FileOrderKeptWhenAlreadyRight) {
-  rec::LockstepQueue q;
-  q.push(msg(TopicKind::kTrial, 0));
-  q.push(msg(TopicKind::kJointState, 100));
-  q.push(msg(TopicKind::kFrame, 100));
-  q.push(msg(TopicKind::kJointState, 200));
-  q.push(msg(TopicKind::kFrame, 200));
-  q.finish();
-  const auto out = drain(q);
-  ASSERT_EQ(out.size(), 5u);
-  EXPECT_EQ(out[0].first, TopicKind::kTrial);
-  EXPECT_EQ(out[2], std::make_pair(TopicKind::kFrame, std::uint64_t{100}));
-  EXPECT_EQ(out[4], std::make_pair(TopicKind::kFrame, std::uint64_t{200}));
-}
-
-TEST(LockstepQueue, LastFrameGoesAtTheEndOfTheFile) {
-  rec::LockstepQueue q;
-  q.push(msg(TopicKind::kFrame, 100));
-  EXPECT_FALSE(q.pop());
-  q.finish();
-  EXPECT_TRUE(q.pop());
-  EXPECT_TRUE(q.empty());
-}
-
-TEST(LockstepQueue, FrameWithoutJointStatesGoesOnceTheWindowFills) {
-  rec::LockstepQueue q(4);
-  q.push(msg(TopicKind::kFrame, 100));
-  for (int i = 0; i < 4; ++i) q.push(msg(TopicKind::kTrial, 0));
-  const auto p = q.pop();
-  ASSERT_TRUE(p);
-  EXPECT_EQ(p->kind, TopicKind::kFrame);
-}
-
-TEST(LockstepQueue, StampsReadAtTheirCdrOffsets) {
+TEST(JointStateFeed, StampsReadAtTheirCdrOffsets) {
   std::vector<std::uint8_t> frame(4 + 64, 0);
   frame[4] = 7;         // frame_seq
   frame[4 + 8] = 0x2A;  // exposure_ns
   EXPECT_EQ(rec::frame_seq_of(frame.data(), frame.size()), 7u);
   EXPECT_EQ(rec::frame_exposure_of(frame.data(), frame.size()), 0x2Au);
   EXPECT_EQ(rec::frame_seq_of(frame.data(), 6), 0u) << "too short: 0, not a read past the end";
+  std::vector<std::uint8_t> js(4 + 72, 0);
+  js[4 + 56] = 0x11;  // stamp_ns, after last_applied (a Trace) and seq
+  EXPECT_EQ(rec::joint_state_stamp_of(js.data(), js.size()), 0x11u);
 }
