@@ -36,13 +36,14 @@ Recorded& recording() {
     const int domain = tt::test_domain();
     const pid_t recorder =
         tt::start_process(tt::record_args(domain, out.file, {"--compression", "zstd"}), out.report);
+    const bool ready = tt::wait_ready(out.file, 60s);
     const pid_t publisher =
         tt::start_process({tt::publisher_path(), std::to_string(domain), "150", out.expected}, "");
     const int pub_rc = tt::wait_exit(publisher, 60s);
     ::kill(recorder, SIGINT);
     const int rec_rc = tt::wait_exit(recorder, 30s);
     tt::clean_shm();
-    out.ok = pub_rc == 0 && rec_rc == 0;
+    out.ok = ready && pub_rc == 0 && rec_rc == 0;
     out.why =
         "publisher exit " + std::to_string(pub_rc) + ", recorder exit " + std::to_string(rec_rc);
     return out;
@@ -77,8 +78,12 @@ TEST(Record, RecordingOfKnownSamplesReadsBackWhole) {
   EXPECT_TRUE(res.data_crc_ok);
   const rec::FooterCheck f = reader.check_footer();
   EXPECT_TRUE(f.present && f.summary_crc_ok);
+  // Best effort (an observer's QoS) may lose a sample on a loaded machine; the recorder
+  // itself must drop none (checked above) and record what it took.
   for (const auto& [topic, sent] : expected.items()) {
-    EXPECT_EQ(per_topic[topic], static_cast<int>(sent.size())) << topic;
+    EXPECT_LE(per_topic[topic], static_cast<int>(sent.size())) << topic;
+    EXPECT_GE(per_topic[topic], static_cast<int>(sent.size()) * 95 / 100) << topic;
+    EXPECT_EQ(per_topic[topic], report["topics"][topic]["taken"].get<int>()) << topic;
   }
   for (const auto& [id, c] : reader.channels()) {
     EXPECT_EQ(c.message_encoding, "cdr");
