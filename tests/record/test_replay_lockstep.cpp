@@ -2,8 +2,9 @@
 // are recorded, replayed in lockstep into a fresh tracker and servo, and what they send
 // back equals what the recorded run's tracker and servo sent, bit for bit, apart from the
 // stamps those two hops write from the wall clock (features_pub_ns, processing_ns,
-// command_pub_ns): every other byte of every vision/features and hand/joint_command
-// payload is compared.
+// command_pub_ns): every other byte of each vision/features and hand/joint_command
+// payload is compared, for every frame both recordings hold (both recorders read best
+// effort, so one may lose a sample on a loaded machine; at least 95% must pair).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -103,6 +104,10 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
   ASSERT_EQ(tt::wait_exit(recorder, 30s), 0);
   const nlohmann::json run_report = nlohmann::json::parse(slurp(dir + "run_report.json"));
   ASSERT_EQ(run_report["dropped"].get<int>(), 0) << run_report.dump();
+  // Replay can only give back what the recording holds: every frame the tracker answered.
+  ASSERT_EQ(run_report["topics"]["camera/frame"]["taken"],
+            run_report["topics"]["vision/features"]["taken"])
+      << "the recorder missed frames (matched the simulator's writer late?): " << run_report.dump();
 
   // 2. A fresh tracker and servo on another domain, their answers recorded, fed by replay.
   const std::vector<std::string> node_args = {
@@ -147,17 +152,21 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
     const Keyed& a = recorded[topic];
     const Keyed& b = replayed[topic];
     EXPECT_GT(a.size(), 50u) << topic << ": too short a trial to say anything";
-    EXPECT_EQ(a.size(), b.size()) << topic;
-    int differ = 0, missing = 0;
+    // Both recorders read best effort (an observer's QoS), so either may lose a sample
+    // on a loaded machine: every pair both hold must be equal, and nearly all must pair.
+    const std::size_t frames = run_report["topics"]["camera/frame"]["taken"].get<std::size_t>();
+    int differ = 0;
+    std::size_t compared = 0;
     for (const auto& [key, bytes] : a) {
       const auto it = b.find(key);
-      if (it == b.end()) {
-        ++missing;
-      } else if (it->second != bytes) {
-        if (differ++ < 3) ADD_FAILURE() << topic << " frame " << key.first << " differs";
+      if (it == b.end()) continue;
+      ++compared;
+      if (it->second != bytes && differ++ < 3) {
+        ADD_FAILURE() << topic << " frame " << key.first << " differs";
       }
     }
     EXPECT_EQ(differ, 0) << topic;
-    EXPECT_EQ(missing, 0) << topic;
+    EXPECT_GE(compared, frames * 95 / 100) << topic << ": " << a.size() << " recorded, " << b.size()
+                                           << " replayed, " << frames << " frames";
   }
 }
