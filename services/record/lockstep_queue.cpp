@@ -1,6 +1,8 @@
 #include "services/record/lockstep_queue.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <utility>
 
 namespace tweezers::record {
 
@@ -33,24 +35,14 @@ std::uint64_t joint_state_stamp_of(const std::uint8_t* cdr, std::size_t n) noexc
   return u64_at(cdr, n, 6 * 8 + 8);  // after last_applied (a Trace) and seq
 }
 
-std::optional<Pending> LockstepQueue::take(std::size_t i) {
-  Pending p = std::move(q_[i]);
-  q_.erase(q_.begin() + static_cast<std::ptrdiff_t>(i));
-  return p;
+void JointStateFeed::add(std::uint64_t stamp_ns, const std::uint8_t* data, std::size_t size) {
+  all_.push_back({stamp_ns, {data, data + size}});
 }
 
-std::optional<Pending> LockstepQueue::pop() {
-  if (q_.empty()) return std::nullopt;
-  if (q_.front().kind != TopicKind::kFrame) return take(0);
-  const std::uint64_t exposure = q_.front().stamp_ns;
-  bool covered = false;  // a joint state stamped at or after the exposure has been read
-  for (std::size_t i = 1; i < q_.size(); ++i) {
-    if (q_[i].kind != TopicKind::kJointState) continue;
-    if (q_[i].stamp_ns <= exposure) return take(i);  // belongs before the frame
-    covered = true;
-  }
-  if (covered || finished_ || q_.size() > window_) return take(0);
-  return std::nullopt;
+void JointStateFeed::seal() {
+  std::stable_sort(all_.begin(), all_.end(),
+                   [](const Pending& a, const Pending& b) { return a.stamp_ns < b.stamp_ns; });
+  next_ = 0;
 }
 
 }  // namespace tweezers::record

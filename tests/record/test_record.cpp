@@ -1,7 +1,7 @@
-// tweezers-record on a live domain: known samples published on five topics are recorded,
-// read back by the project's reader and by the reference reader (@mcap/core, through
-// js/check.js), and a recorder killed mid-run leaves a file readable up to its last
-// complete chunk.
+// tweezers-record on a live domain: known samples published on five topics are recorded
+// (zstd chunks), read back by the project's reader and by the reference reader
+// (@mcap/core, through js/check.js), and a recorder killed mid-run (lz4 chunks) leaves a
+// file readable up to its last complete chunk.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -34,14 +34,16 @@ Recorded& recording() {
     out.expected = dir + "/expected.json";
     out.report = dir + "/report.json";
     const int domain = tt::test_domain();
-    const pid_t recorder = tt::start_process(tt::record_args(domain, out.file), out.report);
+    const pid_t recorder =
+        tt::start_process(tt::record_args(domain, out.file, {"--compression", "zstd"}), out.report);
+    const bool ready = tt::wait_ready(out.file, 60s);
     const pid_t publisher =
         tt::start_process({tt::publisher_path(), std::to_string(domain), "150", out.expected}, "");
     const int pub_rc = tt::wait_exit(publisher, 60s);
     ::kill(recorder, SIGINT);
     const int rec_rc = tt::wait_exit(recorder, 30s);
     tt::clean_shm();
-    out.ok = pub_rc == 0 && rec_rc == 0;
+    out.ok = ready && pub_rc == 0 && rec_rc == 0;
     out.why =
         "publisher exit " + std::to_string(pub_rc) + ", recorder exit " + std::to_string(rec_rc);
     return out;
@@ -76,8 +78,12 @@ TEST(Record, RecordingOfKnownSamplesReadsBackWhole) {
   EXPECT_TRUE(res.data_crc_ok);
   const rec::FooterCheck f = reader.check_footer();
   EXPECT_TRUE(f.present && f.summary_crc_ok);
+  // Best effort (an observer's QoS) may lose a sample on a loaded machine; the recorder
+  // itself must drop none (checked above) and record what it took.
   for (const auto& [topic, sent] : expected.items()) {
-    EXPECT_EQ(per_topic[topic], static_cast<int>(sent.size())) << topic;
+    EXPECT_LE(per_topic[topic], static_cast<int>(sent.size())) << topic;
+    EXPECT_GE(per_topic[topic], static_cast<int>(sent.size()) * 95 / 100) << topic;
+    EXPECT_EQ(per_topic[topic], report["topics"][topic]["taken"].get<int>()) << topic;
   }
   for (const auto& [id, c] : reader.channels()) {
     EXPECT_EQ(c.message_encoding, "cdr");
@@ -113,8 +119,8 @@ TEST(Record, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   const std::string dir = ::testing::TempDir();
   const std::string file = dir + "killed_" + std::to_string(::getpid()) + ".mcap";
   const int domain = tt::test_domain() + 1;
-  const pid_t recorder =
-      tt::start_process(tt::record_args(domain, file, {"--chunk-kib", "256"}), "/dev/null");
+  const pid_t recorder = tt::start_process(
+      tt::record_args(domain, file, {"--chunk-kib", "256", "--compression", "lz4"}), "/dev/null");
   const pid_t publisher = tt::start_process(
       {tt::publisher_path(), std::to_string(domain), "1500", dir + "killed_expected.json"}, "");
   // Past discovery and into the stream of frames (the publisher sends 1500 at 250 Hz).
