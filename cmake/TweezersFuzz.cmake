@@ -23,7 +23,9 @@ function(tweezers_fuzz_library lib)
   set(rsp ${out_dir}/${lib}.rsp)
   # /usr/include stays the compiler's own (as -I it would break libstdc++'s #include_next).
   set(incs "$<FILTER:$<TARGET_PROPERTY:${lib},INCLUDE_DIRECTORIES>,EXCLUDE,^/usr/include/?$>")
-  set(defs "$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>")
+  # Usage requirements such as nlohmann_json's evaluate to empty entries, which would
+  # otherwise become a bare -D that swallows the next flag.
+  set(defs "$<FILTER:$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>,INCLUDE,.>")
   file(GENERATE OUTPUT ${rsp} CONTENT
        "$<$<BOOL:${incs}>:-I$<JOIN:${incs},\n-I>>\n$<$<BOOL:${defs}>:-D$<JOIN:${defs},\n-D>>\n")
   # For the fuzzer's own source, compiled with -Werror: only the project root is -I, the
