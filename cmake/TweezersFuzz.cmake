@@ -23,7 +23,9 @@ function(tweezers_fuzz_library lib)
   set(rsp ${out_dir}/${lib}.rsp)
   # /usr/include stays the compiler's own (as -I it would break libstdc++'s #include_next).
   set(incs "$<FILTER:$<TARGET_PROPERTY:${lib},INCLUDE_DIRECTORIES>,EXCLUDE,^/usr/include/?$>")
-  set(defs "$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>")
+  # Empty entries dropped: a dependency's definitions that are all conditional and off
+  # (nlohmann_json's) evaluate to ";;;;", which would leave a bare -D in the file.
+  set(defs "$<FILTER:$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>,EXCLUDE,^$>")
   file(GENERATE OUTPUT ${rsp} CONTENT
        "$<$<BOOL:${incs}>:-I$<JOIN:${incs},\n-I>>\n$<$<BOOL:${defs}>:-D$<JOIN:${defs},\n-D>>\n")
   # For the fuzzer's own source, compiled with -Werror: only the project root is -I, the
