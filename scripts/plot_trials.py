@@ -194,6 +194,9 @@ def latency_figure(out_dir, report, samples, formats, written):
     if hi - lo < 0.3:
         lo, hi = lo - 0.15, hi + 0.15
     bins = [10 ** (lo + (hi - lo) * i / 50) for i in range(51)]
+    # The outer edges widened a hair: 10 ** log10(x) may round below x, and the max
+    # sample must fall in the last bin, not off the histogram.
+    bins[0], bins[-1] = min(bins[0], samples[0]) * 0.999, max(bins[-1], top) * 1.001
     fig, ax = plt.subplots(figsize=(4.6, 2.9))
     ax.hist(samples, bins=bins, color="0.55", edgecolor="white", linewidth=0.3,
             label="%d samples" % n)
