@@ -49,8 +49,8 @@ filter:
   gate_nis: 16           # innovations beyond this NIS (chi-square, 2 dof) are not fused
   jump_frames: 2         # this many rejected measurements in a row restart the track there
   coast_frames: 3        # frames without a measurement before the track counts as lost
-  target_min_sd_px: 0.015   # floors of a measurement's standard deviation per axis
-  tip_min_sd_px: 0.08
+  target_min_sd_px: 0.04    # floors of a measurement's standard deviation per axis
+  tip_min_sd_px: 0.12
 
 # The camera/frame deadline is not set here: every node derives it from --camera-rate
 # (services/runtime/deadlines.hpp), so the tracker requests what the sim or the frame

@@ -72,8 +72,11 @@ struct FilterConfig {
   double gate_nis = 16.0;
   int jump_frames = 2;   // consecutive rejected measurements that restart the track there
   int coast_frames = 3;  // frames without a measurement after which the track is lost
-  double target_min_sd_px = 0.015;  // floor of a measurement's standard deviation per axis
-  double tip_min_sd_px = 0.08;
+  // Floors of a measurement's standard deviation per axis: the fits' residuals miss the
+  // errors that vary with the sub-pixel phase (~0.03 px for the disc, ~0.1 px for the tip),
+  // and a filter told less rejects good measurements in a track's first frames.
+  double target_min_sd_px = 0.04;
+  double tip_min_sd_px = 0.12;
 };
 
 struct TrackerConfig {

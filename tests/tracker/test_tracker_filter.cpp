@@ -60,7 +60,7 @@ TEST(TrackerFilter, NoLagOnRampsAndParabolasAndLessNoiseThanTheMeasurements) {
   std::printf("feature  input    motion                       mean lag  rms      noise ratio\n");
   for (const bool tip : {false, true}) {
     const double jerk = tip ? kDefaults.tip_jerk_px_s3 : kDefaults.target_jerk_px_s3;
-    const double sd = tip ? 0.15 : 0.015;
+    const double sd = tip ? 0.15 : 0.04;
     const double floor = tip ? kDefaults.tip_min_sd_px : kDefaults.target_min_sd_px;
     for (const double speed : {0.0, 10.0, 15.0}) {
       for (const double accel : {0.0, 0.1}) {
