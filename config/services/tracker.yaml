@@ -46,7 +46,7 @@ filter:
   tip_jerk_px_s3: 1.0e8     # and of the tip's (the hand moves it)
   max_speed_px_s: 25000     # a new track's velocity is unknown up to this (its second frame's gate)
   max_accel_px_s2: 2.0e6
-  gate_nis: 16           # innovations beyond this NIS (chi-square, 2 dof) are not fused
+  gate_nis: 100          # innovations beyond this NIS (chi-square, 2 dof; 100 = ten sigma) are not fused
   jump_frames: 2         # this many rejected measurements in a row restart the track there
   coast_frames: 3        # frames without a measurement before the track counts as lost
   target_min_sd_px: 0.04    # floors of a measurement's standard deviation per axis

@@ -67,9 +67,10 @@ struct FilterConfig {
   // second frame).
   double max_speed_px_s = 25000.0;
   double max_accel_px_s2 = 2.0e6;
-  // Innovations with a larger NIS (chi-square, 2 degrees of freedom) are not fused;
-  // 16 rejects about 1 in 3000 consistent measurements.
-  double gate_nis = 16.0;
+  // Innovations with a larger NIS (chi-square, 2 degrees of freedom) are not fused. Ten
+  // sigma: a tighter gate (16, four sigma) refused the grain's real changes of motion at
+  // the tweezers' contact in the sim, and the downward case fell from 99 % to 75 %.
+  double gate_nis = 100.0;
   int jump_frames = 2;   // consecutive rejected measurements that restart the track there
   int coast_frames = 3;  // frames without a measurement after which the track is lost
   // Floors of a measurement's standard deviation per axis: the fits' residuals miss the

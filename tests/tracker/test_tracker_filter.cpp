@@ -84,7 +84,7 @@ TEST(TrackerFilter, StepResponse) {
   for (const bool tip : {false, true}) {
     const double jerk = tip ? kDefaults.tip_jerk_px_s3 : kDefaults.target_jerk_px_s3;
     const double floor = tip ? kDefaults.tip_min_sd_px : kDefaults.target_min_sd_px;
-    for (const double step : {tip ? 0.2 : 0.03, tip ? 0.4 : 0.06, 5.0}) {
+    for (const double step : {tip ? 0.4 : 0.1, tip ? 1.0 : 0.3, 5.0}) {
       FeatureTrack track(kDefaults, jerk, floor);
       int settle = -1, rejected = 0;
       double overshoot = 0;
