@@ -373,8 +373,27 @@ void Acquirer::pick_tweezers(const ImageView& img, int runs, int blobs,
   }
   bool flip = false;
   if (tip_.from == Side::kAuto) {
-    // The tweezers come in from outside the view: their base is the end nearer a border.
-    flip = border_distance(img, hi_x, hi_y) < border_distance(img, lo_x, lo_y);
+    // The tweezers come in from outside the view: their base is the end that touches a
+    // border. When both or neither do, it is the wider end (more samples near it).
+    const double touch = 1.5 * s;
+    const bool hi_touches = border_distance(img, hi_x, hi_y) < touch;
+    const bool lo_touches = border_distance(img, lo_x, lo_y) < touch;
+    if (hi_touches != lo_touches) {
+      flip = hi_touches;
+    } else {
+      const double reach = 4.0 * s;
+      int near_hi = 0, near_lo = 0;
+      for (int i = 0; i < runs; ++i) {
+        if (parent_[static_cast<std::size_t>(find(i))] != root_id) continue;
+        const Run& r = runs_[static_cast<std::size_t>(i)];
+        for (int gx = r.x0; gx <= r.x1; ++gx) {
+          const double proj = (gx * s - mx) * ax + (r.y * s - my) * ay;
+          near_hi += proj > hi - reach ? 1 : 0;
+          near_lo += proj < lo + reach ? 1 : 0;
+        }
+      }
+      flip = near_hi > near_lo;
+    }
   } else {
     double wx = 0;
     double wy = 0;

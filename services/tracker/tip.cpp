@@ -14,7 +14,7 @@ constexpr double kLevelNear = 1.5;
 constexpr double kLevelFar = 3.0;
 constexpr int kMaxSamples = 1024;
 // Cross-sections behind the end that measure the point's taper.
-constexpr int kEndSections = 32;
+constexpr int kEndSections = 20;
 constexpr double kEndFirst = 0.5;
 constexpr double kEndSpacing = 0.25;
 constexpr double kEndMinWidth = 1.2;  // narrower sections are mostly noise

@@ -182,6 +182,9 @@ void Tracker::acquire(const ImageView& img, TrackerOutput& out) noexcept {
   }
   if (!tip_track_.tracking && acq_.tweezers.found) {
     dark_ = acq_.tweezers.level;
+    // A new track may be other tweezers, or the same seen otherwise: its taper is learnt
+    // afresh (a track's second frame acquires too, so that frame keeps it).
+    if (!tip_filter_.started()) tip_refiner_.forget();
     measure_tip(img, acq_.tweezers.tip_x, acq_.tweezers.tip_y, acq_.tweezers.axis_x,
                 acq_.tweezers.axis_y, false);
     if (tip_m_.valid) {

@@ -104,8 +104,13 @@ TEST(TrackerFilter, StepResponse) {
                   static_cast<unsigned long long>(track.restarts()));
       ASSERT_GE(settle, 0) << step;
       EXPECT_LE(settle, 25) << step;
-      if (step > 1.0) {
+      if (step > 1.0 && !tip) {
         EXPECT_EQ(rejected, 1) << step;
+        EXPECT_EQ(track.restarts(), 1U) << step;
+      } else if (step > 1.0) {
+        // The tip's larger process noise widens its gate to ~5 px after a refused frame:
+        // the step is fused there, overshoots, is refused once more and restarts.
+        EXPECT_LE(rejected, 2) << step;
         EXPECT_EQ(track.restarts(), 1U) << step;
       } else {
         EXPECT_EQ(track.restarts(), 0U) << step;
