@@ -14,7 +14,7 @@ constexpr double kLevelNear = 1.5;
 constexpr double kLevelFar = 3.0;
 constexpr int kMaxSamples = 1024;
 // Cross-sections behind the end that measure the point's taper.
-constexpr int kEndSections = 20;
+constexpr int kEndSections = 32;
 constexpr double kEndFirst = 0.5;
 constexpr double kEndSpacing = 0.25;
 constexpr double kEndMinWidth = 1.2;  // narrower sections are mostly noise
@@ -110,7 +110,10 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
   const double ny = dx;
   int found = 0;
   double outside = 0;
-  for (int i = 0; i < kEndSections; ++i) {
+  // 8 px behind the crossing, which a thin point needs; a short point's shoulder breaks
+  // the line there and the farthest sections are dropped (below).
+  const int sections = kEndSections;
+  for (int i = 0; i < sections; ++i) {
     const double s = s_cross - kEndFirst - i * kEndSpacing;
     double mx = 0, my = 0, w = 0;
     AreaSums& a = end_area_[static_cast<std::size_t>(found)];

@@ -68,10 +68,14 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
   runtime::Node node({.name = "tracker_test", .domain_id = std::stoi(domain)}, log);
   auto features = node.make_reader<msgs::FeaturesPubSubType>(runtime::topics::kFeatures,
                                                              runtime::Role::kFeatures);
-  // alpha = 1: the published position is the frame's own measurement, so it can be held
-  // to sub-pixel truth although the looping sequence jumps back every third frame.
+  // A filter with no confidence in its model (huge process noise, a jump restarts at once):
+  // the published position is the frame's own measurement, so it can be held to
+  // sub-pixel truth although the looping sequence jumps back every third frame.
   const std::string config = ::testing::TempDir() + "tracker_node_" + domain + ".yaml";
-  { std::ofstream(config) << "filter: {alpha: 1.0, beta: 0.1}\n"; }
+  {
+    std::ofstream(config) << "filter: {target_jerk_px_s3: 1.0e15, tip_jerk_px_s3: 1.0e15, "
+                             "jump_frames: 1}\n";
+  }
   Child tracker({bin + "/tweezers-tracker", "--config", config, "--domain", domain, "--camera-rate",
                  "200", "--log-level", "warn"});
   ASSERT_TRUE(tracker.started());
@@ -96,6 +100,8 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
       EXPECT_NEAR(f.tip().u(), 180.62 + 1.5 * k, 0.6);
       EXPECT_NEAR(f.tip().v(), 190.28, 0.6);
       EXPECT_NEAR(f.target_radius_px(), 22.4, 1.0);
+      EXPECT_GT(f.target().position_sd_px(), 0.0F);
+      EXPECT_LT(f.target().position_sd_px(), 1.0F);
       EXPECT_GT(f.processing_ns(), 0U);
       EXPECT_GT(f.tracker_seq(), 0U);
       EXPECT_LE(f.trace().exposure_ns(), f.trace().frame_pub_ns());
