@@ -125,7 +125,9 @@ void KalmanCa2d::ahead(double offset_s, double& x, double& y, double& vx, double
   const double var = f0 * (f0 * p_[0][0] + f1 * p_[0][1] + f2 * p_[0][2]) +
                      f1 * (f0 * p_[1][0] + f1 * p_[1][1] + f2 * p_[1][2]) +
                      f2 * (f0 * p_[2][0] + f1 * p_[2][1] + f2 * p_[2][2]);
-  sd = std::sqrt(var > 0.0 ? var : 0.0);
+  // With a very large process noise the terms cancel to rounding error: the last
+  // update's own variance then stands in (the shift is a fraction of a frame).
+  sd = std::sqrt(var > 0.25 * p_[0][0] ? var : p_[0][0]);
 }
 
 }  // namespace tweezers::tracker

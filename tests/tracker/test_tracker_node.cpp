@@ -73,7 +73,7 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
   // sub-pixel truth although the looping sequence jumps back every third frame.
   const std::string config = ::testing::TempDir() + "tracker_node_" + domain + ".yaml";
   {
-    std::ofstream(config) << "filter: {target_jerk_px_s3: 1.0e15, tip_jerk_px_s3: 1.0e15, "
+    std::ofstream(config) << "filter: {target_jerk_px_s3: 1.0e11, tip_jerk_px_s3: 1.0e11, "
                              "jump_frames: 1}\n";
   }
   Child tracker({bin + "/tweezers-tracker", "--config", config, "--domain", domain, "--camera-rate",
