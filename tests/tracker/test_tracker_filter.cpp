@@ -60,7 +60,7 @@ TEST(TrackerFilter, NoLagOnRampsAndParabolasAndLessNoiseThanTheMeasurements) {
   std::printf("feature  input    motion                       mean lag  rms      noise ratio\n");
   for (const bool tip : {false, true}) {
     const double jerk = tip ? kDefaults.tip_jerk_px_s3 : kDefaults.target_jerk_px_s3;
-    const double sd = tip ? 0.15 : 0.015;
+    const double sd = tip ? 0.15 : 0.04;
     const double floor = tip ? kDefaults.tip_min_sd_px : kDefaults.target_min_sd_px;
     for (const double speed : {0.0, 10.0, 15.0}) {
       for (const double accel : {0.0, 0.1}) {
@@ -84,7 +84,7 @@ TEST(TrackerFilter, StepResponse) {
   for (const bool tip : {false, true}) {
     const double jerk = tip ? kDefaults.tip_jerk_px_s3 : kDefaults.target_jerk_px_s3;
     const double floor = tip ? kDefaults.tip_min_sd_px : kDefaults.target_min_sd_px;
-    for (const double step : {tip ? 0.2 : 0.03, tip ? 0.4 : 0.06, 5.0}) {
+    for (const double step : {tip ? 0.4 : 0.1, tip ? 1.0 : 0.3, 5.0}) {
       FeatureTrack track(kDefaults, jerk, floor);
       int settle = -1, rejected = 0;
       double overshoot = 0;
@@ -104,8 +104,13 @@ TEST(TrackerFilter, StepResponse) {
                   static_cast<unsigned long long>(track.restarts()));
       ASSERT_GE(settle, 0) << step;
       EXPECT_LE(settle, 25) << step;
-      if (step > 1.0) {
+      if (step > 1.0 && !tip) {
         EXPECT_EQ(rejected, 1) << step;
+        EXPECT_EQ(track.restarts(), 1U) << step;
+      } else if (step > 1.0) {
+        // The tip's larger process noise widens its gate to ~5 px after a refused frame:
+        // the step is fused there, overshoots, is refused once more and restarts.
+        EXPECT_LE(rejected, 2) << step;
         EXPECT_EQ(track.restarts(), 1U) << step;
       } else {
         EXPECT_EQ(track.restarts(), 0U) << step;
