@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps
+  python3-matplotlib slurm-wlm munge parallel  # tweezers-study: plots, the Slurm test, a workstation
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 

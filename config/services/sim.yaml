@@ -29,3 +29,6 @@ world:
   passive_limit: 1.0              # |grip_angle| stop, as hand.urdf's tweezers_grip limit [rad]
   grain_friction: 0.5             # plastic grain on the steel tips
   lost_after_s: 0.02              # out of view this long after being seen: missed
+  # For studies of the world against the servo's belief (services/study):
+  rigid_fingers: false            # true: a finger whose contact cannot turn (no passive joint)
+  command_delay_frames: 0         # each command applied this many frames late (0..8)

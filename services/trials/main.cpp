@@ -30,6 +30,8 @@
 #include "services/trials/pipeline_process.hpp"
 #include "services/trials/plot.hpp"
 #include "services/trials/report.hpp"
+#include "services/trials/seed_list.hpp"
+#include "services/trials/trace_columns.hpp"
 
 namespace fs = std::filesystem;
 namespace tr = tweezers::runtime;
@@ -116,6 +118,7 @@ struct Options {
   double camera_rate_hz = 0.0;  // > 0: real time at this rate instead of the launch file's
   int floor_priority = 0;       // SCHED_FIFO of the timer-floor loop; 0 = normal
   bool idle_poll = false;       // keep the CPUs out of halt (common/idle_poll.hpp)
+  std::vector<std::uint64_t> seeds;  // --seeds: these trials instead of --trials derived ones
 };
 
 // The runner's readers: an observer's that wants every sample (outcomes, a whole trace),
@@ -227,7 +230,8 @@ class Runner {
     f << "frame_seq,t,true_target_u,true_target_v,visible,true_tip_u,true_tip_v,tip_z,contact,"
          "tip_on_table,grip_force,tip_gap,target_valid,target_u,target_v,target_du,target_dv,"
          "tip_valid,tip_u,tip_v,grasp,phase,error_u,error_v,gain,servo_grip,tracker_us,"
-         "tracker_processing_us,sim_us,servo_us,command_us,e2e_us\n";
+         "tracker_processing_us,sim_us,servo_us,command_us,e2e_us"
+      << kTruthExtraHeader << '\n';
     for (const auto& g : truth_rows_) {
       f << g.frame_seq() << ',' << g.sim_time() << ',' << g.target_u() << ',' << g.target_v() << ','
         << g.target_visible() << ',' << g.tip_u() << ',' << g.tip_v() << ',' << g.tip_pos().z()
@@ -276,6 +280,7 @@ class Runner {
       } else {
         f << ",,,,";
       }
+      write_truth_extra(f, g);
       f << '\n';
     }
     truth_rows_.clear();
@@ -452,6 +457,9 @@ int main(int argc, char** argv) {
              "real time: run the pipeline at this camera rate (deadlines, sim frames, servo "
              "period) instead of the launch file's");
   cli.option("seed", "S", "base seed; trial seeds derive from it", "1");
+  cli.option("seeds", "LIST",
+             "instead of --trials: run exactly these trial seeds (comma-separated), in order, "
+             "per scenario");
   cli.flag("realtime", "run the sim at wall-clock rate (default: lockstep, deterministic)");
   cli.flag("json", "print the JSON report on stdout instead of the table");
   cli.option("launch", "FILE", "launch file of the pipeline", "config/launch/sim.yaml");
@@ -496,6 +504,11 @@ int main(int argc, char** argv) {
     if (o.trials < 1 || o.trials > 100000)
       throw tweezers::common::CliError("--trials must be 1..100000");
     o.seed = static_cast<std::uint64_t>(cli.get_int("seed"));
+    if (cli.has("seeds")) {
+      if (cli.has("duration")) throw tweezers::common::CliError("--seeds and --duration exclude");
+      o.seeds = parse_seed_list(cli.get("seeds"));
+      o.trials = static_cast<int>(o.seeds.size());
+    }
     o.realtime = cli.has("realtime");
     o.json = cli.has("json");
     o.attach = cli.has("attach");
@@ -623,7 +636,9 @@ int main(int argc, char** argv) {
         return i < o.trials;
       };
       for (int i = 0; more(i); ++i) {
-        const std::uint64_t seed = trial_seed(o.seed, si, static_cast<std::uint64_t>(i));
+        const std::uint64_t seed = o.seeds.empty()
+                                       ? trial_seed(o.seed, si, static_cast<std::uint64_t>(i))
+                                       : o.seeds[static_cast<std::size_t>(i)];
         records.push_back(runner.run_trial(name, ++trial_id, seed, i == 0 ? &first : nullptr,
                                            pipeline ? &*pipeline : nullptr));
         all_decided = all_decided && records.back().outcome != Outcome::kNoResult;

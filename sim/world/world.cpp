@@ -52,6 +52,7 @@ World::World(const model::RobotModel& robot, const model::Camera& camera,
   const auto n = static_cast<Eigen::Index>(limits_.size());
   q_ = qdot_ = qdot_prev_ = effort_ = qdot_cmd_ = Eigen::VectorXd::Zero(n);
   command_.qdot_d = command_.q_d = Eigen::VectorXd::Zero(n);
+  for (auto& d : delayed_) d.qdot_d = d.q_d = Eigen::VectorXd::Zero(n);
 }
 
 void World::reset(const Scenario& scenario, std::uint64_t seed) {
@@ -78,6 +79,7 @@ void World::reset(const Scenario& scenario, std::uint64_t seed) {
   command_.q_d = q_;
   command_.grip_force = params_.initial_grip_force;
   command_.close = false;
+  delay_head_ = delay_count_ = 0;
   squeeze_ = std::min(params_.initial_grip_force, 0.999 * grip_.skin.max_force());
   passive_ = {0.0, grip_.spring.opening(squeeze_)};
   passive_rate_ = 0.0;
@@ -119,12 +121,29 @@ void World::reset(const Scenario& scenario, std::uint64_t seed) {
   observe(events);
 }
 
+void World::copy_command(HandCommand& to, const HandCommand& from) noexcept {
+  to.mode = from.mode;
+  if (from.qdot_d.size() == to.qdot_d.size()) to.qdot_d = from.qdot_d;
+  if (from.q_d.size() == to.q_d.size()) to.q_d = from.q_d;
+  to.grip_force = from.grip_force;
+  to.close = from.close;
+}
+
 void World::set_command(const HandCommand& command) noexcept {
-  command_.mode = command.mode;
-  if (command.qdot_d.size() == command_.qdot_d.size()) command_.qdot_d = command.qdot_d;
-  if (command.q_d.size() == command_.q_d.size()) command_.q_d = command.q_d;
-  command_.grip_force = command.grip_force;
-  command_.close = command.close;
+  const auto delay = static_cast<std::size_t>(params_.command_delay_frames);
+  if (delay == 0) {
+    copy_command(command_, command);
+    return;
+  }
+  // The oldest waiting command is applied once `delay` newer ones have come.
+  HandCommand& slot = delayed_[delay_head_];
+  if (delay_count_ == delay) {
+    copy_command(command_, slot);
+  } else {
+    ++delay_count_;
+  }
+  copy_command(slot, command);
+  delay_head_ = (delay_head_ + 1) % delay;
 }
 
 void World::kinematics() noexcept {
@@ -162,7 +181,8 @@ void World::passive_joint(double dt) noexcept {
   const double hold_dynamic = grip.valid ? grip.mu_rd * fn : 0.0;
   const bool can_stick = std::abs(carry.signed_moment) < hold_static;
 
-  if (stuck_ && can_stick) {
+  // A rigid finger's contact cannot turn: the passive joint stays where it is.
+  if (params_.rigid_fingers || (stuck_ && can_stick)) {
     passive_rate_ = 0.0;
   } else {
     stuck_ = false;

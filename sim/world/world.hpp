@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <array>
 #include "model/camera.hpp"
 #include "model/grip.hpp"
 #include "model/kinematics.hpp"
@@ -17,6 +18,7 @@
 #include "sim/world/outcome.hpp"
 #include "sim/world/scenario.hpp"
 #include "sim/world/target.hpp"
+
 #include "sim/world/world_params.hpp"
 
 namespace tweezers::sim {
@@ -69,7 +71,9 @@ class World {
   // Starts a trial: home configuration, the grain drawn from the scenario and seed.
   // Throws model::ModelError when the scenario's finger hardness gives no usable skin.
   void reset(const Scenario& scenario, std::uint64_t seed);
-  // Takes effect from the next step (the sample-and-hold of a real controller).
+  // Takes effect from the next step (the sample-and-hold of a real controller), or,
+  // with params().command_delay_frames = d, when the d-th command after it arrives (the
+  // servo sends one per frame: d frames of extra latency).
   void set_command(const HandCommand& command) noexcept;
   // The servo reported GRASP_FAILED for this trial.
   void servo_gave_up() noexcept { servo_failed_ = true; }
@@ -95,6 +99,7 @@ class World {
 
  private:
   void kinematics() noexcept;
+  static void copy_command(HandCommand& to, const HandCommand& from) noexcept;
   void passive_joint(double dt) noexcept;
   void squeeze(double dt) noexcept;
   void grain(double dt, StepEvents& events) noexcept;
@@ -121,6 +126,10 @@ class World {
 
   Eigen::VectorXd q_, qdot_, qdot_prev_, effort_, qdot_cmd_;
   HandCommand command_;
+  // Commands waiting out command_delay_frames (a ring, sized at construction).
+  std::array<HandCommand, kMaxCommandDelayFrames> delayed_;
+  std::size_t delay_head_ = 0;
+  std::size_t delay_count_ = 0;
   model::PassiveState passive_;
   double passive_rate_ = 0.0;
   bool stuck_ = true;  // passive joint in soft-finger contact

@@ -22,6 +22,9 @@ WorldParams load_world_params(const common::ConfigMap& m) {
   p.passive_limit = m.number("passive_limit", {.min = 0.0, .max = 3.2, .min_exclusive = true});
   p.grain_friction = m.number("grain_friction", positive);
   p.lost_after_s = m.number("lost_after_s", positive);
+  p.rigid_fingers = m.boolean_or("rigid_fingers", false);
+  p.command_delay_frames = static_cast<int>(
+      m.integer_or("command_delay_frames", 0, {.min = 0, .max = kMaxCommandDelayFrames}));
   m.finish();
   return p;
 }

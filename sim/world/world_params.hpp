@@ -24,10 +24,17 @@ struct WorldParams {
   double passive_limit = 1.0;       // |grip_angle| stop [rad]
   double grain_friction = 0.5;      // grain on the tips' inner faces
   double lost_after_s = 0.02;       // a grain out of view this long after being seen is gone
+  // Studies of the world against the servo's belief (services/study). Optional, off by
+  // default: a finger whose contact cannot turn (no passive joint; translational slip
+  // stays), and whole frames by which each command is applied later than it arrives.
+  bool rigid_fingers = false;
+  int command_delay_frames = 0;  // 0..kMaxCommandDelayFrames
 };
 
-// Reads every key above (all required, so the file documents the running values) and
-// finishes the map.
+inline constexpr int kMaxCommandDelayFrames = 8;
+
+// Reads every key above (all required, so the file documents the running values, but
+// rigid_fingers and command_delay_frames) and finishes the map.
 WorldParams load_world_params(const common::ConfigMap& world);
 
 }  // namespace tweezers::sim

@@ -1,0 +1,91 @@
+// tweezers-study on the real pipeline: a small study run whole, then as two shards
+// merged; the merged report must be the unsharded one, trial by trial, byte for byte.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../test_env.hpp"
+
+namespace fs = std::filesystem;
+using tweezers::test::bin_path;
+using tweezers::test::source_path;
+using tweezers::test::test_domain;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class StudyPipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(bin_path("tweezers-study")) || !fs::exists(bin_path("tweezers-trials")))
+      GTEST_SKIP() << "needs tweezers-study and tweezers-trials in TWEEZERS_BIN_DIR";
+    dir_ = fs::temp_directory_path() / ("study_pipeline_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    study_ = (dir_ / "study.yaml").string();
+    std::ofstream(study_) << "name: tiny\nscenarios: [plane_slide]\nseed: 4711\nvariants:\n"
+                             "  - name: shipped\n  - name: eq10_off\n    set: {servo.plane.a: 0}\n";
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
+    std::system("fastdds shm clean >/dev/null 2>&1");
+  }
+  int study(const std::string& args) {
+    return run(bin_path("tweezers-study") + " " + args + " --domain " +
+               std::to_string(test_domain()) + " --launch " +
+               source_path("config/launch/sim.yaml") + " >/dev/null");
+  }
+  fs::path dir_;
+  std::string study_;
+};
+
+}  // namespace
+
+TEST_F(StudyPipeline, TwoShardsMergeIntoTheUnshardedReport) {
+  const std::string common = "run " + study_ + " --trials 4";
+  ASSERT_EQ(study(common + " --out " + (dir_ / "whole").string()), 0);
+  ASSERT_EQ(study(common + " --shard 0/2 --out " + (dir_ / "s0").string()), 0);
+  ASSERT_EQ(study(common + " --shard 1/2 --out " + (dir_ / "s1").string()), 0);
+  ASSERT_EQ(study("merge " + (dir_ / "s1/report.json").string() + " " +
+                  (dir_ / "s0/report.json").string() + " --out " + (dir_ / "merged").string()),
+            0);
+  const std::string whole = slurp(dir_ / "whole/report.json");
+  EXPECT_EQ(slurp(dir_ / "merged/report.json"), whole);
+  const auto j = nlohmann::json::parse(whole);
+  ASSERT_EQ(j["cells"].size(), 2u);
+  for (const auto& c : j["cells"]) {
+    ASSERT_EQ(c["trials"].size(), 4u);
+    // Every trial had a trace: the contact metrics are defined for each.
+    EXPECT_EQ(c["metrics"]["slip_events"]["count"].get<int>(), 4) << c.dump();
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_EQ(c["trials"][i]["index"].get<std::size_t>(), i);
+      // Paired: both variants ran the same seeds.
+      EXPECT_EQ(c["trials"][i]["seed"], j["cells"][0]["trials"][i]["seed"]);
+    }
+  }
+  EXPECT_TRUE(j["cells"][1].contains("vs_baseline"));
+}
+
+TEST_F(StudyPipeline, BadOverrideStopsBeforeAnyTrial) {
+  std::ofstream(study_) << "name: bad\nscenarios: [upward]\nvariants:\n  - name: a\n"
+                           "    set: {servo.plane.nope: 0}\n";
+  EXPECT_EQ(study("run " + study_ + " --out " + (dir_ / "bad").string()), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "bad/runs"));
+}
