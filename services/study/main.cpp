@@ -40,7 +40,9 @@ void plot(const std::string& report, const std::string& out_dir) {
     std::fprintf(stderr, "tweezers-study: no %s: no plots\n", script.c_str());
     return;
   }
-  const std::string cmd = "python3 '" + script + "' '" + report + "' '" + out_dir + "' >&2";
+  // Debian's interpreter, which python3-matplotlib belongs to, before any other on PATH.
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = python + " '" + script + "' '" + report + "' '" + out_dir + "' >&2";
   if (std::system(cmd.c_str()) != 0)
     std::fprintf(stderr, "tweezers-study: plotting failed (python3-matplotlib installed?)\n");
 }

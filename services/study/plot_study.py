@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots of a tweezers-study report.json (matplotlib, Debian's python3-matplotlib).
 
   tweezers-study-plot REPORT.json OUT_DIR
@@ -47,8 +47,8 @@ def ablations(report, cells, out_dir):
                 continue
             xs.append(i + (k - (len(scen) - 1) / 2) * width)
             ys.append(100 * c["success_rate"])
-            lo.append(100 * (c["success_rate"] - c["success_ci95"][0]))
-            hi.append(100 * (c["success_ci95"][1] - c["success_rate"]))
+            lo.append(max(0.0, 100 * (c["success_rate"] - c["success_ci95"][0])))
+            hi.append(max(0.0, 100 * (c["success_ci95"][1] - c["success_rate"])))
         ax.bar(xs, ys, width, yerr=[lo, hi], capsize=2, label=s)
     ax.axhline(40, color="grey", ls="--", lw=1, label="paper: 40%")
     ax.set_xticks(range(len(names)))
@@ -97,8 +97,8 @@ def sweeps(report, cells, out_dir):
             pts.sort(key=lambda p: p[0])
             xs = [p[0] for p in pts]
             ys = [100 * p[1]["success_rate"] for p in pts]
-            lo = [100 * (p[1]["success_rate"] - p[1]["success_ci95"][0]) for p in pts]
-            hi = [100 * (p[1]["success_ci95"][1] - p[1]["success_rate"]) for p in pts]
+            lo = [max(0.0, 100 * (p[1]["success_rate"] - p[1]["success_ci95"][0])) for p in pts]
+            hi = [max(0.0, 100 * (p[1]["success_ci95"][1] - p[1]["success_rate"])) for p in pts]
             ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label=s)
         ax.axhline(40, color="grey", ls="--", lw=1, label="paper: 40%")
         if sw.get("nominal") is not None:

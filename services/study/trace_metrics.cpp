@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -84,7 +85,16 @@ void touchdown(const Table& t, const TraceParams& p, TrialMetrics& m) {
       break;
     }
   }
-  if (first == t.rows.size()) return;
+  if (first == t.rows.size()) {
+    // The tips never reached the table (the grasp closed above it): the window starts
+    // where the descent ends, the first frame within 0.5 mm of the trial's lowest tip.
+    const std::size_t z = t.col("tip_z");
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const auto& r : t.rows) lowest = std::min(lowest, r[z]);
+    for (first = 0; first < t.rows.size() && !(t.rows[first][z] <= lowest + 5e-4); ++first) {
+    }
+    if (first == t.rows.size()) return;
+  }
   const std::size_t tu = t.col("true_target_u"), tv = t.col("true_target_v");
   const std::size_t pu = t.col("true_tip_u"), pv = t.col("true_tip_v"), vis = t.col("visible");
   const std::size_t vx = t.col("tip_vx"), vy = t.col("tip_vy"), vz = t.col("tip_vz");
@@ -133,7 +143,8 @@ void closing(const Table& t, const TraceParams& p, TrialMetrics& m) {
   const std::size_t grasp = t.col("grasp"), gap = t.col("tip_gap");
   const std::size_t ty = t.col("target_y"), py = t.col("tip_y");
   bool closing = false;
-  for (const auto& r : t.rows) {
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
     if (!closing && r[grasp] >= kGraspClose) {
       closing = true;
       m.close_rel_speed_m_s = rel_speed(t, r);
@@ -141,7 +152,8 @@ void closing(const Table& t, const TraceParams& p, TrialMetrics& m) {
     // The sim's touch rule: the nearer arm reaches the grain once half the tip gap is
     // within the grain's lateral offset plus its radius.
     if (closing && 0.5 * r[gap] <= std::abs(r[ty] - r[py]) + p.grain_radius_m) {
-      m.touch_rel_speed_m_s = rel_speed(t, r);
+      // The frame before: by this one the grain may be held, moving with the tips.
+      m.touch_rel_speed_m_s = rel_speed(t, i > 0 ? t.rows[i - 1] : r);
       m.flip_margin_m_s = p.flip_speed_m_s - m.touch_rel_speed_m_s;
       return;
     }

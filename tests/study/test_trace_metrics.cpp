@@ -13,7 +13,7 @@ namespace {
 
 const char* kHeader =
     "t,visible,true_target_u,true_target_v,true_tip_u,true_tip_v,tip_on_table,contact,grasp,"
-    "tip_gap,target_y,tip_y,target_vx,target_vy,target_vz,tip_vx,tip_vy,tip_vz\n";
+    "tip_gap,target_y,tip_y,target_vx,target_vy,target_vz,tip_vx,tip_vy,tip_vz,tip_z\n";
 
 // 51 frames at 2 ms. The tips touch the table at 20 ms with a constant 5 px image error
 // and a constant jerk of 1000 m/s^3 (v = 500 t^2); two slips and one turn in the air;
@@ -32,7 +32,7 @@ std::string synthetic(const fs::path& dir) {
     const double gap = t >= 0.07 - 1e-9 ? 0.009 : 0.015;
     const double v = 500.0 * t * t;
     f << t << ",1,103,204,100,200," << table << ',' << c << ',' << grasp << ',' << gap
-      << ",0.001,0.001," << v + 0.1 << ",0,0," << v << ",0,0\n";
+      << ",0.001,0.001," << v + 0.1 << ",0,0," << v << ",0,0," << 0.03 - t << "\n";
   }
   return p.string();
 }
@@ -64,10 +64,10 @@ TEST_F(TraceMetrics, ComputesEveryMetricFromTheRows) {
 TEST_F(TraceMetrics, MetricsThatDoNotApplyAreNaN) {
   const fs::path p = dir_ / "air.csv";
   std::ofstream f(p);
-  f << kHeader << "0,1,1,1,1,1,0,0,1,0.015,0,0,0,0,0,0,0,0\n";
+  f << kHeader << "0,1,1,1,1,1,0,0,1,0.015,0,0,0,0,0,0,0,0,0.03\n";
   f.close();
   const auto m = ts::trace_metrics(p.string(), {});
-  EXPECT_TRUE(std::isnan(m.touchdown_error_px));
+  EXPECT_NEAR(m.touchdown_error_px, 0.0, 1e-12);  // one frame: the end of the descent
   EXPECT_TRUE(std::isnan(m.close_rel_speed_m_s));
   EXPECT_TRUE(std::isnan(m.flip_margin_m_s));
   EXPECT_EQ(m.slip_events, 0.0);
@@ -83,7 +83,7 @@ TEST_F(TraceMetrics, MalformedTracesNameFileAndLine) {
     ts::trace_metrics(p.string(), {});
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), p.string() + ":2: 3 cells, the header has 18");
+    EXPECT_EQ(std::string(e.what()), p.string() + ":2: 3 cells, the header has 19");
   }
   {
     std::ofstream f(p);
