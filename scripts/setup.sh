@@ -22,6 +22,7 @@ packages=(
   libaravis-dev libusb-1.0-0-dev aravis-tools  # GigE / USB3 Vision cameras; the fake camera for tests
   libcpp-httplib-dev  # the monitor's HTTP server (dashboard, /metrics)
   chromium prometheus  # tests: the dashboard in a headless browser, promtool check metrics
+  slurm-wlm munge parallel  # tweezers-study: plots, the Slurm test, a workstation
   libvisp-vs-dev libvisp-blob-dev  # optional: the ViSP comparisons in bench/
 )
 
