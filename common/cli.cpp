@@ -178,6 +178,9 @@ void Cli::build(CLI::App& app, std::map<const Cli*, std::map<std::string, CLI::O
     opt->type_name(metavar);
     opt->expected(1, CLI::detail::expected_max_vector_size);
     opt->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    // CLI11 gives a positional a second value only when it allows extra arguments (a
+    // vector-bound one does so by itself; this one is bound to nothing).
+    opt->allow_extra_args(true);
     mine[" positional"] = opt;
   }
   for (const Cli& c : commands_) {

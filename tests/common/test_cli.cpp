@@ -73,6 +73,15 @@ TEST(Cli, KeepsDeclaredPositionals) {
   EXPECT_TRUE(cli.has("json"));
 }
 
+TEST(Cli, KeepsSeveralPositionalsAroundOptions) {
+  Cli cli("prog", "test");
+  cli.positional("COMMAND", "run FILE").option("trials", "N", "trials");
+  const char* argv[] = {"prog", "run", "--trials", "3", "a.yaml", "b.yaml"};
+  cli.parse_or_throw(6, argv);
+  EXPECT_EQ(cli.positionals(), (std::vector<std::string>{"run", "a.yaml", "b.yaml"}));
+  EXPECT_EQ(cli.get_int("trials"), 3);
+}
+
 TEST(Cli, RefusesASingleOptionGivenTwice) {
   Cli cli = make();
   const char* argv[] = {"prog", "--rate", "1", "--rate", "2"};

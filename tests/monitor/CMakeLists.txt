@@ -18,7 +18,8 @@ add_dependencies(test_monitor_pipeline monitor_test_publisher tweezers-monitor)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPPHTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 tweezers_add_test(NAME test_monitor_web SOURCES test_monitor_web.cpp
-  DEPS tweezers::monitor PkgConfig::CPPHTTPLIB opencv_core opencv_imgcodecs LABELS unit)
+  DEPS tweezers::monitor PkgConfig::CPPHTTPLIB opencv_core opencv_imgcodecs
+       nlohmann_json::nlohmann_json LABELS unit)
 
 # The dashboard in headless Chromium against a running sim pipeline; the screenshot is
 # kept in the build tree (test-artifacts/dashboard.png).

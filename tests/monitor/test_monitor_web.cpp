@@ -3,6 +3,7 @@
 // several clients at once (two event streams and a scraper).
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <nlohmann/json.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -63,12 +64,15 @@ TEST(DashboardState, KeepsABoundedHistoryAndTheLatestReport) {
   const std::string snap = state.snapshot_json(monotonic_ns());
   EXPECT_NE(snap.find("\"topics\":[\"vision/features\"]"), std::string::npos) << snap;
   // Only the last three points, oldest first.
-  EXPECT_EQ(snap.find("\"uptime_s\":2,"), std::string::npos) << snap;
-  EXPECT_LT(snap.find("\"uptime_s\":3,"), snap.find("\"uptime_s\":5,")) << snap;
+  const auto history = nlohmann::json::parse(snap).at("history");
+  ASSERT_EQ(history.size(), 3u) << snap;
+  EXPECT_EQ(history.front().at("uptime_s").get<double>(), 3.0) << snap;
+  EXPECT_EQ(history.back().at("uptime_s").get<double>(), 5.0) << snap;
   EXPECT_NE(snap.find("\"missed\":[9]"), std::string::npos) << snap;
   EXPECT_EQ(state.versions().report, 5u);
   const std::string report = state.report_json();
-  EXPECT_NE(report.find("\"rate_hz\":[500]"), std::string::npos) << report;
+  EXPECT_EQ(nlohmann::json::parse(report).at("point").at("rate_hz").at(0).get<double>(), 500.0)
+      << report;
   // Per-reader misses, the monitor's and each node's, with no cause made up.
   EXPECT_NE(report.find("{\"topic\":\"camera/frame\",\"reader\":\"tracker\",\"missed\":7,"
                         "\"cause\":\"not_attributed\"}"),
