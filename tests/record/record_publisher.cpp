@@ -72,9 +72,11 @@ nlohmann::json send_features(rt::Writer<msgs::FeaturesPubSubType>& w, std::uint6
   m.target().u(100.25 + static_cast<double>(i));
   m.target().v(-3.5 * static_cast<double>(i));
   m.target().du(1e-3 * static_cast<double>(i));
+  m.target().position_sd_px(0.375F);
   m.tip().valid(i % 2 == 0);
   m.tip().u(640.0 / static_cast<double>(i + 1));
   m.tip().dv(-0.1);
+  m.tip().position_sd_px(1.25F);
   m.target_radius_px(4.5F);
   m.processing_ns(static_cast<std::uint32_t>(1000 + i));
   m.tracker_seq(i * 10);
@@ -87,9 +89,11 @@ nlohmann::json send_features(rt::Writer<msgs::FeaturesPubSubType>& w, std::uint6
             {"target_u", m.target().u()},
             {"target_v", m.target().v()},
             {"target_du", m.target().du()},
+            {"target_position_sd_px", 0.375},
             {"tip_valid", m.tip().valid()},
             {"tip_u", m.tip().u()},
             {"tip_dv", m.tip().dv()},
+            {"tip_position_sd_px", 1.25},
             {"target_radius_px", 4.5},
             {"processing_ns", m.processing_ns()},
             {"tracker_seq", u64(m.tracker_seq())}}}};
@@ -128,6 +132,7 @@ nlohmann::json send_command(rt::Writer<msgs::JointCommandPubSubType>& w, std::ui
   msgs::JointCommand m;
   m.trace().frame_seq(i);
   m.trace().command_pub_ns(monotonic_ns());
+  m.incarnation(0x1234567890ABCDEFULL);
   m.seq(i);
   m.model_hash(0xC0FFEEu);
   m.count(11);
@@ -140,7 +145,8 @@ nlohmann::json send_command(rt::Writer<msgs::JointCommandPubSubType>& w, std::ui
   if (!w.write(m)) return {};
   return {{"key", u64(i)},
           {"fields",
-           {{"seq", u64(i)},
+           {{"incarnation", u64(m.incarnation())},
+            {"seq", u64(i)},
             {"frame_seq", u64(i)},
             {"command_pub_ns", u64(m.trace().command_pub_ns())},
             {"model_hash", 0xC0FFEEu},

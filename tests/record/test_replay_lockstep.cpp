@@ -2,7 +2,7 @@
 // are recorded, replayed in lockstep into a fresh tracker and servo, and what they send
 // back equals what the recorded run's tracker and servo sent, bit for bit, apart from the
 // stamps those two hops write from the wall clock (features_pub_ns, processing_ns,
-// command_pub_ns): every other byte of each vision/features and hand/joint_command
+// command_pub_ns) and the servo's incarnation (drawn afresh at each start): every other byte of each vision/features and hand/joint_command
 // payload is compared, for every frame both recordings hold (both recorders read best
 // effort, so one may lose a sample on a loaded machine; at least 95% must pair).
 #include <gtest/gtest.h>
@@ -37,6 +37,7 @@ std::vector<std::uint8_t> canonical(const std::uint8_t* data, std::size_t n, std
   s->trace().features_pub_ns(0);
   s->trace().command_pub_ns(0);
   if constexpr (std::is_same_v<PST, msgs::FeaturesPubSubType>) s->processing_ns(0);
+  if constexpr (std::is_same_v<PST, msgs::JointCommandPubSubType>) s->incarnation(0);
   std::vector<std::uint8_t> out(rec::max_cdr_size<PST>());
   std::size_t size = 0;
   if (!rec::to_cdr(type, *s, out.data(), out.size(), size)) return {};

@@ -48,7 +48,8 @@ function trace(c) {
 }
 
 function imagePoint(c) {
-  return { valid: c.bool(), quality: c.f32(), u: c.f64(), v: c.f64(), du: c.f64(), dv: c.f64() };
+  return { valid: c.bool(), quality: c.f32(), position_sd_px: c.f32(), u: c.f64(), v: c.f64(),
+           du: c.f64(), dv: c.f64() };
 }
 
 const FRAME_BYTES = 1310720;
@@ -77,8 +78,9 @@ const decoders = {
     return {
       key: t.frame_seq, stamp: t.features_pub_ns,
       fields: { ...t, target_valid: target.valid, target_u: target.u, target_v: target.v,
-                target_du: target.du, tip_valid: tip.valid, tip_u: tip.u, tip_dv: tip.dv,
-                target_radius_px, processing_ns, tracker_seq },
+                target_du: target.du, target_position_sd_px: target.position_sd_px,
+                tip_valid: tip.valid, tip_u: tip.u, tip_dv: tip.dv,
+                tip_position_sd_px: tip.position_sd_px, target_radius_px, processing_ns, tracker_seq },
     };
   },
   JointState(bytes) {
@@ -97,12 +99,13 @@ const decoders = {
   JointCommand(bytes) {
     const c = new Cdr(bytes);
     const t = trace(c);
-    const seq = c.u64(), model_hash = c.u32(), count = c.u16(), mode = c.u32();
+    const incarnation = c.u64(), seq = c.u64(), model_hash = c.u32(), count = c.u16();
+    const mode = c.u32();
     const qdot_d = c.f64s(16), q_d = c.f64s(16);
     const grip_force = c.f64(), close = c.bool();
     return {
       key: seq, stamp: t.command_pub_ns,
-      fields: { seq, frame_seq: t.frame_seq, command_pub_ns: t.command_pub_ns, model_hash, count,
+      fields: { incarnation, seq, frame_seq: t.frame_seq, command_pub_ns: t.command_pub_ns, model_hash, count,
                 mode, qdot_d0: qdot_d[0], qdot_d15: qdot_d[15], q_d7: q_d[7], grip_force, close },
     };
   },
