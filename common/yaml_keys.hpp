@@ -8,7 +8,9 @@
 namespace tweezers::common {
 
 // Throws ConfigError "FILE:LINE: key 'a.b' appears twice (first at line N)" for the first
-// map key, at any depth (lists included), that repeats in its map.
+// map key, at any depth (lists included), that repeats in its map. Also throws ConfigError
+// for a list or map that contains itself through an alias ("x: &a [*a]") and for nesting
+// deeper than 64 levels ("nesting deeper than 64 at line L").
 void refuse_duplicate_keys(const YAML::Node& root, const std::string& file);
 
 }  // namespace tweezers::common

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
 
 #include <cmath>
@@ -621,6 +622,18 @@ int main(int argc, char** argv) {
     std::optional<RestartReport> restarts;
     if (pipeline) {
       restarts = read_launch_log(o.out_dir + "/pipeline.log");
+      // A process that died near the end may still be in the launcher's backoff: wait for
+      // the restart it announced (its delay and 2 s, at most 10 s), so that the report says
+      // when it came back instead of "not back" for a restart made a moment later.
+      if (const double pending = pending_restart_s(*restarts); pending >= 0.0) {
+        const std::uint64_t until =
+            monotonic_ns() + static_cast<std::uint64_t>(std::min(pending + 2.0, 10.0) * 1e9);
+        while (pending_restart_s(*restarts) >= 0.0 && monotonic_ns() < until &&
+               !shutdown.requested()) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          restarts = read_launch_log(o.out_dir + "/pipeline.log");
+        }
+      }
       mark_restart_overlaps(*restarts, all_records);
     }
     const double run_t0_s = static_cast<double>(run_t0) / 1e9;

@@ -32,11 +32,17 @@ int RestartReport::total_restarts() const {
 }
 
 RestartReport parse_launch_log(std::istream& in) {
-  // Only the launcher's own lines: a node's lines start with "NAME | ".
-  static const std::regex started(
-      R"(^\[info\] launch: started (\S+) \(pid \d+\) at t=([0-9.]+) s)");
+  // Only the launcher's own lines: "[info] launch: ...", since common/log.cpp stamps every
+  // Logger line led by its ISO 8601 UTC time ("2026-12-20T13:14:20.022582Z [info] launch:
+  // ..."), the stamp optional so that logs from before it still read. A node's lines are
+  // "[STAMP ]NAME | ..." (the launcher moves the child's own stamp to the front), never
+  // "[level]" after the stamp, so they are not taken for the launcher's.
+  static const std::string stamp = R"(^(?:\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}(?:\.\d+)?Z )?)";
+  static const std::regex started(stamp +
+                                  R"(\[info\] launch: started (\S+) \(pid \d+\) at t=([0-9.]+) s)");
   static const std::regex ended(
-      R"(^\[(?:warn|error)\] launch: (\S+) (.+) after [0-9.]+ s at t=([0-9.]+) s(; restart| \(no restarts left\)|$))");
+      stamp +
+      R"(\[(?:warn|error)\] launch: (\S+) (.+) after [0-9.]+ s at t=([0-9.]+) s(; restart \d+ of \d+ in ([0-9.]+) s| \(no restarts left\)|$))");
   RestartReport r;
   std::string line;
   std::smatch m;
@@ -50,7 +56,8 @@ RestartReport parse_launch_log(std::istream& in) {
         }
       }
     } else if (std::regex_search(line, m, ended)) {
-      process(r, m[1]).outages.push_back({std::stod(m[3]), -1.0, m[2]});
+      const double restart_in = m[5].matched ? std::stod(m[5]) : -1.0;
+      process(r, m[1]).outages.push_back({std::stod(m[3]), -1.0, m[2], restart_in});
     }
   }
   return r;
@@ -59,6 +66,16 @@ RestartReport parse_launch_log(std::istream& in) {
 RestartReport read_launch_log(const std::string& path) {
   std::ifstream in(path);
   return parse_launch_log(in);
+}
+
+double pending_restart_s(const RestartReport& r) {
+  double longest = -1.0;
+  for (const auto& p : r.processes) {
+    if (p.outages.empty()) continue;
+    const Outage& o = p.outages.back();
+    if (o.up_s < 0.0 && o.restart_in_s >= 0.0) longest = std::max(longest, o.restart_in_s);
+  }
+  return longest;
 }
 
 bool overlaps_outage(const RestartReport& r, double start_s, double end_s) {

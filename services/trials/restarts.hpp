@@ -15,9 +15,10 @@
 namespace tweezers::trials {
 
 struct Outage {
-  double down_s = 0.0;  // monotonic seconds: the process ended
-  double up_s = -1.0;   // its next start; -1: not started again
-  std::string status;   // "killed by signal 9 (Killed)"
+  double down_s = 0.0;         // monotonic seconds: the process ended
+  double up_s = -1.0;          // its next start; -1: not started again
+  std::string status;          // "killed by signal 9 (Killed)"
+  double restart_in_s = -1.0;  // the launcher's backoff before the restart; -1: none due
 };
 
 struct ProcessRestarts {
@@ -36,6 +37,9 @@ struct RestartReport {
 RestartReport parse_launch_log(std::istream& in);
 // An unreadable file reads as no restarts (the launcher may not have written yet).
 RestartReport read_launch_log(const std::string& path);
+// The longest backoff of a restart the launcher has scheduled and not yet made (the
+// process is down, "; restart k of m in D s"); -1 when none is pending.
+double pending_restart_s(const RestartReport& r);
 
 // Whether [start_s, end_s] (monotonic seconds) meets an outage of any process.
 bool overlaps_outage(const RestartReport& r, double start_s, double end_s);

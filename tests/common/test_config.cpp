@@ -124,6 +124,27 @@ TEST(Config, DuplicateKeyIsRefusedNamingBothLines) {
             "");
 }
 
+TEST(Config, SelfReferentialAliasAndDeepNestingAreRefused) {
+  // yaml-cpp makes "&a [*a]" a list containing itself; the duplicate-key walk must stop.
+  const std::string cycle = error_of("rate_hz: 1\nx: &a [*a]\n", [](const ConfigMap&) {});
+  EXPECT_NE(cycle.find("svc.yaml:2"), std::string::npos) << cycle;
+  EXPECT_NE(cycle.find("'x[0]' refers back to 'x', which contains it"), std::string::npos) << cycle;
+  const std::string map_cycle = error_of("m: &m\n  k: *m\n", [](const ConfigMap&) {});
+  EXPECT_NE(map_cycle.find("'m.k' refers back to 'm'"), std::string::npos) << map_cycle;
+  // The same anchor used twice is not a cycle, and its keys are still checked.
+  EXPECT_NO_THROW(ConfigMap::load_string("a: &a {x: 1}\nb: *a\nc: [*a, *a]\n", "svc.yaml"));
+  const std::string shared_dup = error_of("a: &a {x: 1, x: 2}\nb: *a\n", [](const ConfigMap&) {});
+  EXPECT_NE(shared_dup.find("'a.x' appears twice"), std::string::npos) << shared_dup;
+  // 100 nested lists: refused with the limit and the line, not a stack overflow.
+  const std::string deep = error_of("d: " + std::string(100, '[') + std::string(100, ']') + "\n",
+                                    [](const ConfigMap&) {});
+  EXPECT_NE(deep.find("svc.yaml:1"), std::string::npos) << deep;
+  EXPECT_NE(deep.find("nesting deeper than 64 at line 1"), std::string::npos) << deep;
+  // 60 levels are fine.
+  EXPECT_NO_THROW(ConfigMap::load_string("d: " + std::string(60, '[') + std::string(60, ']') + "\n",
+                                         "svc.yaml"));
+}
+
 TEST(Config, ADirectoryIsNotReportedAsAMissingFile) {
   const std::string dir = ::testing::TempDir();
   try {

@@ -48,7 +48,7 @@ TEST(Pipeline, ReportGivesRestartCountsTimesAndTheTrialsThatOverlapped) {
   fs::create_directories(out);
   const int runner_out = ::open((out + "/runner.json").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const pid_t runner = tweezers::common::spawn_process(
-      {bin_path("tweezers-trials"), "--scenario", "plane_slide", "--trials", "12", "--domain",
+      {bin_path("tweezers-trials"), "--scenario", "plane_slide", "--trials", "40", "--domain",
        std::to_string(domain), "--qos", source_path("config/qos/tweezers.xml"), "--launch",
        source_path("config/launch/sim.yaml"), "--out", out, "--json"},
       {.stdout_fd = runner_out, .stdin_null = true});
@@ -73,6 +73,9 @@ TEST(Pipeline, ReportGivesRestartCountsTimesAndTheTrialsThatOverlapped) {
   const auto [monitor, started_at] = first_start(out + "/pipeline.log", "monitor");
   ASSERT_GT(monitor, 0);
   // A death within startup_s (1 s in sim.yaml) would be a failed start, stopping everything.
+  // The kill comes 1.5 s after the monitor's start: the run must outlast it by far (a
+  // plane_slide trial takes ~70 ms in lockstep, so 12 trials could end before the kill;
+  // 40 last ~3 s, the restart 0.5 s after the kill comes well within them).
   while (static_cast<double>(tweezers::common::monotonic_ns()) / 1e9 < started_at + 1.5) {
     std::this_thread::sleep_for(50ms);
   }

@@ -97,6 +97,61 @@ TEST(Restarts, TrialsThatMetAnOutageAreMarked) {
   EXPECT_EQ(format_restarts(parse_launch_log(quiet), 0.0), "restarts: none\n");
 }
 
+// The current pipeline.log (tweezers-launch's lines from a real run): every line led by its
+// ISO 8601 wall-clock stamp, a node's own stamp moved in front of its name.
+TEST(Restarts, ReadsTheTimestampedLogFormat) {
+  std::istringstream in(
+      "2026-12-20T13:14:20.022582Z [info] launch: started monitor (pid 18407) at "
+      "t=7806.816235 s: /work/wt/scratch/build/bin/tweezers-monitor --config "
+      "/work/wt/scratch/config/services/monitor.yaml --domain 31 --qos "
+      "/work/wt/scratch/config/qos/tweezers.xml\n"
+      "2026-12-20T13:14:20.030126Z [info] launch: started sim (pid 18409) at t=7806.823746 s: "
+      "/work/wt/scratch/build/bin/tweezers-sim --config "
+      "/work/wt/scratch/config/services/sim.yaml --domain 31 --qos "
+      "/work/wt/scratch/config/qos/tweezers.xml\n"
+      "2026-12-20T13:14:20.423667Z tracker | [info] tracker: tracking camera/frame -> "
+      "vision/features (domain 31)\n"
+      "2026-12-20T13:14:20.500000Z tracker | [info] launch: started tracker (pid 5) at t=1.0 s: "
+      "not the launcher\n"
+      "2026-12-20T13:14:21.394478Z servo   | [info] servo: trial 0 stop (): reset\n"
+      "2026-12-20T13:14:21.535502Z [warn] launch: monitor killed by signal 9 (Killed) after "
+      "1.51 s at t=7808.329078 s; restart 1 of 3 in 0.50 s\n"
+      "2026-12-20T13:14:22.040934Z [info] launch: started monitor (pid 18466) at "
+      "t=7808.834497 s: /work/wt/scratch/build/bin/tweezers-monitor --config "
+      "/work/wt/scratch/config/services/monitor.yaml --domain 31 --qos "
+      "/work/wt/scratch/config/qos/tweezers.xml\n"
+      "2026-12-20T13:14:22.582153Z [info] launch: stopping: received Terminated\n"
+      "2026-12-20T13:14:22.732562Z [info] launch: sim exited with status 0\n");
+  const RestartReport r = parse_launch_log(in);
+  ASSERT_EQ(r.processes.size(), 2U);
+  const ProcessRestarts& monitor = r.processes[0];
+  EXPECT_EQ(monitor.name, "monitor");
+  EXPECT_EQ(monitor.starts, 2);
+  EXPECT_EQ(monitor.restarts, 1);
+  ASSERT_EQ(monitor.outages.size(), 1U);
+  EXPECT_DOUBLE_EQ(monitor.outages[0].down_s, 7808.329078);
+  EXPECT_DOUBLE_EQ(monitor.outages[0].up_s, 7808.834497);
+  EXPECT_EQ(monitor.outages[0].status, "killed by signal 9 (Killed)");
+  EXPECT_EQ(r.processes[1].name, "sim");
+  EXPECT_EQ(r.processes[1].starts, 1);
+  EXPECT_TRUE(r.processes[1].outages.empty());
+  EXPECT_EQ(r.total_restarts(), 1);  // the tracker's "launch:" text is a node line
+  EXPECT_DOUBLE_EQ(monitor.outages[0].restart_in_s, 0.5);
+  EXPECT_LT(pending_restart_s(r), 0.0);  // the monitor is back
+}
+
+TEST(Restarts, ARestartStillInBackoffIsPending) {
+  std::istringstream in(
+      "2026-12-20T13:14:20.022582Z [info] launch: started monitor (pid 18407) at "
+      "t=7806.816235 s: /bin/tweezers-monitor\n"
+      "2026-12-20T13:14:21.535502Z [warn] launch: monitor killed by signal 9 (Killed) after "
+      "1.51 s at t=7808.329078 s; restart 1 of 3 in 0.50 s\n");
+  const RestartReport r = parse_launch_log(in);
+  EXPECT_DOUBLE_EQ(pending_restart_s(r), 0.5);
+  // No restart left, or none asked for: nothing to wait for.
+  EXPECT_LT(pending_restart_s(parsed()), 0.0);
+}
+
 TEST(Restarts, NoLogReadsAsNoRestarts) {
   const RestartReport r = read_launch_log("/nonexistent/pipeline.log");
   EXPECT_TRUE(r.processes.empty());
