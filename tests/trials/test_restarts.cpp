@@ -102,13 +102,13 @@ TEST(Restarts, TrialsThatMetAnOutageAreMarked) {
 TEST(Restarts, ReadsTheTimestampedLogFormat) {
   std::istringstream in(
       "2026-12-20T13:14:20.022582Z [info] launch: started monitor (pid 18407) at "
-      "t=7806.816235 s: /work/wt/scratch/build/bin/tweezers-monitor --config "
-      "/work/wt/scratch/config/services/monitor.yaml --domain 31 --qos "
-      "/work/wt/scratch/config/qos/tweezers.xml\n"
+      "t=7806.816235 s: /opt/tweezers/build/bin/tweezers-monitor --config "
+      "/opt/tweezers/config/services/monitor.yaml --domain 31 --qos "
+      "/opt/tweezers/config/qos/tweezers.xml\n"
       "2026-12-20T13:14:20.030126Z [info] launch: started sim (pid 18409) at t=7806.823746 s: "
-      "/work/wt/scratch/build/bin/tweezers-sim --config "
-      "/work/wt/scratch/config/services/sim.yaml --domain 31 --qos "
-      "/work/wt/scratch/config/qos/tweezers.xml\n"
+      "/opt/tweezers/build/bin/tweezers-sim --config "
+      "/opt/tweezers/config/services/sim.yaml --domain 31 --qos "
+      "/opt/tweezers/config/qos/tweezers.xml\n"
       "2026-12-20T13:14:20.423667Z tracker | [info] tracker: tracking camera/frame -> "
       "vision/features (domain 31)\n"
       "2026-12-20T13:14:20.500000Z tracker | [info] launch: started tracker (pid 5) at t=1.0 s: "
@@ -117,9 +117,9 @@ TEST(Restarts, ReadsTheTimestampedLogFormat) {
       "2026-12-20T13:14:21.535502Z [warn] launch: monitor killed by signal 9 (Killed) after "
       "1.51 s at t=7808.329078 s; restart 1 of 3 in 0.50 s\n"
       "2026-12-20T13:14:22.040934Z [info] launch: started monitor (pid 18466) at "
-      "t=7808.834497 s: /work/wt/scratch/build/bin/tweezers-monitor --config "
-      "/work/wt/scratch/config/services/monitor.yaml --domain 31 --qos "
-      "/work/wt/scratch/config/qos/tweezers.xml\n"
+      "t=7808.834497 s: /opt/tweezers/build/bin/tweezers-monitor --config "
+      "/opt/tweezers/config/services/monitor.yaml --domain 31 --qos "
+      "/opt/tweezers/config/qos/tweezers.xml\n"
       "2026-12-20T13:14:22.582153Z [info] launch: stopping: received Terminated\n"
       "2026-12-20T13:14:22.732562Z [info] launch: sim exited with status 0\n");
   const RestartReport r = parse_launch_log(in);
