@@ -28,7 +28,8 @@ struct TrialMetrics {
   double slip_events = kNaN;
   double turn_events_air = kNaN;
   // Grain-to-tip speed when the servo starts closing, and on the frame before the
-  // nearer arm reaches the grain; the flip margin is the sim's flip speed minus the latter (< 0: flipped).
+  // nearer arm reaches the grain; the flip margin is the sim's flip speed minus the latter (< 0:
+  // flipped).
   double close_rel_speed_m_s = kNaN;
   double touch_rel_speed_m_s = kNaN;
   double flip_margin_m_s = kNaN;

@@ -294,9 +294,9 @@ TEST_F(MonitorPipeline, BadConfigurationIsRefusedWithFileAndKey) {
   // A bad option value is a usage error (exit 2), under either name of the port option.
   std::ofstream(dir_ / "good.yaml") << "camera_rate_hz: 500\n";
   for (const char* option : {"--http-port", "--metrics-port"}) {
-    monitor_pid_ = spawn({monitor_, "--config", (dir_ / "good.yaml").string(), "--domain",
-                          domain_, option, "70000"},
-                         dir_ / "out", dir_ / "err");
+    monitor_pid_ = spawn(
+        {monitor_, "--config", (dir_ / "good.yaml").string(), "--domain", domain_, option, "70000"},
+        dir_ / "out", dir_ / "err");
     EXPECT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(10)), 2) << option;
     monitor_pid_ = -1;
     EXPECT_NE(read_file(dir_ / "err").find(std::string(option) + " must be in [0, 65535]"),

@@ -2,9 +2,10 @@
 // are recorded, replayed in lockstep into a fresh tracker and servo, and what they send
 // back equals what the recorded run's tracker and servo sent, bit for bit, apart from the
 // stamps those two hops write from the wall clock (features_pub_ns, processing_ns,
-// command_pub_ns) and the servo's incarnation (drawn afresh at each start): every other byte of each vision/features and hand/joint_command
-// payload is compared, for every frame both recordings hold (both recorders read best
-// effort, so one may lose a sample on a loaded machine; at least 95% must pair).
+// command_pub_ns) and the servo's incarnation (drawn afresh at each start): every other byte of
+// each vision/features and hand/joint_command payload is compared, for every frame both recordings
+// hold (both recorders read best effort, so one may lose a sample on a loaded machine; at least 95%
+// must pair).
 #include <gtest/gtest.h>
 
 #include <cstring>
