@@ -67,6 +67,9 @@ const std::uint8_t* Compressor::compress(const std::uint8_t* in, std::size_t n,
 
 namespace {
 
+// A zstd frame that does not say its size may still claim up to this much.
+constexpr std::size_t kMaxUnsizedChunk = std::size_t{1} << 30;
+
 void decompress_lz4(const std::uint8_t* in, std::size_t n, std::vector<std::uint8_t>& out) {
   LZ4F_dctx* ctx = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) {
@@ -94,16 +97,41 @@ void decompress_lz4(const std::uint8_t* in, std::size_t n, std::vector<std::uint
   }
 }
 
+// Refuses a chunk whose uncompressed size cannot be right before anything is allocated
+// for it: a corrupt size must give an error, not an allocation of petabytes.
+void check_claimed_size(const std::string& compression, const std::uint8_t* in, std::size_t n,
+                        std::size_t expected_size) {
+  const auto says = [&](const std::string& what) {
+    return "the chunk says " + std::to_string(expected_size) + " bytes uncompressed, " + what;
+  };
+  if (compression.empty()) {
+    if (n != expected_size)
+      throw McapError(says("its uncompressed records are " + std::to_string(n)));
+  } else if (compression == "zstd") {
+    const unsigned long long content = ZSTD_getFrameContentSize(in, n);
+    if (content == ZSTD_CONTENTSIZE_ERROR) throw McapError("zstd chunk: not a Zstandard frame");
+    if (content != ZSTD_CONTENTSIZE_UNKNOWN && content != expected_size) {
+      throw McapError(says("its zstd frame says " + std::to_string(content)));
+    }
+    if (content == ZSTD_CONTENTSIZE_UNKNOWN && expected_size > kMaxUnsizedChunk) {
+      throw McapError(says("more than this reader takes from a frame without a size"));
+    }
+  } else if (compression == "lz4") {
+    // LZ4 cannot compress better than 255:1 (a match adds at most 255 bytes per byte).
+    if (expected_size / 255 > n + 64)
+      throw McapError(says("more than lz4 gives from " + std::to_string(n)));
+  } else {
+    throw McapError("chunk compression '" + compression + "' is not supported");
+  }
+}
+
 }  // namespace
 
 void decompress(const std::string& compression, const std::uint8_t* in, std::size_t n,
                 std::size_t expected_size, std::vector<std::uint8_t>& out) {
+  check_claimed_size(compression, in, n, expected_size);
   out.resize(expected_size);
   if (compression.empty()) {
-    if (n != expected_size) {
-      throw McapError("uncompressed chunk holds " + std::to_string(n) + " bytes, says " +
-                      std::to_string(expected_size));
-    }
     if (n > 0) std::memcpy(out.data(), in, n);
   } else if (compression == "zstd") {
     const std::size_t r = ZSTD_decompress(out.data(), out.size(), in, n);
@@ -112,10 +140,8 @@ void decompress(const std::string& compression, const std::uint8_t* in, std::siz
       throw McapError("zstd chunk decompressed to " + std::to_string(r) + " bytes, expected " +
                       std::to_string(expected_size));
     }
-  } else if (compression == "lz4") {
-    decompress_lz4(in, n, out);
   } else {
-    throw McapError("chunk compression '" + compression + "' is not supported");
+    decompress_lz4(in, n, out);
   }
 }
 

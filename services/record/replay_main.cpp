@@ -201,13 +201,17 @@ Options read_options(const common::Cli& cli) {
   return o;
 }
 
-// The channels declared before the file's first message (tweezers-record declares all of
-// them there), so every writer exists, and is matched, before anything is published.
+// Every channel of the file, so that every writer exists, and is matched, before anything
+// is published: from the summary, or (a file cut short has none) from a pass over the data
+// section. tweezers-record declares its channels before the first message, other writers
+// where each channel's first message goes, inside a chunk.
 std::map<std::uint16_t, rec::ChannelInfo> channels_of(const std::string& file) {
   rec::McapReader reader(file);
-  rec::McapReader::Handlers h;
-  h.on_message = [](const rec::ChannelInfo&, const rec::MessageView&) { return false; };
-  reader.read(h);
+  if (!reader.read_summary({})) {
+    rec::McapReader::Handlers h;
+    h.on_message = [](const rec::ChannelInfo&, const rec::MessageView&) { return true; };
+    reader.read(h);
+  }
   return {reader.channels().begin(), reader.channels().end()};
 }
 
@@ -299,8 +303,9 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   player.finish();
   std::this_thread::sleep_for(milliseconds(200));  // the last samples reach their readers
   print_report(r, res, static_cast<double>(common::monotonic_ns() - t0) * 1e-9, cli.has("json"));
+  if (res.truncated) log.warn("%s", res.truncation.c_str());
   if (!res.error.empty()) {
-    log.error("%s: %s", o.file.c_str(), res.error.c_str());
+    log.error("%s", res.error.c_str());  // names the file and the offset
     return 1;
   }
   return 0;

@@ -8,6 +8,7 @@ void point(common::JsonWriter& j, const char* name, const msgs::ImagePoint& p) {
   j.key(name).begin_object();
   j.key("valid").value(p.valid());
   j.key("quality").value(p.quality());
+  j.key("position_sd_px").value(p.position_sd_px());
   j.key("u").value(p.u());
   j.key("v").value(p.v());
   j.key("du").value(p.du());
@@ -87,6 +88,7 @@ void to_json(common::JsonWriter& j, const msgs::JointCommand& m) {
   j.begin_object();
   j.key("trace");
   to_json(j, m.trace());
+  j.key("incarnation").value(m.incarnation());
   j.key("seq").value(m.seq());
   j.key("model_hash").value(m.model_hash());
   j.key("count").value(unsigned{m.count()});
@@ -137,6 +139,7 @@ void to_json(common::JsonWriter& j, const msgs::GroundTruth& m) {
   j.key("tip_u").value(m.tip_u());
   j.key("tip_v").value(m.tip_v());
   j.key("passive_angle").value(m.passive_angle());
+  j.key("passive_rate").value(m.passive_rate());
   j.key("contact").value(static_cast<int>(m.contact()));
   j.key("tip_on_table").value(m.tip_on_table());
   j.key("grip_force").value(m.grip_force());
@@ -153,13 +156,21 @@ void to_json(common::JsonWriter& j, const msgs::Diagnostics& m) {
   j.key("stamp_ns").value(m.stamp_ns());
   j.key("loop_iterations").value(m.loop_iterations());
   j.key("loop_overruns").value(m.loop_overruns());
+  j.key("loop_period_us").value(m.loop_period_us());
   j.key("loop_lateness_p99_us").value(m.loop_lateness_p99_us());
+  j.key("loop_lateness_max_us").value(m.loop_lateness_max_us());
+  j.key("loop_lateness_buckets").begin_array();
+  for (const auto b : m.loop_lateness_buckets()) j.value(b);
+  j.end_array();
+  j.key("loop_lateness_sum_s").value(m.loop_lateness_sum_s());
   j.key("topics").begin_array();
   for (const auto& t : m.topics()) {
     j.begin_object();
     j.key("topic").value(t.topic().to_string());
     j.key("samples").value(t.samples());
     j.key("deadline_missed").value(t.deadline_missed());
+    j.key("liveliness_lost").value(t.liveliness_lost());
+    j.key("liveliness_changes").value(t.liveliness_changes());
     j.key("samples_lost").value(t.samples_lost());
     j.key("malformed").value(t.malformed());
     j.end_object();

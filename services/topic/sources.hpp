@@ -20,7 +20,8 @@ namespace tweezers::topic {
 struct SourceEnd {
   std::uint64_t samples = 0;
   std::uint64_t undecodable = 0;
-  std::string problem;  // a truncated or corrupt file, said once at the end
+  std::string problem;   // a truncated or corrupt file, said once at the end
+  bool corrupt = false;  // problem is corruption, not an interrupted recording's end
 };
 
 template <class PST, class Fn>
@@ -67,8 +68,9 @@ SourceEnd file_samples(const std::string& path, const record::TopicInfo& t, Fn&&
     return fn(static_cast<const Sample&>(*sample), m.log_time);
   };
   const record::ReadResult r = reader.read(h);
-  if (!r.error.empty()) end.problem = path + ": " + r.error;
-  if (r.truncated) end.problem = path + ": ends inside a record (an interrupted recording)";
+  end.corrupt = !r.error.empty();
+  if (end.corrupt) end.problem = r.error;  // names the file and the offset
+  if (r.truncated) end.problem = r.truncation;
   return end;
 }
 

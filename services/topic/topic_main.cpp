@@ -142,6 +142,10 @@ int run_on(const std::string& verb, const record::TopicInfo& t, const common::Cl
     log.warn("%llu samples did not decode as %s", static_cast<unsigned long long>(end.undecodable),
              t.type_name);
   }
+  if (end.corrupt) {
+    log.error("%s", end.problem.c_str());
+    return 1;
+  }
   if (!end.problem.empty()) log.warn("%s", end.problem.c_str());
   return 0;
 }
@@ -186,7 +190,8 @@ int main(int argc, char** argv) {
       .flag("json", "list, hz, delay: print JSON")
       .epilog(
           "Times: live samples are stamped when taken; a file's, with their log time "
-          "(the writer's own stamp).\nExit codes: 0 ok, 1 failure, 2 usage error.\n"
+          "(the writer's own stamp).\nExit codes: 0 ok (also a recording cut short, read up to its "
+          "last complete chunk, with a warning), 1 failure or a corrupt file, 2 usage error.\n"
           "Example: tweezers-topic hz camera/frame --file run.mcap");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("topic");

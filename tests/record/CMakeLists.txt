@@ -1,5 +1,14 @@
 find_package(ZLIB REQUIRED)
-tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp DEPS tweezers::mcap LABELS unit)
+tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp test_mcap_malformed.cpp
+  DEPS tweezers::mcap LABELS unit)
+
+# Files from the reference writer (@mcap/core under node: js/write.js; skipped, saying so,
+# without node_modules) read by the reader, tweezers-topic and tweezers-replay.
+tweezers_add_test(NAME test_mcap_interop DDS SOURCES test_mcap_interop.cpp
+  DEPS tweezers::mcap tweezers::record_catalog tweezers::topic tweezers::common
+       nlohmann_json::nlohmann_json ZLIB::ZLIB
+  LABELS integration TIMEOUT 240)
+add_dependencies(test_mcap_interop tweezers-topic tweezers-replay)
 
 # Publishes known samples for the recorder's tests (not installed).
 add_executable(record_publisher record_publisher.cpp)
