@@ -304,29 +304,25 @@ FooterCheck McapReader::check_footer() {
   f.summary_start = b.u64();
   f.summary_offset_start = b.u64();
   const std::uint32_t crc = b.u32();
-  if (f.summary_start == 0) {
-    f.summary_crc_ok = crc == 0;
-    if (!f.summary_crc_ok) f.error = footer + ": a summary CRC but no summary";
-    return f;
-  }
   if (f.summary_start > footer_at || f.summary_offset_start > footer_at) {
     f.error = footer + ": its summary start " + std::to_string(f.summary_start) +
               " or summary offset start " + std::to_string(f.summary_offset_start) +
               " is past the Footer";
     return f;
   }
-  // From the summary's start up to and including Footer.summary_offset_start.
+  // From the summary's start (the Footer's, when there is no summary) up to and including
+  // Footer.summary_offset_start.
+  const std::uint64_t covered_start = f.summary_start == 0 ? footer_at : f.summary_start;
   const std::uint64_t covered_end = size - 8 - 4;
   std::vector<std::uint8_t> s;
-  if (!read_at(f.summary_start, static_cast<std::size_t>(covered_end - f.summary_start), s)) {
+  if (!read_at(covered_start, static_cast<std::size_t>(covered_end - covered_start), s)) {
     return f;
   }
   const std::uint32_t got = crc32_update(0, s.data(), s.size());
   f.summary_crc_ok = crc == 0 || got == crc;
   if (!f.summary_crc_ok) {
-    f.error = footer + ": summary CRC mismatch: the summary from offset " +
-              std::to_string(f.summary_start) + " gives " + hex(got) + ", the Footer says " +
-              hex(crc);
+    f.error = footer + ": summary CRC mismatch: the bytes from offset " +
+              std::to_string(covered_start) + " give " + hex(got) + ", the Footer says " + hex(crc);
   }
   return f;
 }

@@ -8,12 +8,12 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "../test_env.hpp"
+#include "mcap_test_files.hpp"
 
 namespace tweezers::test {
 
@@ -48,12 +48,10 @@ inline const Written& written() {
     const std::string cmd = "node " + js + "/write.js " + out.dir + " " +
                             source_path("idl/tweezers.idl") + " >" + log + " 2>&1";
     if (std::system(cmd.c_str()) != 0) {
-      std::ifstream in(log);
-      out.error = "js/write.js failed: " + std::string(std::istreambuf_iterator<char>(in), {});
+      out.error = "js/write.js failed: " + read_text(log);
       return out;
     }
-    std::ifstream in(out.dir + "/expected.json");
-    out.expected = nlohmann::json::parse(in);
+    out.expected = nlohmann::json::parse(read_text(out.dir + "/expected.json"));
     return out;
   }();
   return w;
@@ -71,6 +69,12 @@ inline bool same_number(const nlohmann::json& a, const nlohmann::json& b) {
   return a.get<double>() == b.get<double>();
 }
 
+inline nlohmann::json json_array(std::initializer_list<nlohmann::json> v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : v) a.push_back(x);
+  return a;
+}
+
 // What this project decoded (ours, as tweezers-topic echo prints it) against what was
 // written (sent): every field of each is in the other, with the same value. echo prints
 // a joint array's first `count` entries and system/trial's command by name.
@@ -79,6 +83,15 @@ inline void compare(const nlohmann::json& ours, const nlohmann::json& sent, cons
   const auto differ = [&](const std::string& why) {
     diffs.push_back(at + ": " + why + " (ours " + ours.dump() + ", written " + sent.dump() + ")");
   };
+  // echo's two compact forms: a Vec3 as [x, y, z], Diagnostics counters as {name: value}.
+  if (ours.is_array() && sent.is_object() && sent.size() == 3 && sent.contains("x")) {
+    return compare(ours, json_array({sent["x"], sent["y"], sent["z"]}), at, diffs);
+  }
+  if (ours.is_object() && sent.is_array() && at.ends_with(".counters")) {
+    nlohmann::json named = nlohmann::json::object();
+    for (const auto& c : sent) named[c["name"].get<std::string>()] = c["value"];
+    return compare(ours, named, at, diffs);
+  }
   if (ours.is_object()) {
     if (!sent.is_object()) return differ("not an object");
     for (const auto& [k, v] : sent.items()) {
@@ -135,8 +148,7 @@ inline Ran run(const std::string& cmd) {
   while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, got);
   const int status = ::pclose(p);
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  r.err = read_text(err_file);
   std::remove(err_file.c_str());
   return r;
 }

@@ -2,16 +2,27 @@
 // Test helpers for MCAP files as bytes: whole-file read and write, and the top-level
 // records' spans (to corrupt a chosen record).
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 namespace tweezers::test {
 
 inline std::vector<char> slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), {}};
+  std::vector<char> out;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return out;
+  char buf[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out.insert(out.end(), buf, buf + n);
+  std::fclose(f);
+  return out;
+}
+
+inline std::string read_text(const std::string& path) {
+  const std::vector<char> b = slurp(path);
+  return {b.begin(), b.end()};
 }
 
 inline void spit(const std::string& path, const std::vector<char>& bytes) {

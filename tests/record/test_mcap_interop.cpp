@@ -104,8 +104,9 @@ void expect_messages(const std::vector<Decoded>& got, const json& sent, std::siz
     ASSERT_TRUE(d.decoded) << at << ": Fast DDS does not deserialise it";
     EXPECT_TRUE(d.same_bytes) << at << ": Fast DDS serialises it to other bytes";
     tt::compare(d.msg, s["msg"], at, diffs);
-    if (s.contains("image_crc32"))
+    if (s.contains("image_crc32")) {
       EXPECT_EQ(d.image_crc32, s["image_crc32"].get<std::uint32_t>()) << at;
+    }
   }
   for (std::size_t i = 0; i < std::min<std::size_t>(diffs.size(), 20); ++i)
     ADD_FAILURE() << diffs[i];
