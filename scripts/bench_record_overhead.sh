@@ -11,7 +11,9 @@
 # Target: no more misses with the recorder than without, p99 within 5%.
 #
 # Every frame is 1.31 MB of CDR: 60 s at 500 fps is ~39 GB, more than a 24 GB tmpfs
-# holds, so the default OUT_FILE is on the disk (removed afterwards; KEEP=1 keeps it).
+# holds, so the default OUT_FILE is on the disk, which must then take 655 MB/s or the
+# recorder drops (counted, per topic, in the last lines). It is removed afterwards; KEEP=1
+# keeps it and the runs' reports and logs.
 # Environment: RECORD_RT_PRIORITY (default 1: SCHED_FIFO above every normal thread, so
 # the recorder is not starved, and below every pipeline thread, so it never pre-empts
 # one), QUEUE_FRAMES (default 128: frames the recorder may hold behind a slow write),
@@ -30,8 +32,12 @@ work=$(mktemp -d /tmp/record_overhead.XXXXXX)
 recorder=""
 cleanup() {
   if [ -n "$recorder" ]; then kill "$recorder" 2>/dev/null || true; wait "$recorder" 2>/dev/null || true; fi
-  [ "${KEEP:-0}" = 1 ] || rm -f "$out"
-  rm -rf "$work"
+  if [ "${KEEP:-0}" = 1 ]; then
+    echo "kept $out and $work (reports and logs)" >&2
+  else
+    rm -f "$out"
+    rm -rf "$work"
+  fi
 }
 trap cleanup EXIT
 
@@ -98,6 +104,9 @@ for name in scenarios(runs[0]):
           f"p99 within 5%: {'yes' if p99_ok else 'NO'}")
 frames = rec["topics"].get("camera/frame", {})
 published = sum(s.get("frames_published", s["frames"]) for s in runs[1]["scenarios"])
+print("wall time of the trials: " + ", ".join(f"{r['wall_s']:.0f} s" for r in runs))
+for topic, t in sorted(rec["topics"].items()):
+    print(f"  recorded {topic:20} taken {t['taken']:>8}  dropped {t['dropped']:>8}")
 print(f"recorder: {rec['messages']} messages, {rec['file_bytes'] / 1e9:.2f} GB, "
       f"{rec['record_mb_per_s']:.0f} MB/s over {rec['seconds']:.0f} s; camera/frame taken "
       f"{frames.get('taken', 0)} (sim published {published} during the trials), dropped "

@@ -156,10 +156,12 @@ McapReader::Next McapReader::records_in(const std::uint8_t* p, std::size_t n, co
     }
     const std::uint8_t op = in.u8();
     const std::uint64_t len = in.u64();
-    const std::string inner =
-        std::string(op_name(op)) + " at offset " + std::to_string(at) + " " + what;
+    // Built only for an error: this loop runs once per message.
+    const auto inner = [&] {
+      return std::string(op_name(op)) + " at offset " + std::to_string(at) + " " + what;
+    };
     if (len > in.remaining()) {
-      throw McapError(inner + " claims " + std::to_string(len) + " bytes, " +
+      throw McapError(inner() + " claims " + std::to_string(len) + " bytes, " +
                       std::to_string(in.remaining()) + " are left");
     }
     const std::uint8_t* content = in.take(static_cast<std::size_t>(len));
@@ -167,7 +169,7 @@ McapReader::Next McapReader::records_in(const std::uint8_t* p, std::size_t n, co
     try {
       next = record(op, content, static_cast<std::size_t>(len), true, h, r);
     } catch (const McapError& e) {
-      throw McapError(inner + ": " + e.what());
+      throw McapError(inner() + ": " + e.what());
     }
     if (next != Next::kGo) return next;
   }
