@@ -108,7 +108,8 @@ print("wall time of the trials: " + ", ".join(f"{r['wall_s']:.0f} s" for r in ru
 for topic, t in sorted(rec["topics"].items()):
     print(f"  recorded {topic:20} taken {t['taken']:>8}  dropped {t['dropped']:>8}")
 print(f"recorder: {rec['messages']} messages, {rec['file_bytes'] / 1e9:.2f} GB, "
-      f"{rec['record_mb_per_s']:.0f} MB/s over {rec['seconds']:.0f} s; camera/frame taken "
+      f"{rec['record_mb_per_s']:.0f} MB/s over its {rec['seconds']:.0f} s (pipeline start to report); "
+      f"camera/frame taken "
       f"{frames.get('taken', 0)} (sim published {published} during the trials), dropped "
       f"{rec['dropped']}, queue peak {rec['queue_peak_frames']} frames, write error "
       f"'{rec['write_error']}'")
