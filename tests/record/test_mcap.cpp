@@ -178,3 +178,31 @@ TEST(Mcap, UnknownCompressionIsRefused) {
   EXPECT_THROW(rec::parse_compression("brotli"), rec::McapError);
   EXPECT_EQ(rec::parse_compression("none"), rec::Compression::kNone);
 }
+
+TEST(Mcap, SummaryNamesEveryChannelWithoutReadingTheData) {
+  const std::string path = temp_file("summary");
+  write_file(path, rec::Compression::kZstd, 300);
+  rec::McapReader r(path);
+  int seen = 0;
+  rec::McapReader::Handlers h;
+  h.on_channel = [&](const rec::ChannelInfo&) { ++seen; };
+  h.on_message = [](const rec::ChannelInfo&, const rec::MessageView&) {
+    ADD_FAILURE() << "a message from the summary";
+    return true;
+  };
+  ASSERT_TRUE(r.read_summary(h));
+  EXPECT_EQ(seen, 2);
+  ASSERT_EQ(r.channels().size(), 2u);
+  EXPECT_EQ(r.channels().at(1).topic, "a/topic");
+  EXPECT_EQ(r.channels().at(1).metadata.at("k"), "v");
+  EXPECT_EQ(r.schemas().at(r.channels().at(2).schema_id).name, "demo::A");
+
+  std::vector<char> b = slurp(path);
+  b.resize(b.size() / 2);
+  const std::string cut = temp_file("summary_cut");
+  spit(cut, b);
+  rec::McapReader c(cut);
+  EXPECT_FALSE(c.read_summary({}));  // no summary: read() must find the channels
+  std::remove(path.c_str());
+  std::remove(cut.c_str());
+}
