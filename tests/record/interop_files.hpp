@@ -39,8 +39,15 @@ inline const Written& written() {
       out.skip = "needs node (Debian: nodejs) to run the reference MCAP writer";
       return out;
     }
-    if (std::system(("test -d " + js + "/node_modules/@mcap/core").c_str()) != 0) {
-      out.skip = "needs " + js + "/node_modules: run scripts/setup.sh (npm ci there)";
+    // Every package write.js takes (an older node_modules may lack the newer ones).
+    const std::string resolve =
+        "cd " + js + " && node -e \"for (const m of ['@mcap/core', '@foxglove/omgidl-parser', " +
+        "'@foxglove/omgidl-serialization', '@foxglove/wasm-zstd', '@foxglove/crc', 'lz4js']) " +
+        "require.resolve(m)\" >/dev/null 2>&1";
+    if (std::system(resolve.c_str()) != 0) {
+      out.skip = "needs " + js +
+                 "/node_modules as package-lock.json has it: run scripts/setup.sh " +
+                 "(npm ci there)";
       return out;
     }
     out.dir = ::testing::TempDir() + "mcap_interop_" + std::to_string(::getpid());
