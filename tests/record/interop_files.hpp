@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -18,6 +19,14 @@
 namespace tweezers::test {
 
 struct Written {
+  Written() = default;
+  Written(Written&&) = default;
+  // The files are ~110 MB (two of them hold every frame uncompressed): gone at exit.
+  ~Written() {
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::remove_all(dir, ec);
+    if (!dir.empty()) std::filesystem::remove(dir + ".log", ec);
+  }
   std::string skip;  // why the files cannot be made here (no node, no node_modules)
   std::string error;
   std::string dir;
