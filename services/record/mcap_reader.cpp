@@ -28,6 +28,9 @@ const char* op_name(std::uint8_t op) {
   return op < sizeof kNames / sizeof kNames[0] ? kNames[op] : "unknown";
 }
 
+// A size that passed every check (a zstd frame may claim any size) and still cannot be had.
+constexpr const char* kNoMemory = ": its sizes ask for more memory than there is";
+
 // "Chunk record at offset 123".
 std::string record_at(std::uint64_t offset, std::uint8_t op) {
   return std::string(op_name(op)) + " record at offset " + std::to_string(offset);
@@ -261,14 +264,12 @@ ReadResult McapReader::read(const Handlers& handlers) {
       next = record(op, buf_.data(), buf_.size(), false, handlers, r);
     } catch (const McapError& e) {
       r.error = where(at, op) + ": " + e.what();
-      break;
     } catch (const std::bad_alloc&) {
-      r.error = where(at, op) + ": its sizes ask for more memory than there is";
-      break;
+      r.error = where(at, op) + kNoMemory;
     } catch (const std::length_error&) {
-      r.error = where(at, op) + ": its sizes ask for more memory than there is";
-      break;
+      r.error = where(at, op) + kNoMemory;
     }
+    if (!r.error.empty()) break;
     r.good_end = at + kRecordPrefix + buf_.size();
     if (next == Next::kStop) {
       r.stopped = true;
