@@ -5,4 +5,11 @@ tweezers_add_library(NAME trials SOURCES outcome_stats.cpp cycle_stats.cpp plot.
 target_compile_definitions(tweezers_trials PRIVATE
   TWEEZERS_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_trials.py")
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_trials.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tweezers)
-tweezers_add_executable(NAME tweezers-trials SOURCES main.cpp DEPS tweezers::trials tweezers::runtime)
+# --video / --filmstrip without DDS: the overlay, the filmstrip, the frame queue, the MP4
+# files and the video thread (video_tap.cpp, in the executable, is their DDS shell).
+tweezers_add_library(NAME trials_video
+  SOURCES frame_overlay.cpp filmstrip.cpp frame_queue.cpp video_output.cpp video_sink.cpp
+  PUBLIC_DEPS tweezers::common opencv_core opencv_videoio Threads::Threads
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)
+tweezers_add_executable(NAME tweezers-trials SOURCES main.cpp video_tap.cpp
+  DEPS tweezers::trials tweezers::trials_video tweezers::runtime)

@@ -35,6 +35,7 @@
 #include "services/trials/run_configs.hpp"
 #include "services/trials/seed_list.hpp"
 #include "services/trials/trace_columns.hpp"
+#include "services/trials/video_tap.hpp"
 
 namespace fs = std::filesystem;
 namespace tr = tweezers::runtime;
@@ -402,6 +403,7 @@ int main(int argc, char** argv) {
   cli.flag("attach", "use an already running pipeline instead of launching one");
   cli.flag("trace",
            "write a CSV per trial (ground truth, features, servo status per frame) to --out");
+  declare_video_options(cli);
   cli.flag("idle-poll",
            "keep every CPU out of its halt state while the trials run (one SCHED_IDLE "
            "spinner per CPU, pre-empted by any other work): on a virtual machine a halted "
@@ -485,6 +487,8 @@ int main(int argc, char** argv) {
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
     if (ec) throw std::runtime_error("cannot create --out '" + o.out_dir + "': " + ec.message());
+    const VideoOptions video_options = read_video_options(cli, o.out_dir);
+    if (video_options.enabled()) check_video_output(video_options);  // before any process starts
 
     std::optional<PipelineProcess> pipeline;
     if (!o.attach) {
@@ -519,6 +523,8 @@ int main(int argc, char** argv) {
     if (o.idle_poll) idle_poller.emplace(log);
     tr::Node node({.name = "trials", .domain_id = domain, .qos_file = qos}, log);
     Runner runner(o, node, shutdown);
+    std::optional<VideoTap> video;
+    if (video_options.enabled()) video.emplace(node, video_options);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
     runner.wait_ready(pipeline ? &*pipeline : nullptr);
 
@@ -576,8 +582,13 @@ int main(int argc, char** argv) {
         const std::uint64_t seed = o.seeds.empty()
                                        ? trial_seed(o.seed, si, static_cast<std::uint64_t>(i))
                                        : o.seeds[static_cast<std::size_t>(i)];
+        if (video) video->begin_trial({trial_id + 1, name, static_cast<std::size_t>(i), seed});
         records.push_back(runner.run_trial(name, ++trial_id, seed, i == 0 ? &first : nullptr,
                                            pipeline ? &*pipeline : nullptr));
+        if (video) {
+          video->end_trial(trial_id, outcome_name(records.back().outcome),
+                           records.back().outcome == Outcome::kGrasped);
+        }
         all_decided = all_decided && records.back().outcome != Outcome::kNoResult;
         grasped += records.back().outcome == Outcome::kGrasped ? 1 : 0;
         progress.update({++done, grasped, static_cast<double>(monotonic_ns() - run_t0) / 1e9,
@@ -607,6 +618,7 @@ int main(int argc, char** argv) {
     }
     progress.finish({done, grasped, static_cast<double>(monotonic_ns() - run_t0) / 1e9, ""});
     runner.stop_trials();
+    const bool video_ok = !video || video->finish(log);
     trials_done.store(true);
     if (floor_thread.joinable()) floor_thread.join();
     RunInfo info{o.seed,
@@ -664,7 +676,7 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
     if (!all_decided) log.error("some trials produced no outcome within --trial-timeout");
-    return all_decided && !shutdown.requested() ? 0 : 1;
+    return all_decided && video_ok && !shutdown.requested() ? 0 : 1;
   } catch (const tweezers::common::CliError& e) {
     log.error("%s", e.what());
     return 2;
