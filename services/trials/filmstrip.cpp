@@ -14,14 +14,27 @@ constexpr int kGap = 4;        // white between panels
 constexpr int kTitleH = 30;    // the title line's height
 constexpr int kMarginPx = 12;  // around the grain and tip in a crop, image pixels
 
-// The middle of what a panel should show: grain and tip, else whichever is tracked.
+// What a panel frames: grain and tip, from the ground truth where it says, else tracked.
+struct Framing {
+  std::optional<cv::Point2d> target;
+  std::optional<cv::Point2d> tip;
+};
+
+Framing framing(const Placement& place, const FrameState& s) {
+  auto pick = [&](const TrackedPoint& truth,
+                  const TrackedPoint& tracked) -> std::optional<cv::Point2d> {
+    const TrackedPoint& p = truth.valid ? truth : tracked;
+    if (!p.valid) return std::nullopt;
+    return place.to_image(p.u, p.v);
+  };
+  return {pick(s.true_target, s.target), pick(s.true_tip, s.tip)};
+}
+
+// The middle of what a panel should show: grain and tip, else whichever is known.
 std::optional<cv::Point2d> focus(const Placement& place, const FrameState& s) {
-  if (s.target.valid && s.tip.valid) {
-    return (place.to_image(s.target.u, s.target.v) + place.to_image(s.tip.u, s.tip.v)) * 0.5;
-  }
-  if (s.target.valid) return place.to_image(s.target.u, s.target.v);
-  if (s.tip.valid) return place.to_image(s.tip.u, s.tip.v);
-  return std::nullopt;
+  const Framing f = framing(place, s);
+  if (f.target && f.tip) return (*f.target + *f.tip) * 0.5;
+  return f.target ? f.target : f.tip;
 }
 
 }  // namespace
@@ -70,10 +83,10 @@ int Filmstrip::crop_side(const cv::Size& image) const {
   // One side for every panel, so they share a scale: the widest grain-to-tip span, framed.
   double span = 0.0;
   for (const Panel& p : panels_) {
-    double r = p.state.target_radius_px > 0.0 ? p.state.target_radius_px * p.place.scale : 10.0;
-    if (p.state.target.valid && p.state.tip.valid) {
-      const cv::Point2d d = p.place.to_image(p.state.target.u, p.state.target.v) -
-                            p.place.to_image(p.state.tip.u, p.state.tip.v);
+    const double r =
+        p.state.target_radius_px > 0.0 ? p.state.target_radius_px * p.place.scale : 10.0;
+    if (const Framing f = framing(p.place, p.state); f.target && f.tip) {
+      const cv::Point2d d = *f.target - *f.tip;
       span = std::max(span, std::max(std::abs(d.x), std::abs(d.y)) + 2.0 * r);
     } else {
       span = std::max(span, 2.0 * r);
@@ -83,9 +96,9 @@ int Filmstrip::crop_side(const cv::Size& image) const {
   return std::min(std::max(side, o_.min_crop_px), std::min(image.width, image.height));
 }
 
-cv::Mat Filmstrip::draw_panel(const Panel& p, int side) const {
-  const cv::Point2d centre =
-      focus(p.place, p.state).value_or(cv::Point2d(p.gray.cols / 2.0, p.gray.rows / 2.0));
+cv::Mat Filmstrip::draw_panel(const Panel& p, int side, cv::Point2d& centre) const {
+  // Nothing known of grain or tip: the previous panel's framing.
+  centre = focus(p.place, p.state).value_or(centre);
   const int x =
       std::clamp(static_cast<int>(std::lround(centre.x - side / 2.0)), 0, p.gray.cols - side);
   const int y =
@@ -127,13 +140,14 @@ cv::Mat Filmstrip::compose(const std::string& title) const {
   cv::Mat strip(kTitleH + rows * cell, width, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::putText(strip, title, {kGap + 2, kTitleH - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::Point2d centre(panels_.front().gray.cols / 2.0, panels_.front().gray.rows / 2.0);
   for (std::size_t i = 0; i < n; ++i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
     // A panel cropped from a frame smaller than the side (a small ROI) is resized anyway.
     const Panel& p = panels_[i];
     const int s = std::min({side, p.gray.cols, p.gray.rows});
-    draw_panel(p, s).copyTo(
-        strip(cv::Rect(kGap + c * cell, kTitleH + r * cell, o_.panel_px, o_.panel_px)));
+    draw_panel(p, s, centre)
+        .copyTo(strip(cv::Rect(kGap + c * cell, kTitleH + r * cell, o_.panel_px, o_.panel_px)));
   }
   return strip;
 }

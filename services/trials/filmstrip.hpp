@@ -44,7 +44,9 @@ class Filmstrip {
     FrameState state;
   };
   int crop_side(const cv::Size& image) const;
-  cv::Mat draw_panel(const Panel& p, int side) const;
+  // centre: the previous panel's, used when this one knows neither grain nor tip; set to
+  // this one's.
+  cv::Mat draw_panel(const Panel& p, int side, cv::Point2d& centre) const;
 
   FilmstripOptions o_;
   std::deque<Panel> panels_;

@@ -63,11 +63,13 @@ cv::Rect draw_label(cv::Mat& bgr, const std::string& text, cv::Point org, double
 }
 
 std::string servo_text(const FrameState& state) {
-  if (!state.servo_known) return "servo: no status yet";
-  std::string s = state.strategy.empty() ? std::string("servo") : state.strategy;
-  if (state.phase > 0) s += ", phase " + std::to_string(state.phase);
-  if (!state.grasp.empty()) s += ", grasp " + state.grasp;
-  return s;
+  std::string s = "servo: no status yet";
+  if (state.servo_known) {
+    s = state.strategy.empty() ? std::string("servo") : state.strategy;
+    if (state.phase > 0) s += ", phase " + std::to_string(state.phase);
+    if (!state.grasp.empty()) s += ", grasp " + state.grasp;
+  }
+  return state.features_known ? s : s + "; no features";
 }
 
 cv::Mat draw_video_frame(const cv::Mat& gray, const Placement& place, const FrameState& state,

@@ -20,12 +20,17 @@ struct FrameState {
   TrackedPoint target;
   double target_radius_px = 0.0;  // full-sensor pixels; 0: unknown (a default ring)
   TrackedPoint tip;
-  bool servo_known = false;  // a servo/status of this trial up to this frame exists
-  std::string strategy;      // "plane", "upward", "downward", "none"
+  bool features_known = false;  // vision/features of this very frame came
+  bool servo_known = false;     // a servo/status of this trial up to this frame exists
+  std::string strategy;         // "plane", "upward", "downward", "none"
   int phase = 0;
   std::string grasp;     // "wait", "approach", "close", "verify", "done", "failed"
   std::string outcome;   // "" while the trial runs
   bool grasped = false;  // the outcome is a catch
+  // The sim's ground truth, where it says: not drawn, only where a filmstrip panel is cut
+  // (the tracker loses the grain behind the tips just when the catch is worth seeing).
+  TrackedPoint true_target;
+  TrackedPoint true_tip;
 };
 
 // Where an image lies on the sensor: image pixel (x, y) shows sensor point
@@ -59,7 +64,8 @@ void draw_markers(cv::Mat& bgr, const Placement& place, const FrameState& state)
 cv::Rect draw_label(cv::Mat& bgr, const std::string& text, cv::Point org, double font_scale,
                     const cv::Scalar& colour);
 
-// "upward, phase 2, grasp close" (or "servo: no status yet").
+// "upward, phase 2, grasp close" (or "servo: no status yet"), and "; no features" when
+// the tracker's features of the frame did not come.
 std::string servo_text(const FrameState& state);
 
 // A video frame, as big as `gray` (mono8): the frame in colour with the markers, `title`

@@ -88,6 +88,24 @@ bool downscale_mono8(const std::uint8_t* src, int width, int height, int stride,
       std::memcpy(dst + y * w, src + y * stride, static_cast<std::size_t>(w));
     return true;
   }
+  if (factor == 2) {
+    // The sensor's usual case, in a loop the compiler vectorises (the general one below
+    // is several times slower, too slow for a copy made in the delivery thread).
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* r0 = src + static_cast<std::size_t>(2 * y) * stride;
+      const std::uint8_t* r1 = r0 + stride;
+      std::uint8_t* out = dst + static_cast<std::size_t>(y) * w;
+      for (int x = 0; x < w; ++x) {
+        // A pixel pair as one 16-bit load: no stride-2 byte access, which defeats it.
+        std::uint16_t a = 0, b = 0;
+        std::memcpy(&a, r0 + 2 * x, 2);
+        std::memcpy(&b, r1 + 2 * x, 2);
+        const unsigned sum = (a & 0xffu) + (a >> 8u) + (b & 0xffu) + (b >> 8u);
+        out[x] = static_cast<std::uint8_t>((sum + 2u) >> 2u);
+      }
+    }
+    return true;
+  }
   const unsigned area = static_cast<unsigned>(factor * factor);
   // Column sums of one output row, a chunk of columns at a time: no allocation per frame.
   constexpr int kChunk = 1024;

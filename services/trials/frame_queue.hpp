@@ -19,8 +19,9 @@ namespace tweezers::trials {
 struct FrameSlot {
   std::uint64_t trial_id = 0;
   std::uint64_t frame_seq = 0;
-  std::uint64_t arrived_ns = 0;  // monotonic, when it was copied
-  int width = 0;                 // of the stored image
+  std::uint64_t exposure_ns = 0;  // Trace.exposure_ns: the image clock in lockstep
+  std::uint64_t arrived_ns = 0;   // monotonic, when it was copied
+  int width = 0;                  // of the stored image
   int height = 0;
   Placement place;                   // the stored image on the sensor
   std::vector<std::uint8_t> pixels;  // mono8, stride == width; capacity fixed at start-up

@@ -487,7 +487,7 @@ int main(int argc, char** argv) {
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
     if (ec) throw std::runtime_error("cannot create --out '" + o.out_dir + "': " + ec.message());
-    const VideoOptions video_options = read_video_options(cli, o.out_dir);
+    const VideoOptions video_options = read_video_options(cli, o.out_dir, o.realtime);
     if (video_options.enabled()) check_video_output(video_options);  // before any process starts
 
     std::optional<PipelineProcess> pipeline;
@@ -524,7 +524,7 @@ int main(int argc, char** argv) {
     tr::Node node({.name = "trials", .domain_id = domain, .qos_file = qos}, log);
     Runner runner(o, node, shutdown);
     std::optional<VideoTap> video;
-    if (video_options.enabled()) video.emplace(node, video_options);
+    if (video_options.enabled()) video.emplace(node, video_options, log);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
     runner.wait_ready(pipeline ? &*pipeline : nullptr);
 

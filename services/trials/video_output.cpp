@@ -15,13 +15,21 @@ namespace tweezers::trials {
 
 namespace {
 
+// Makes dir and writes a file into it: access(2) says yes to root on any directory.
 void check_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw VideoError("cannot create the video directory '" + dir + "': " + ec.message());
-  if (::access(dir.c_str(), W_OK) != 0) {
+  const std::string probe = dir + "/.video-probe-" + std::to_string(::getpid());
+  errno = 0;
+  std::ofstream f(probe);
+  const int err = errno;
+  const bool ok = f.good();
+  f.close();
+  fs::remove(probe, ec);
+  if (!ok) {
     throw VideoError("cannot write into the video directory '" + dir +
-                     "': " + std::strerror(errno));
+                     "': " + std::strerror(err != 0 ? err : EIO));
   }
 }
 
@@ -38,17 +46,8 @@ void check_video_output(const VideoOptions& o) {
   check_dir(o.dir);
   if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw VideoError("video fps must be in (0, 1000]");
   if (o.queue_frames == 0) throw VideoError("the video queue needs at least one frame");
+  if (!o.video) return;  // a filmstrip only: the directory taking a file is enough
   const std::string probe = o.dir + "/.video-probe-" + std::to_string(::getpid()) + ".mp4";
-  if (!o.video) {
-    // A filmstrip only: the directory must take a file.
-    std::ofstream f(probe);
-    const bool ok = f.good();
-    f.close();
-    std::error_code ec;
-    fs::remove(probe, ec);
-    if (!ok) throw VideoError("cannot write a file into the video directory '" + o.dir + "'");
-    return;
-  }
   try {
     Mp4File f(probe, o.codec, o.fps, cv::Size(64, 64));
     for (int i = 0; i < 3; ++i) f.write(cv::Mat(64, 64, CV_8UC3, cv::Scalar(i * 80, 90, 90)));

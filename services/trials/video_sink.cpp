@@ -51,7 +51,9 @@ struct VideoSink::Open {
   Filmstrip strip;
   std::uint64_t first_seq = 0;
   std::uint64_t last_seq = 0;
-  bool decided = false;  // the outcome's frame was drawn
+  bool decided = false;    // the outcome's frame was drawn
+  double timed_t_s = 0.0;  // the last frame with ground truth: its sim time and exposure
+  std::uint64_t timed_exposure_ns = 0;
   FrameState last;
   Placement last_place;
   cv::Mat last_gray;  // for the video's closing hold on the outcome
@@ -62,12 +64,14 @@ std::string format_video_stats(const VideoStats& s, const std::string& dir) {
   std::snprintf(buf, sizeof buf,
                 "video: %zu videos, %zu filmstrips of %zu trials in %s; frames: %llu drawn, "
                 "%llu dropped (queue full, peak %zu slots), %llu missing from a trial's "
-                "sequence (the dropped included), %llu late, %llu without ground truth",
+                "sequence (the dropped included), %llu late, %llu without features (no markers), "
+                "%llu without ground truth (timed by their exposure)",
                 s.videos, s.filmstrips, s.trials, dir.c_str(),
                 static_cast<unsigned long long>(s.frames_drawn),
                 static_cast<unsigned long long>(s.frames_dropped), s.queue_peak,
                 static_cast<unsigned long long>(s.frames_missed),
                 static_cast<unsigned long long>(s.frames_late),
+                static_cast<unsigned long long>(s.frames_without_features),
                 static_cast<unsigned long long>(s.frames_untimed));
   std::string out = buf;
   if (s.trials_skipped > 0) {
@@ -193,19 +197,32 @@ std::optional<FrameState> VideoSink::state_for(const FrameSlot& slot) {
   if (t.decided) return std::nullopt;
   const std::uint64_t seq = slot.frame_seq;
   FrameState s;
-  s.t_s = t.last.t_s;
   const auto truth = side_.truth.find(seq);
   if (truth != side_.truth.end() && truth->second.trial_id == t.info.trial_id) {
     s.t_s = truth->second.t_s;
     s.outcome = truth->second.outcome;
     s.grasped = truth->second.grasped;
+    s.true_target = truth->second.target;
+    s.true_tip = truth->second.tip;
+    t.timed_t_s = s.t_s;
+    t.timed_exposure_ns = slot.exposure_ns;
   } else {
+    // The sim's time advances with the exposure stamps (the image clock in lockstep).
+    const double since = t.timed_exposure_ns != 0 && slot.exposure_ns >= t.timed_exposure_ns
+                             ? static_cast<double>(slot.exposure_ns - t.timed_exposure_ns) * 1e-9
+                             : 0.0;
+    s.t_s = t.timed_t_s + since;
     ++stats_.frames_untimed;
   }
-  if (const FeaturesSample* f = latest_until(side_.features, seq, t.first_seq)) {
-    s.target = f->target;
-    s.tip = f->tip;
-    s.target_radius_px = f->target_radius_px;
+  // Only this frame's own features: an older estimate drawn on a newer frame sits beside
+  // a moving grain, as if the tracker were off.
+  if (const auto f = side_.features.find(seq); f != side_.features.end()) {
+    s.target = f->second.target;
+    s.tip = f->second.tip;
+    s.target_radius_px = f->second.target_radius_px;
+    s.features_known = true;
+  } else {
+    ++stats_.frames_without_features;
   }
   if (const StatusSample* st = latest_until(side_.status, seq, t.first_seq);
       st != nullptr && st->trial_id == t.info.trial_id) {

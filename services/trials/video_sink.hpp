@@ -42,6 +42,8 @@ struct StatusSample {
 struct TruthSample {
   std::uint64_t trial_id = 0;
   double t_s = 0.0;
+  TrackedPoint target;  // valid while the grain is in view
+  TrackedPoint tip;
   std::string outcome;  // "" while running
   bool grasped = false;
 };
@@ -67,10 +69,11 @@ struct VideoStats {
   std::size_t filmstrips = 0;
   std::size_t trials_skipped = 0;  // the previous trial was still being encoded
   std::uint64_t frames_drawn = 0;
-  std::uint64_t frames_dropped = 0;  // no free queue slot
-  std::uint64_t frames_missed = 0;   // frame_seq gaps in a trial: never reached the runner
-  std::uint64_t frames_late = 0;     // came after their trial's files were closed
-  std::uint64_t frames_untimed = 0;  // no ground truth: drawn at the previous frame's time
+  std::uint64_t frames_dropped = 0;           // no free queue slot
+  std::uint64_t frames_missed = 0;            // frame_seq gaps in a trial: never reached the runner
+  std::uint64_t frames_late = 0;              // came after their trial's files were closed
+  std::uint64_t frames_untimed = 0;           // no ground truth: timed by their exposure stamps
+  std::uint64_t frames_without_features = 0;  // none came for the frame: no markers on it
   std::size_t queue_peak = 0;
   std::vector<std::string> files;
   std::vector<std::string> errors;

@@ -1,6 +1,10 @@
 #include "services/trials/video_tap.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <cstdio>
+#include <cstring>
 
 #include "common/clock.hpp"
 #include "services/runtime/observer.hpp"
@@ -92,9 +96,12 @@ void declare_video_options(common::Cli& cli) {
              "600");
 }
 
-VideoOptions read_video_options(const common::Cli& cli, const std::string& out_dir) {
+VideoOptions read_video_options(const common::Cli& cli, const std::string& out_dir, bool realtime) {
   VideoOptions o;
   o.dir = out_dir;
+  // Lockstep has no deadline to keep: the copy may pre-empt the pipeline (and a busy
+  // machine's other real-time work) rather than lose frames; real time keeps it below.
+  o.copy_priority = realtime ? 70 : 95;
   o.video = cli.has("video");
   o.filmstrip = cli.has("filmstrip");
   o.codec = cli.get("video-codec");
@@ -108,8 +115,9 @@ VideoOptions read_video_options(const common::Cli& cli, const std::string& out_d
   return o;
 }
 
-VideoTap::VideoTap(tr::Node& node, const VideoOptions& options)
+VideoTap::VideoTap(tr::Node& node, const VideoOptions& options, common::Logger& log)
     : o_(options),
+      log_(log),
       queue_(options.queue_frames,
              [&] {
                const int f = downscale_factor(msgs::FRAME_MAX_WIDTH, msgs::FRAME_MAX_HEIGHT,
@@ -130,11 +138,26 @@ VideoTap::VideoTap(tr::Node& node, const VideoOptions& options)
                                                       frame_overrides())),
       sink_(options, queue_, [this](SideData& side) { poll(side); }) {
   callback_ = frames_.on_data([this] {
+    raise_copy_priority();
     constexpr int kBatch = 8;
     while (frames_.take_loaned([this](const msgs::Frame& f, const auto&) { copy_frame(f); },
                                kBatch) == kBatch) {
     }
   });
+}
+
+void VideoTap::raise_copy_priority() noexcept {
+  // The caller's own thread runs the callback once at setup when frames are queued already.
+  if (o_.copy_priority <= 0 || std::this_thread::get_id() == owner_ || priority_set_.exchange(true))
+    return;
+  sched_param param{};
+  param.sched_priority = o_.copy_priority;
+  if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); rc != 0) {
+    log_.warn(
+        "video: SCHED_FIFO %d for the frame copy not permitted (%s): on a busy machine "
+        "frames may be lost before the copy",
+        o_.copy_priority, std::strerror(rc));
+  }
 }
 
 void VideoTap::copy_frame(const msgs::Frame& f) noexcept {
@@ -149,6 +172,7 @@ void VideoTap::copy_frame(const msgs::Frame& f) noexcept {
   }
   slot->trial_id = f.trial_id();
   slot->frame_seq = f.trace().frame_seq();
+  slot->exposure_ns = f.trace().exposure_ns();
   slot->arrived_ns = common::monotonic_ns();
   // A box of factor x factor sensor pixels is centred (factor - 1) / 2 past its first.
   slot->place = {f.roi_x() + (factor - 1) / 2.0, f.roi_y() + (factor - 1) / 2.0, 1.0 / factor};
@@ -170,7 +194,10 @@ void VideoTap::poll(SideData& side) {
   while (truth_.take(g)) {
     const int o = static_cast<int>(g.outcome());
     const bool decided = o > 0 && o < static_cast<int>(kOutcomeNames.size());
-    side.truth[g.frame_seq()] = {g.trial_id(), g.sim_time(),
+    side.truth[g.frame_seq()] = {g.trial_id(),
+                                 g.sim_time(),
+                                 {g.target_visible(), g.target_u(), g.target_v()},
+                                 {true, g.tip_u(), g.tip_v()},
                                  decided ? kOutcomeNames[static_cast<std::size_t>(o) - 1] : "",
                                  g.outcome() == msgs::OUTCOME_GRASPED};
   }

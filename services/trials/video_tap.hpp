@@ -4,8 +4,10 @@
 // Frames are copied out of their data-sharing loan at once, in Fast DDS's delivery thread,
 // into a FrameQueue slot (dropped and counted when none is free); the small topics are
 // taken by the video thread (video_sink.hpp), which draws and encodes.
+#include <atomic>
 #include <cstdint>
 #include <string>
+#include <thread>
 
 #include "common/cli.hpp"
 #include "common/log.hpp"
@@ -19,11 +21,11 @@ namespace tweezers::trials {
 // --video, --filmstrip, --video-codec, --video-fps, --video-queue.
 void declare_video_options(common::Cli& cli);
 // The options given, files into out_dir; throws common::CliError on a bad value.
-VideoOptions read_video_options(const common::Cli& cli, const std::string& out_dir);
+VideoOptions read_video_options(const common::Cli& cli, const std::string& out_dir, bool realtime);
 
 class VideoTap {
  public:
-  VideoTap(runtime::Node& node, const VideoOptions& options);
+  VideoTap(runtime::Node& node, const VideoOptions& options, common::Logger& log);
   VideoTap(const VideoTap&) = delete;
   VideoTap& operator=(const VideoTap&) = delete;
 
@@ -37,9 +39,14 @@ class VideoTap {
 
  private:
   void copy_frame(const msgs::Frame& f) noexcept;
+  // Once, in the delivery thread: VideoOptions::copy_priority.
+  void raise_copy_priority() noexcept;
   void poll(SideData& side);
 
   VideoOptions o_;
+  common::Logger& log_;
+  const std::thread::id owner_ = std::this_thread::get_id();
+  std::atomic<bool> priority_set_{false};
   FrameQueue queue_;
   runtime::Reader<msgs::FeaturesPubSubType> features_;
   runtime::Reader<msgs::ServoStatusPubSubType> status_;

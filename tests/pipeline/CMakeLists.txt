@@ -51,3 +51,10 @@ set_tests_properties(test_pipeline_report_restarts PROPERTIES RUN_SERIAL TRUE)
 tweezers_add_test(NAME test_pipeline_trials_pty DDS SOURCES test_trials_pty.cpp
   DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
 set_tests_properties(test_pipeline_trials_pty PROPERTIES RUN_SERIAL TRUE)
+# --video / --filmstrip on one trial: the MP4 opens again, the PNG has whole panels.
+tweezers_add_test(NAME test_pipeline_trials_video DDS SOURCES test_trials_video.cpp
+  DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio
+  LABELS integration TIMEOUT 180)
+add_dependencies(test_pipeline_trials_video tweezers-trials tweezers-launch tweezers-sim
+  tweezers-tracker tweezers-servo tweezers-monitor)
+set_tests_properties(test_pipeline_trials_video PROPERTIES RUN_SERIAL TRUE)

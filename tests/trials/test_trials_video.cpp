@@ -42,6 +42,7 @@ FrameState tracked(double tu, double tv, double pu, double pv) {
   s.target = {true, tu, tv};
   s.target_radius_px = 12.0;
   s.tip = {true, pu, pv};
+  s.features_known = true;
   s.servo_known = true;
   s.strategy = "upward";
   s.phase = 2;
@@ -88,7 +89,7 @@ TEST(FrameOverlay, UntrackedPointsDrawNoMarkers) {
   };
   EXPECT_GT(dark({0, 0, 60, 16}), 200) << "no title box";
   EXPECT_GT(dark({0, 240, 60, 16}), 200) << "no servo-state box";
-  EXPECT_EQ(servo_text(s), "servo: no status yet");
+  EXPECT_EQ(servo_text(s), "servo: no status yet; no features");
 }
 
 TEST(FrameOverlay, OutcomeIsWrittenInItsColour) {
