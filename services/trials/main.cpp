@@ -524,7 +524,7 @@ int main(int argc, char** argv) {
     tr::Node node({.name = "trials", .domain_id = domain, .qos_file = qos}, log);
     Runner runner(o, node, shutdown);
     std::optional<VideoTap> video;
-    if (video_options.enabled()) video.emplace(node, video_options, log);
+    if (video_options.enabled()) video.emplace(node.options(), video_options, log);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
     runner.wait_ready(pipeline ? &*pipeline : nullptr);
 

@@ -26,8 +26,9 @@ struct VideoOptions {
   double fps = 50.0;           // playback rate: one video frame per camera frame
   std::size_t queue_frames = 600;  // frames between the delivery thread and the encoder
   int max_width = 640;             // frames wider are box-averaged by an integer factor
-  // SCHED_FIFO priority of the thread that copies frames out of their loans (0: normal).
-  // The frame writer's pool holds 4 frames: a copy that waits longer loses frames. In real
+  // SCHED_FIFO priority of the video's DDS threads (its own participant's: the frame copy
+  // and the small topics' transport; 0: normal). The frame writer's pool holds 4 frames
+  // and the features' writer one sample: a reader that waits longer loses them. In real
   // time below the pipeline's (80-90 in config/launch/sim.yaml), which it must not delay;
   // in lockstep above it (read_video_options).
   int copy_priority = 70;

@@ -5,6 +5,9 @@
 
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <functional>
+#include <thread>
 
 #include "common/clock.hpp"
 #include "services/runtime/observer.hpp"
@@ -115,53 +118,82 @@ VideoOptions read_video_options(const common::Cli& cli, const std::string& out_d
   return o;
 }
 
-VideoTap::VideoTap(tr::Node& node, const VideoOptions& options, common::Logger& log)
-    : o_(options),
-      log_(log),
-      queue_(options.queue_frames,
-             [&] {
-               const int f = downscale_factor(msgs::FRAME_MAX_WIDTH, msgs::FRAME_MAX_HEIGHT,
-                                              options.max_width, msgs::FRAME_MAX_BYTES);
-               return static_cast<std::size_t>(msgs::FRAME_MAX_WIDTH / f) *
-                      (msgs::FRAME_MAX_HEIGHT / f);
-             }()),
-      features_(node.make_reader<msgs::FeaturesPubSubType>(
-          tr::topics::kFeatures, tr::Role::kFeatures,
-          side_overrides(tr::topics::kFeatures, tr::Role::kFeatures))),
-      status_(node.make_reader<msgs::ServoStatusPubSubType>(
-          tr::topics::kServoStatus, tr::Role::kStatus,
-          side_overrides(tr::topics::kServoStatus, tr::Role::kStatus))),
-      truth_(node.make_reader<msgs::GroundTruthPubSubType>(
-          tr::topics::kGroundTruth, tr::Role::kStatus,
-          side_overrides(tr::topics::kGroundTruth, tr::Role::kStatus))),
-      frames_(node.make_reader<msgs::FramePubSubType>(tr::topics::kFrame, tr::Role::kFrames,
-                                                      frame_overrides())),
-      sink_(options, queue_, [this](SideData& side) { poll(side); }) {
-  callback_ = frames_.on_data([this] {
-    raise_copy_priority();
-    constexpr int kBatch = 8;
-    while (frames_.take_loaned([this](const msgs::Frame& f, const auto&) { copy_frame(f); },
-                               kBatch) == kBatch) {
+namespace {
+
+// Runs fn in a thread at SCHED_FIFO `priority` (0: normal), so the DDS threads it creates
+// (a participant's transport receive threads, a data-sharing reader's listener) inherit
+// it; rethrows what fn threw.
+void at_priority(int priority, common::Logger& log, const std::function<void()>& fn) {
+  std::exception_ptr error;
+  std::thread t([&] {
+    if (priority > 0) {
+      sched_param param{};
+      param.sched_priority = priority;
+      if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); rc != 0) {
+        log.warn(
+            "video: SCHED_FIFO %d not permitted (%s): on a busy machine frames and "
+            "features may be lost before the runner takes them",
+            priority, std::strerror(rc));
+      }
+    }
+    try {
+      fn();
+    } catch (...) {
+      error = std::current_exception();
     }
   });
+  t.join();
+  if (error) std::rethrow_exception(error);
 }
 
-void VideoTap::raise_copy_priority() noexcept {
-  // The caller's own thread runs the callback once at setup when frames are queued already.
-  if (o_.copy_priority <= 0 || std::this_thread::get_id() == owner_ || priority_set_.exchange(true))
-    return;
-  sched_param param{};
-  param.sched_priority = o_.copy_priority;
-  if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); rc != 0) {
-    log_.warn(
-        "video: SCHED_FIFO %d for the frame copy not permitted (%s): on a busy machine "
-        "frames may be lost before the copy",
-        o_.copy_priority, std::strerror(rc));
+}  // namespace
+
+VideoTap::VideoTap(const tr::NodeOptions& node_options, const VideoOptions& options,
+                   common::Logger& log)
+    : o_(options), log_(log), queue_(options.queue_frames, [&] {
+        const int f = downscale_factor(msgs::FRAME_MAX_WIDTH, msgs::FRAME_MAX_HEIGHT,
+                                       options.max_width, msgs::FRAME_MAX_BYTES);
+        return static_cast<std::size_t>(msgs::FRAME_MAX_WIDTH / f) * (msgs::FRAME_MAX_HEIGHT / f);
+      }()) {
+  // A participant of its own, its threads at the copy's priority: the runner's, at normal
+  // scheduling, lets a busy machine starve its transport threads until the small topics'
+  // samples (the features' writer keeps one) are overwritten before they are read.
+  at_priority(o_.copy_priority, log, [&] {
+    tr::NodeOptions no = node_options;  // same name: the same identity under DDS Security
+    no.realtime_dds_threads = true;
+    node_.emplace(no, log);
+    features_.emplace(node_->make_reader<msgs::FeaturesPubSubType>(
+        tr::topics::kFeatures, tr::Role::kFeatures,
+        side_overrides(tr::topics::kFeatures, tr::Role::kFeatures)));
+    status_.emplace(node_->make_reader<msgs::ServoStatusPubSubType>(
+        tr::topics::kServoStatus, tr::Role::kStatus,
+        side_overrides(tr::topics::kServoStatus, tr::Role::kStatus)));
+    truth_.emplace(node_->make_reader<msgs::GroundTruthPubSubType>(
+        tr::topics::kGroundTruth, tr::Role::kStatus,
+        side_overrides(tr::topics::kGroundTruth, tr::Role::kStatus)));
+    frames_.emplace(node_->make_reader<msgs::FramePubSubType>(tr::topics::kFrame, tr::Role::kFrames,
+                                                              frame_overrides()));
+  });
+  sink_.emplace(o_, queue_, [this](SideData& side) { poll(side); });
+  callback_ = frames_->on_data([this] {
+    constexpr int kBatch = 8;
+    while (frames_->take_loaned([this](const msgs::Frame& f, const auto&) { copy_frame(f); },
+                                kBatch) == kBatch) {
+    }
+  });
+  // The pipeline is up; this participant's discovery takes a moment more.
+  const auto wait = std::chrono::seconds(10);
+  if (!frames_->wait_for_matched(1, wait) || !features_->wait_for_matched(1, wait) ||
+      !status_->wait_for_matched(1, wait) || !truth_->wait_for_matched(1, wait)) {
+    log.warn(
+        "video: not every writer matched within 10 s (frames %d, features %d, status %d, "
+        "ground truth %d): the first trial's video may lack them",
+        frames_->matched(), features_->matched(), status_->matched(), truth_->matched());
   }
 }
 
 void VideoTap::copy_frame(const msgs::Frame& f) noexcept {
-  if (!sink_.accepting(f.trial_id())) return;
+  if (!sink_->accepting(f.trial_id())) return;
   FrameSlot* slot = queue_.acquire();
   if (slot == nullptr) return;  // counted by the queue
   const int factor = downscale_factor(f.width(), f.height(), o_.max_width, queue_.slot_bytes());
@@ -181,17 +213,17 @@ void VideoTap::copy_frame(const msgs::Frame& f) noexcept {
 
 void VideoTap::poll(SideData& side) {
   msgs::Features f;
-  while (features_.take(f)) {
+  while (features_->take(f)) {
     side.features[f.trace().frame_seq()] = {point_of(f.target()), point_of(f.tip()),
                                             f.target_radius_px()};
   }
   msgs::ServoStatus st;
-  while (status_.take(st)) {
+  while (status_->take(st)) {
     side.status[st.trace().frame_seq()] = {st.trial_id(), strategy_name(st.strategy()), st.phase(),
                                            grasp_name(st.grasp())};
   }
   msgs::GroundTruth g;
-  while (truth_.take(g)) {
+  while (truth_->take(g)) {
     const int o = static_cast<int>(g.outcome());
     const bool decided = o > 0 && o < static_cast<int>(kOutcomeNames.size());
     side.truth[g.frame_seq()] = {g.trial_id(),
@@ -204,18 +236,18 @@ void VideoTap::poll(SideData& side) {
 }
 
 void VideoTap::begin_trial(const TrialInfo& t) {
-  sink_.begin_trial(t, kEncodeWait);
+  sink_->begin_trial(t, kEncodeWait);
 }
 
 void VideoTap::end_trial(std::uint64_t trial_id, const std::string& outcome, bool grasped) {
-  sink_.end_trial(trial_id, outcome, grasped);
+  sink_->end_trial(trial_id, outcome, grasped);
 }
 
 bool VideoTap::finish(common::Logger& log) {
   if (finished_) return true;
   finished_ = true;
   callback_.clear();
-  const VideoStats s = sink_.stop();
+  const VideoStats s = sink_->stop();
   std::fputs(format_video_stats(s, o_.dir).c_str(), stderr);
   for (const std::string& e : s.errors) log.error("video: %s", e.c_str());
   return s.errors.empty();

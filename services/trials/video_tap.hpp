@@ -4,10 +4,9 @@
 // Frames are copied out of their data-sharing loan at once, in Fast DDS's delivery thread,
 // into a FrameQueue slot (dropped and counted when none is free); the small topics are
 // taken by the video thread (video_sink.hpp), which draws and encodes.
-#include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
-#include <thread>
 
 #include "common/cli.hpp"
 #include "common/log.hpp"
@@ -25,7 +24,10 @@ VideoOptions read_video_options(const common::Cli& cli, const std::string& out_d
 
 class VideoTap {
  public:
-  VideoTap(runtime::Node& node, const VideoOptions& options, common::Logger& log);
+  // A participant of its own on node_options' domain (its threads, and the frame copy, at
+  // VideoOptions::copy_priority); waits until the pipeline's writers match it.
+  VideoTap(const runtime::NodeOptions& node_options, const VideoOptions& options,
+           common::Logger& log);
   VideoTap(const VideoTap&) = delete;
   VideoTap& operator=(const VideoTap&) = delete;
 
@@ -39,20 +41,17 @@ class VideoTap {
 
  private:
   void copy_frame(const msgs::Frame& f) noexcept;
-  // Once, in the delivery thread: VideoOptions::copy_priority.
-  void raise_copy_priority() noexcept;
   void poll(SideData& side);
 
   VideoOptions o_;
   common::Logger& log_;
-  const std::thread::id owner_ = std::this_thread::get_id();
-  std::atomic<bool> priority_set_{false};
   FrameQueue queue_;
-  runtime::Reader<msgs::FeaturesPubSubType> features_;
-  runtime::Reader<msgs::ServoStatusPubSubType> status_;
-  runtime::Reader<msgs::GroundTruthPubSubType> truth_;
-  runtime::Reader<msgs::FramePubSubType> frames_;
-  VideoSink sink_;  // after the readers it polls, before the frame callback that feeds it
+  std::optional<runtime::Node> node_;  // made, with the readers, in a real-time thread
+  std::optional<runtime::Reader<msgs::FeaturesPubSubType>> features_;
+  std::optional<runtime::Reader<msgs::ServoStatusPubSubType>> status_;
+  std::optional<runtime::Reader<msgs::GroundTruthPubSubType>> truth_;
+  std::optional<runtime::Reader<msgs::FramePubSubType>> frames_;
+  std::optional<VideoSink> sink_;  // after the readers it polls, before the frame callback
   bool finished_ = false;
   runtime::DataCallback callback_;  // last: stops before the rest goes
 };
