@@ -2,15 +2,19 @@
 // here (a grey backdrop and a bright disc), not on anything the overlay rendered itself.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "common/clock.hpp"
 #include "services/trials/filmstrip.hpp"
 #include "services/trials/frame_overlay.hpp"
 #include "services/trials/frame_queue.hpp"
 #include "services/trials/video_output.hpp"
+#include "services/trials/video_sink.hpp"
 
 using namespace tweezers::trials;
 
@@ -252,4 +256,89 @@ TEST(VideoOutput, UnwritableDirectoryAndUnknownCodecAreClearErrors) {
   EXPECT_THROW(fourcc_of("h264x"), VideoError);
   o.codec = "mp4v";
   EXPECT_NO_THROW(check_video_output(o));
+}
+
+namespace {
+
+// The DDS shell's part, played by the test: side data handed over in the video thread.
+struct FakeSide {
+  std::mutex mutex;
+  SideData pending;
+  void poll(SideData& into) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto& [k, v] : pending.features) into.features[k] = v;
+    for (auto& [k, v] : pending.status) into.status[k] = v;
+    for (auto& [k, v] : pending.truth) into.truth[k] = v;
+    pending = {};
+  }
+};
+
+void push_frame(FrameQueue& q, std::uint64_t trial, std::uint64_t seq, cv::Point grain) {
+  FrameSlot* slot = q.acquire();
+  ASSERT_NE(slot, nullptr);
+  const cv::Mat img = scene(160, 128, grain, 6);
+  std::memcpy(slot->pixels.data(), img.data, img.total());
+  slot->width = img.cols;
+  slot->height = img.rows;
+  slot->trial_id = trial;
+  slot->frame_seq = seq;
+  slot->exposure_ns = seq * 2'000'000;
+  slot->arrived_ns = tweezers::common::monotonic_ns();
+  q.commit(slot);
+}
+
+}  // namespace
+
+TEST(VideoSink, OneTrialsFramesBecomeAnMp4AndAFilmstripAndStrayFramesAreCounted) {
+  const std::string dir = ::testing::TempDir() + "video_sink_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  VideoOptions o;
+  o.dir = dir;
+  o.video = true;
+  o.filmstrip = true;
+  o.codec = "mp4v";
+  o.fps = 10.0;
+  FrameQueue q(64, 160 * 128);
+  FakeSide side;
+  VideoSink sink(o, q, [&](SideData& d) { side.poll(d); });
+  ASSERT_TRUE(sink.begin_trial({7, "upward", 0, 42}, std::chrono::milliseconds(100)));
+  EXPECT_TRUE(sink.accepting(7));
+  EXPECT_FALSE(sink.accepting(8));
+  // Another trial while this one's files are open is not recorded.
+  EXPECT_FALSE(sink.begin_trial({8, "upward", 1, 43}, std::chrono::milliseconds(0)));
+  constexpr int kFrames = 40;
+  for (int i = 1; i <= kFrames; ++i) {
+    const cv::Point grain(20 + 2 * i, 64);
+    {
+      std::lock_guard<std::mutex> lock(side.mutex);
+      const TrackedPoint target{true, static_cast<double>(grain.x), 64.0};
+      side.pending.features[i] = {target, {true, 100.0, 70.0}, 6.0};
+      side.pending.status[i] = {7, "upward", 1, i < kFrames ? "approach" : "done"};
+      side.pending.truth[i] = {
+          7, i * 0.002, target, {true, 100.0, 70.0}, i == kFrames ? "grasped" : "", i == kFrames};
+    }
+    push_frame(q, 7, static_cast<std::uint64_t>(i), grain);
+  }
+  push_frame(q, 9, 99, {50, 50});  // a trial never begun
+  sink.end_trial(7, "grasped", true);
+  const VideoStats s = sink.stop();
+  EXPECT_EQ(s.errors.size(), 0u) << (s.errors.empty() ? "" : s.errors.front());
+  EXPECT_EQ(s.trials, 2u);
+  EXPECT_EQ(s.trials_skipped, 1u);
+  EXPECT_EQ(s.videos, 1u);
+  EXPECT_EQ(s.filmstrips, 1u);
+  EXPECT_EQ(s.frames_drawn, static_cast<std::uint64_t>(kFrames));
+  EXPECT_EQ(s.frames_late, 1u);
+  EXPECT_EQ(s.frames_without_features, 0u);
+  cv::VideoCapture cap(dir + "/video_upward_000.mp4");
+  ASSERT_TRUE(cap.isOpened());
+  int n = 0;
+  cv::Mat frame;
+  while (cap.read(frame)) ++n;
+  EXPECT_EQ(n, kFrames + 10) << "the trial's frames and one second held on the outcome";
+  const cv::Mat strip = cv::imread(dir + "/filmstrip_upward_000.png");
+  ASSERT_FALSE(strip.empty());
+  // 2 ms frames from first sight: panels at +0 and +33 ms and the outcome's at +78 ms.
+  EXPECT_EQ(strip.rows, 30 + 204);
 }
