@@ -1,33 +1,39 @@
 #!/usr/bin/env bash
 # Does watching the dashboard disturb the pipeline? Runs the real-time sim pipeline
-# (config/launch/sim.yaml) with trials going, first with no dashboard client, then with
-# CLIENTS clients, and prints for each phase the monitor's CPU and the pipeline's
-# end-to-end p99 (the median and the worst of the monitor's per-second p99s).
+# (config/launch/sim.yaml, the monitor with --http-port) and, against it, two phases of
+# real-time trials of SECONDS each (tweezers-trials --attach --duration): the first with
+# no dashboard client, the second with three (two headless Chromium pages of the
+# dashboard and one Prometheus-style scraper, curl on /metrics every SCRAPE_S seconds).
+# For each phase it prints the monitor's CPU (user + system from /proc, as a fraction of
+# one core), the clients' CPU, the pipeline's end-to-end p99 over every trial frame of the
+# phase (the runner's figure: exposure to command applied) and the median of the
+# monitor's per-second p99s, and the monitor's deadline misses by cause in the phase.
 #
-#   bench/monitor/dashboard_load.sh [BUILD_DIR] [DOMAIN] [SECONDS_PER_PHASE] [CLIENTS]
-#   bench/monitor/dashboard_load.sh build 90 20 3
+#   bench/monitor/dashboard_load.sh [BUILD_DIR] [DOMAIN] [SECONDS_PER_PHASE]
+#   bench/monitor/dashboard_load.sh build 90 30
 #
-# A client is what a browser asks of the monitor: one /events stream held open and
-# /camera.jpg ten times a second (curl, so the client's own rendering does not load the
-# machine). CLIENT_KIND=chromium runs real headless Chromiums instead (their CPU then
-# counts against the pipeline too). Run it on an idle machine: its figures are the
-# machine's as much as the code's.
+# Run it on an idle machine: its figures are the machine's as much as the code's. The
+# clients run on the pipeline's machine here, so their own CPU competes with it too; on a
+# cell the browsers are elsewhere.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 build=${1:-build}
 domain=${2:-90}
-seconds=${3:-20}
-clients=${4:-3}
-kind=${CLIENT_KIND:-curl}
+seconds=${3:-30}
+scrape_s=${SCRAPE_S:-1}
 port=$((22000 + domain))
 work=$(mktemp -d /tmp/dashboard_load.XXXXXX)
 pids=()
+client_pids=()
 cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  for p in "${client_pids[@]}" "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
   wait 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
+for tool in curl jq chromium; do
+  command -v "$tool" > /dev/null || { echo "dashboard_load.sh: needs $tool" >&2; exit 1; }
+done
 
 "$build/bin/tweezers-launch" config/launch/sim.yaml --domain "$domain" --exit-with-parent \
   --set sim.arg=--realtime --set monitor.arg=--http-port --set "monitor.arg=$port" \
@@ -39,52 +45,72 @@ for _ in $(seq 100); do
 done
 monitor_pid=$(sed -n 's/.*started monitor (pid \([0-9]*\)).*/\1/p' "$work/launch.log" | head -1)
 [ -n "$monitor_pid" ] || { echo "no monitor in $work/launch.log" >&2; cat "$work/launch.log" >&2; exit 1; }
-"$build/bin/tweezers-trials" --attach --realtime --json --scenario plane_slide --trials 1000 \
-  --trial-timeout 10 --domain "$domain" --out "$work/trials" > "$work/trials.log" 2>&1 &
-pids+=($!)
-sleep 3
 
-cpu_ticks() { awk '{print $14 + $15}' "/proc/$monitor_pid/stat"; }
-# The per-second end-to-end p99s reported after uptime $1: "median max count".
-e2e_p99() {
-  awk -v after="$1" '
-    match($0, /"uptime_s":[0-9.]+/) { up = substr($0, RSTART + 11, RLENGTH - 11) + 0 }
-    up > after && match($0, /"stage":"end_to_end","invalid":[0-9]+,"period":\{[^}]*\}/) {
-      s = substr($0, RSTART, RLENGTH)
-      if (match(s, /"p99_us":[0-9.e+-]+/)) { v = substr(s, RSTART + 9, RLENGTH - 9) + 0; if (v > 0) print v }
-    }' "$work/monitor.jsonl" | sort -n |
-    awk '{ p[n++] = $1 } END { if (n == 0) print "- - 0"; else printf "%.0f %.0f %d\n", p[int((n - 1) / 2)], p[n - 1], n }'
+ticks_of() { awk '{print $14 + $15}' "/proc/$1/stat" 2>/dev/null || echo 0; }
+descendants() {  # a process and all its children (a Chromium is a tree: renderer, GPU, ...)
+  local p
+  echo "$1"
+  for p in $(pgrep -P "$1" 2>/dev/null); do descendants "$p"; done
 }
-uptime_now() { tail -1 "$work/monitor.jsonl" | sed -n 's/.*"uptime_s":\([0-9.]*\).*/\1/p'; }
+clients_ticks() {
+  local sum=0 p c
+  for p in "${client_pids[@]}"; do
+    for c in $(descendants "$p"); do sum=$((sum + $(ticks_of "$c"))); done
+  done
+  echo "$sum"
+}
+uptime_now() { tail -1 "$work/monitor.jsonl" | jq -r '.uptime_s'; }
+# The median of the monitor's per-second end-to-end p99s after uptime $1.
+monitor_p99() {
+  jq -r --argjson after "$1" 'select(.uptime_s > $after) | .stages[]
+      | select(.stage == "end_to_end") | .period | select(.count > 0) | .p99_us' \
+    "$work/monitor.jsonl" | sort -n | awk '{ p[n++] = $1 } END { print n ? p[int((n - 1) / 2)] : "-" }'
+}
+# The monitor's attributed misses (events) per cause, summed over topics, at this moment.
+miss_counts() {
+  tail -1 "$work/monitor.jsonl" | jq -c '[.misses.topics[].events] | reduce .[] as $e ({};
+      reduce ($e | keys[]) as $k (.; .[$k] += $e[$k]))'
+}
 
-phase() {  # name, then the per-phase figures on one line
-  local name=$1 t0 c0 c1 hz
-  t0=$(uptime_now)
-  c0=$(cpu_ticks)
-  sleep "$seconds"
-  c1=$(cpu_ticks)
+phase() {  # name
+  local name=$1 t0 c0 k0 c1 k1 hz before after
   hz=$(getconf CLK_TCK)
-  read -r median worst n < <(e2e_p99 "$t0")
-  printf '%-12s monitor CPU %.3f of a core   e2e p99 median %s us, worst %s us (%s periods)\n' \
-    "$name" "$(awk -v a="$c0" -v b="$c1" -v hz="$hz" -v s="$seconds" 'BEGIN { print (b - a) / hz / s }')" "$median" "$worst" "$n"
+  t0=$(uptime_now)
+  before=$(miss_counts)
+  c0=$(ticks_of "$monitor_pid")
+  k0=$(clients_ticks)
+  local start=$SECONDS
+  "$build/bin/tweezers-trials" --attach --realtime --json --scenario plane_slide \
+    --duration "$seconds" --trial-timeout 10 --domain "$domain" --out "$work/trials-$name" \
+    > "$work/trials-$name.json" 2> "$work/trials-$name.log" || {
+    echo "tweezers-trials failed in phase '$name':" >&2; tail -20 "$work/trials-$name.log" >&2; exit 1; }
+  local wall=$((SECONDS - start))
+  c1=$(ticks_of "$monitor_pid")
+  k1=$(clients_ticks)
+  after=$(miss_counts)
+  local e2e trials
+  e2e=$(jq -r '.scenarios[0].e2e_latency_us.p99' "$work/trials-$name.json")
+  trials=$(jq -r '.scenarios[0].trials' "$work/trials-$name.json")
+  awk -v n="$name" -v a="$c0" -v b="$c1" -v ka="$k0" -v kb="$k1" -v hz="$hz" -v s="$wall" \
+      -v e2e="$e2e" -v mp="$(monitor_p99 "$t0")" -v tr="$trials" 'BEGIN {
+    printf "%-10s monitor CPU %.3f core, clients CPU %.3f core, e2e p99 %.0f us (%d trials; monitor per-second p99 median %s us)\n",
+      n, (b - a) / hz / s, (kb - ka) / hz / s, e2e, tr, mp }'
+  echo "           monitor misses by cause in the phase: $(jq -cn --argjson a "$before" --argjson b "$after" \
+    '$b | with_entries(.value -= ($a[.key] // 0))')"
 }
 
-phase "0 clients"
-client_pids=()
-for i in $(seq "$clients"); do
-  if [ "$kind" = chromium ]; then
-    chromium --headless --no-sandbox --disable-gpu --user-data-dir="$work/profile$i" \
-      --timeout=$(( (seconds + 5) * 1000 )) --dump-dom "http://127.0.0.1:$port/" > /dev/null 2>&1 &
-    client_pids+=($!)
-  else
-    curl -sN "http://127.0.0.1:$port/events" > /dev/null &
-    client_pids+=($!)
-    ( while :; do curl -s -o /dev/null "http://127.0.0.1:$port/camera.jpg"; sleep 0.1; done ) &
-    client_pids+=($!)
-  fi
+echo "real-time sim pipeline on domain $domain, dashboard at http://127.0.0.1:$port/, $seconds s per phase"
+phase "0-clients"
+for i in 1 2; do
+  chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-extensions \
+    --mute-audio --disable-background-networking --disable-background-timer-throttling \
+    --disable-renderer-backgrounding --user-data-dir="$work/profile$i" \
+    --remote-debugging-port=0 "http://127.0.0.1:$port/" > "$work/chromium$i.log" 2>&1 &
+  client_pids+=($!)
 done
-pids+=("${client_pids[@]}")
-sleep 2
-phase "$clients clients"
-for p in "${client_pids[@]}"; do kill "$p" 2>/dev/null || true; done
-echo "(machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg))"
+( while :; do curl -s -o /dev/null "http://127.0.0.1:$port/metrics"; sleep "$scrape_s"; done ) &
+client_pids+=($!)
+sleep 3  # the pages loaded and their streams and camera view running
+phase "3-clients"
+images=$(curl -s "http://127.0.0.1:$port/api/state" | jq -r 'first(.. | objects | select(has("camera")) | .camera.frames)' 2>/dev/null || echo "?")
+echo "(camera view frames copied for the dashboard: $images; machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg))"

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include "common/clock.hpp"
+#include "services/monitor/background_thread.hpp"
 
 namespace tweezers::monitor {
 
@@ -41,9 +42,29 @@ bool CameraView::offer(const FrameView& f, std::uint64_t now_ns) noexcept {
   if (f.data == nullptr || f.width <= 0 || f.height <= 0 || bytes > buffer_.size()) return false;
   std::unique_lock lock(frame_mutex_, std::try_to_lock);
   if (!lock.owns_lock() || has_pending_) return false;  // the worker is busy: skip this one
-  std::memcpy(buffer_.data(), f.data, bytes);
+  // Every step-th pixel of every step-th row, no narrower than the view: for a 1280 px
+  // frame the delivery thread reads half the rows and writes a quarter of the frame, and
+  // the worker's area resize does the rest below the pipeline's priority.
+  const int step = std::max(1, f.width / max_width_);
+  const int w = (f.width + step - 1) / step;
+  const int h = (f.height + step - 1) / step;
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* src = f.data + static_cast<std::size_t>(y) *
+                                           static_cast<std::size_t>(step) *
+                                           static_cast<std::size_t>(f.width);
+    std::uint8_t* dst = buffer_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    if (step == 1) {
+      std::memcpy(dst, src, static_cast<std::size_t>(w));
+    } else {
+      for (int x = 0; x < w; ++x)
+        dst[x] = src[static_cast<std::size_t>(x) * static_cast<std::size_t>(step)];
+    }
+  }
   pending_ = f;
   pending_.data = buffer_.data();
+  pending_.width = w;
+  pending_.height = h;
+  pending_step_ = step;
   has_pending_ = true;
   last_copy_ns_.store(now_ns, std::memory_order_relaxed);
   lock.unlock();
@@ -72,11 +93,14 @@ std::shared_ptr<const CameraImage> CameraView::next_after(std::uint64_t after_id
 }
 
 void CameraView::run() {
+  // Encoding is a luxury of the page: it runs only when a core has nothing else to do.
+  lower_this_thread(Background::kIdle);
   std::unique_lock lock(frame_mutex_);
   for (;;) {
     frame_ready_.wait(lock, [this] { return stop_ || has_pending_; });
     if (stop_) return;
     const FrameView f = pending_;
+    const int step = pending_step_;
     lock.unlock();  // the buffer stays ours until has_pending_ is cleared
     OverlayPoints p;
     {
@@ -84,7 +108,7 @@ void CameraView::run() {
       p = overlay_;
     }
     try {
-      encode(f, p);
+      encode(f, p, step);
     } catch (const std::exception&) {
       // An encoder failure loses one picture of a view; the next frame tries again.
     }
@@ -93,15 +117,16 @@ void CameraView::run() {
   }
 }
 
-void CameraView::encode(const FrameView& f, const OverlayPoints& p) {
+void CameraView::encode(const FrameView& f, const OverlayPoints& p, int step) {
   const cv::Mat gray(f.height, f.width, CV_8UC1, const_cast<std::uint8_t*>(f.data));
-  const double scale = f.width > max_width_ ? static_cast<double>(max_width_) / f.width : 1.0;
+  const double resize = f.width > max_width_ ? static_cast<double>(max_width_) / f.width : 1.0;
   cv::Mat small;
-  if (scale < 1.0) {
-    cv::resize(gray, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  if (resize < 1.0) {
+    cv::resize(gray, small, cv::Size(), resize, resize, cv::INTER_AREA);
   } else {
     small = gray;
   }
+  const double scale = resize / step;  // sensor pixels to the view's
   cv::Mat color;
   cv::cvtColor(small, color, cv::COLOR_GRAY2BGR);
   const auto at = [&](double u, double v) {
@@ -120,7 +145,7 @@ void CameraView::encode(const FrameView& f, const OverlayPoints& p) {
   }
   auto image = std::make_shared<CameraImage>();
   std::vector<uchar> jpeg;
-  cv::imencode(".jpg", color, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80});
+  cv::imencode(".jpg", color, jpeg, {cv::IMWRITE_JPEG_QUALITY, 75});
   image->jpeg.assign(jpeg.begin(), jpeg.end());
   image->id = encoded_.load() + 1;
   image->frame_seq = f.seq;

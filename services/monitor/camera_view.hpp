@@ -1,10 +1,11 @@
 #pragma once
 // The dashboard's camera view: at most max_fps frames a second, and only while someone
 // is looking (a JPEG was asked for within the last few seconds), the delivery thread
-// copies a frame out of its loan into a buffer allocated at start-up and hands it to
-// this object's own thread, which downsamples it, draws the tracked target and tip over
-// it and encodes a JPEG. The delivery thread never waits: when the worker is still busy
-// with the previous frame, the new one is skipped.
+// copies a decimated frame (every n-th pixel, no narrower than the view) out of its
+// loan into a buffer allocated at start-up and hands it to this object's own thread
+// (SCHED_IDLE), which resizes it to the view, draws the tracked target and tip over it
+// and encodes one JPEG that every client shares, whatever their number. The delivery thread never
+// waits: when the worker is still busy with the previous frame, the new one is skipped.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -68,7 +69,7 @@ class CameraView {
 
  private:
   void run();
-  void encode(const FrameView& f, const OverlayPoints& p);
+  void encode(const FrameView& f, const OverlayPoints& p, int step);
 
   const std::uint64_t min_interval_ns_;
   const int max_width_;
@@ -79,7 +80,8 @@ class CameraView {
   std::mutex frame_mutex_;  // try-locked by the delivery thread
   std::condition_variable frame_ready_;
   std::vector<std::uint8_t> buffer_;  // allocated once
-  FrameView pending_;                 // data points into buffer_
+  FrameView pending_;                 // data points into buffer_: decimated by pending_step_
+  int pending_step_ = 1;
   bool has_pending_ = false;
   bool stop_ = false;
 

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <initializer_list>
 
-#include "services/monitor/prometheus.hpp"
+#include "services/monitor/miss_json.hpp"
 
 namespace tweezers::monitor {
 
@@ -42,13 +42,13 @@ std::string render_report(const Report& r) {
     j.key("alive_writers").value(t.total.alive_writers);
     j.key("samples_lost").value(t.total.samples_lost).end_object();
   }
-  j.end_array().key("readers").begin_array();
-  // The same series as tweezers_deadline_misses_total.
-  for (const auto& m : reader_misses(r)) {
-    j.begin_object().key("topic").value(m.topic).key("reader").value(m.reader);
-    j.key("missed").value(m.missed).key("cause").value(kCauseNotAttributed).end_object();
-  }
-  j.end_array().key("stages").begin_array();
+  // The same series as tweezers_deadline_misses_total, and the latest misses one by one.
+  j.end_array().key("readers");
+  write_reader_misses(j, r.readers);
+  j.key("misses");
+  write_miss_summary(j, r.misses, 20);
+  j.key("misses_beyond_timer_floor").value(misses_beyond_timer_floor(r.misses));
+  j.key("stages").begin_array();
   for (const auto& s : r.stages) {
     j.begin_object().key("stage").value(s.stage);
     write_summary(j, s.period);

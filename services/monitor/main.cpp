@@ -17,8 +17,11 @@
 #include "services/monitor/config.hpp"
 #include "services/monitor/dashboard.hpp"
 #include "services/monitor/liveliness_log.hpp"
+#include "services/monitor/miss_log.hpp"
 #include "services/monitor/prometheus.hpp"
+#include "services/monitor/reader_misses.hpp"
 #include "services/monitor/report.hpp"
+#include "services/monitor/timer_floor.hpp"
 #include "services/monitor/topics.hpp"
 #include "services/runtime/deadlines.hpp"
 #include "services/runtime/node.hpp"
@@ -100,8 +103,20 @@ int main(int argc, char** argv) {
                dashboard->port());
     }
 
+    // A miss late by no more than the timer floor is the OS's resolution, not the cell's
+    // lateness: measured here, before the monitor's own threads run, as a node's loop
+    // sleeps (300 wake-ups at 1 ms).
+    const monitor::TimerFloor floor =
+        monitor::measure_timer_floor(std::chrono::milliseconds(1), 300);
+    log.info("timer floor: wake-up lateness p50 %.0f us, p99 %.0f us, max %.0f us",
+             static_cast<double>(floor.p50_ns) / 1e3, static_cast<double>(floor.p99_ns) / 1e3,
+             static_cast<double>(floor.max_ns) / 1e3);
+    monitor::MissLog misses(monitor::monitored_topics(), floor.p99_ns);
+    monitor::ReaderMissTable reader_misses;
+
     runtime::Node node(node_options, log);
-    monitor::TopicWatchers watchers(node, config, dashboard ? dashboard->taps() : monitor::Taps{});
+    monitor::TopicWatchers watchers(node, config, misses,
+                                    dashboard ? dashboard->taps() : monitor::Taps{});
     node.start_diagnostics();
     const std::uint64_t start_ns = common::monotonic_ns();
     monitor::ReportBuilder builder(config, start_ns);
@@ -133,6 +148,8 @@ int main(int argc, char** argv) {
         report = builder.build(now, topics, stages, std::move(nodes), stop);
         stages.clear_period();
       });
+      report.misses = misses.summary();
+      report.readers = reader_misses.update(report.misses, report.nodes);
       report.time_base = common::time_base_name(common::process_time_base());
       report.provenance_json = provenance;
       if (dashboard) dashboard->publish(report, monitor::format_prometheus(report));

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <set>
 #include <utility>
 
 namespace tweezers::monitor {
@@ -96,35 +95,40 @@ std::string label(const char* key, std::string_view value) {
   return std::string(key) + "=\"" + escape_label(value) + "\"";
 }
 
-// Deadline misses per topic, reader and cause (reader_misses()). The monitor does not
-// attribute a cause to a miss, so every series says so rather than guessing one.
+// Deadline misses per topic, reader and cause (Report::readers): every cause appears on
+// every reader, at 0 too, so rate() over a cause starts from the reader's first report.
 void write_deadline_misses(Writer& w, const Report& r) {
   w.family("tweezers_deadline_misses_total", "counter",
-           "Requested-deadline misses per topic, reader (node) and cause.");
-  std::string cause = ",";  // appended: GCC 12 warns falsely on "," + std::string
-  cause += label("cause", kCauseNotAttributed);
-  for (const auto& m : reader_misses(r)) {
-    w.sample("tweezers_deadline_misses_total",
-             label("topic", m.topic) + "," + label("reader", m.reader) + cause, m.missed);
+           "Deadline misses per topic, reader (monitor or node) and cause: the monitor's "
+           "readers in deadline periods of arrival gaps, a node's by DDS's count.");
+  for (const auto& m : r.readers) {
+    const std::string where = label("topic", m.topic) + "," + label("reader", m.reader) + ",";
+    for (std::size_t c = 0; c < kMissCauseCount; ++c) {
+      w.sample("tweezers_deadline_misses_total",
+               where + label("cause", miss_cause_name(static_cast<MissCause>(c))), m.by_cause[c]);
+    }
   }
+  w.family("tweezers_deadline_miss_events_total", "counter",
+           "Arrival gaps longer than the deadline at the monitor's readers, per topic and cause.");
+  for (const auto& t : r.misses.topics) {
+    const std::string where = label("topic", t.topic) + ",";
+    for (std::size_t c = 0; c < kMissCauseCount; ++c) {
+      w.sample("tweezers_deadline_miss_events_total",
+               where + label("cause", miss_cause_name(static_cast<MissCause>(c))), t.events[c]);
+    }
+  }
+  w.family("tweezers_deadline_miss_events_within_timer_floor_total", "counter",
+           "Of those, gaps late by no more than the timer floor (not lateness of the cell).");
+  for (const auto& t : r.misses.topics) {
+    w.sample("tweezers_deadline_miss_events_within_timer_floor_total", label("topic", t.topic),
+             t.within_timer_floor);
+  }
+  w.family("tweezers_monitor_timer_floor_seconds", "gauge",
+           "p99 wake-up lateness of the monitor's timers, measured at its start.");
+  w.sample("tweezers_monitor_timer_floor_seconds", "", r.misses.timer_floor_us / 1e6);
 }
 
 }  // namespace
-
-std::vector<ReaderMisses> reader_misses(const Report& r) {
-  std::vector<ReaderMisses> out;
-  std::set<std::pair<std::string, std::string>> seen;
-  const auto add = [&](const std::string& topic, const std::string& reader, std::uint64_t n) {
-    if (seen.emplace(topic, reader).second) out.push_back({topic, reader, n});
-  };
-  for (const auto& t : r.topics) add(t.topic, "monitor", t.total.deadline_missed);
-  for (const auto& n : r.nodes) {
-    for (const auto& t : n.topics) {
-      if (!t.is_writer) add(t.topic, n.node, t.deadline_missed);
-    }
-  }
-  return out;
-}
 
 std::string format_prometheus(const Report& r) {
   Writer w;

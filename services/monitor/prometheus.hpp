@@ -6,27 +6,12 @@
 // latest values.
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "services/monitor/report.hpp"
 
 namespace tweezers::monitor {
 
 std::string format_prometheus(const Report& r);
-
-// The cause label of a deadline miss the monitor has not attributed to anything.
-inline constexpr const char* kCauseNotAttributed = "not_attributed";
-
-// Requested-deadline misses per topic and reader: the monitor's own readers (reader
-// "monitor"), then every node's readers from its system/diagnostics. One entry per
-// (topic, reader): the monitor's own diagnostics repeat its readers' counts, and a
-// series must not appear twice.
-struct ReaderMisses {
-  std::string topic;
-  std::string reader;
-  std::uint64_t missed = 0;
-};
-std::vector<ReaderMisses> reader_misses(const Report& r);
 
 // Escapes a label value: backslash, double quote and newline.
 std::string escape_label(std::string_view value);

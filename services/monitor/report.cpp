@@ -1,8 +1,10 @@
 #include "services/monitor/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "common/json.hpp"
+#include "services/monitor/miss_json.hpp"
 
 namespace tweezers::monitor {
 
@@ -16,6 +18,16 @@ LatencySummary summarize(const LatencyHistogram& h) noexcept {
   s.max_us = static_cast<double>(h.max()) / 1e3;
   s.sum_s = h.sum() / 1e9;
   return s;
+}
+
+std::uint64_t misses_beyond_timer_floor(const MissSummary& m) noexcept {
+  std::uint64_t n = 0;
+  for (const auto& t : m.topics) {
+    std::uint64_t events = 0;
+    for (const auto e : t.events) events += e;
+    n += events - std::min(events, t.within_timer_floor);
+  }
+  return n;
 }
 
 NodeTopicHealth split_endpoint(const std::string& name) {
@@ -142,6 +154,13 @@ std::string to_json(const Report& r) {
     j.end_object().end_object();
   }
   j.end_array();
+  // The latest misses one by one: the last 16 per line, and every one the log keeps in
+  // the final report.
+  j.key("deadline_misses_beyond_timer_floor").value(misses_beyond_timer_floor(r.misses));
+  j.key("misses");
+  write_miss_summary(j, r.misses, r.final ? r.misses.recent.size() : 16);
+  j.key("readers");
+  write_reader_misses(j, r.readers);
   if (!r.provenance_json.empty()) j.key("provenance").raw(r.provenance_json);
   j.end_object();
   return j.str();
@@ -175,6 +194,19 @@ std::string format_table(const Report& r) {
                   s.stage.c_str(), static_cast<unsigned long long>(s.period.count), s.period.p50_us,
                   s.period.p99_us, s.period.max_us, s.total.p99_us, s.total.max_us,
                   static_cast<unsigned long long>(s.invalid));
+    out += line;
+  }
+  std::snprintf(line, sizeof line, "\n%-20s %12s %14s %12s %12s  (timer floor %.0f us)\n",
+                "misses by cause", "writer_late", "delivery_late", "reader_busy", "unexplained",
+                r.misses.timer_floor_us);
+  out += line;
+  for (const auto& t : r.misses.topics) {
+    const auto at = [&](MissCause c) {
+      return static_cast<unsigned long long>(t.events[static_cast<std::size_t>(c)]);
+    };
+    std::snprintf(line, sizeof line, "%-20s %12llu %14llu %12llu %12llu\n", t.topic.c_str(),
+                  at(MissCause::kWriterLate), at(MissCause::kDeliveryLate),
+                  at(MissCause::kReaderBusy), at(MissCause::kUnexplained));
     out += line;
   }
   std::snprintf(line, sizeof line, "\n%-16s %7s %10s %9s %10s %10s  %s\n", "node", "age s",

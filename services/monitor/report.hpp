@@ -11,6 +11,8 @@
 
 #include "services/monitor/config.hpp"
 #include "services/monitor/deadline.hpp"
+#include "services/monitor/miss_log.hpp"
+#include "services/monitor/reader_misses.hpp"
 #include "services/monitor/stages.hpp"
 
 namespace tweezers::monitor {
@@ -105,7 +107,14 @@ struct Report {
   std::vector<TopicReport> topics;
   std::vector<StageReport> stages;
   std::vector<NodeReport> nodes;
+  // Every deadline miss of the monitor's readers, attributed; and per topic, reader and
+  // cause, the nodes' readers too (filled by the report loop).
+  MissSummary misses;
+  std::vector<ReaderMisses> readers;
 };
+
+// Misses late by more than the timer floor, over all topics: the figure of real lateness.
+std::uint64_t misses_beyond_timer_floor(const MissSummary& m) noexcept;
 
 class ReportBuilder {
  public:

@@ -1,6 +1,8 @@
 #include "services/monitor/topics.hpp"
 #include "services/runtime/observer.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 
 #include "common/clock.hpp"
@@ -45,6 +47,23 @@ NodeReport node_report(const msgs::Diagnostics& d, std::uint64_t received_ns) {
   return n;
 }
 
+// The DDS reception time (CLOCK_REALTIME) on the process's time base, by its age at
+// taken_ns; 0 when it is not stamped or not plausible (a step of the wall clock).
+std::uint64_t received_on_time_base(const eprosima::fastdds::dds::SampleInfo& info,
+                                    std::uint64_t taken_ns) noexcept {
+  const std::int64_t received = info.reception_timestamp.to_ns();
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  const std::int64_t age =
+      static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000LL + now.tv_nsec - received;
+  constexpr std::int64_t kPlausibleNs = 10'000'000'000LL;
+  if (received <= 0 || age < 0 || age > kPlausibleNs ||
+      static_cast<std::uint64_t>(age) >= taken_ns) {
+    return 0;
+  }
+  return taken_ns - static_cast<std::uint64_t>(age);
+}
+
 }  // namespace
 
 template <class PST, class OnSample>
@@ -66,15 +85,21 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   w->topic = topic;
   w->health = &reader->health();
   w->gaps = GapTracker(d != nullptr ? d->deadline_ns : 0);
+  w->miss_index = misses_.index_of(topic);
   Watch* raw = w.get();
   const int batch = depth.value_or(8);
   // Read in the delivery thread: one wake-up per sample instead of two (the monitor
-  // shares the pipeline's CPUs). Arrival is stamped as the sample is taken.
+  // shares the pipeline's CPUs). Arrival is stamped as the sample is taken, and again
+  // once the monitor is done with it (a miss's cause: the reader busy).
   w->callback = reader->on_data([this, reader = reader.get(), raw, on_sample, batch] {
     while (reader->take_loaned(
-               [&](const Sample& s, const auto&) {
-                 arrived(*raw, common::monotonic_ns());
-                 on_sample(s);
+               [&](const Sample& s, const eprosima::fastdds::dds::SampleInfo& info) {
+                 SampleStamps t;
+                 t.taken_ns = common::monotonic_ns();
+                 t.received_ns = received_on_time_base(info, t.taken_ns);
+                 t.written_ns = on_sample(s);
+                 t.done_ns = common::monotonic_ns();
+                 arrived(*raw, t);
                },
                batch) == batch) {
     }
@@ -82,8 +107,9 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
   watches_.push_back(std::move(w));
 }
 
-TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config, const Taps& taps)
-    : config_(config), taps_(taps) {
+TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config, MissLog& misses,
+                             const Taps& taps)
+    : config_(config), misses_(misses), taps_(taps) {
   const int depth = config.reader_depth;
   // Frames keep the profile's depth: each held frame may be 1.3 MB off data-sharing.
   watch<msgs::FramePubSubType>(node, topics::kFrame, Role::kFrames, std::nullopt,
@@ -92,6 +118,7 @@ TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config, c
                                  if (taps_.frame) taps_.frame(f);
                                  std::lock_guard lock(stages_mutex_);
                                  stages_.on_frame(t);
+                                 return t.frame_pub_ns;
                                });
   watch<msgs::FeaturesPubSubType>(node, topics::kFeatures, Role::kFeatures, depth,
                                   [this](const msgs::Features& f) {
@@ -99,32 +126,40 @@ TopicWatchers::TopicWatchers(runtime::Node& node, const MonitorConfig& config, c
                                     if (taps_.features) taps_.features(f);
                                     std::lock_guard lock(stages_mutex_);
                                     stages_.on_features(t);
+                                    return t.features_pub_ns;
                                   });
   watch<msgs::JointCommandPubSubType>(node, topics::kJointCommand, Role::kCommand, depth,
                                       [this](const msgs::JointCommand& c) {
                                         const TraceStamps t = stamps_of(c.trace());
                                         std::lock_guard lock(stages_mutex_);
                                         stages_.on_command(t);
+                                        return t.command_pub_ns;
                                       });
   watch<msgs::JointStatePubSubType>(node, topics::kJointState, Role::kState, depth,
                                     [this](const msgs::JointState& s) {
                                       const TraceStamps t = stamps_of(s.last_applied());
                                       std::lock_guard lock(stages_mutex_);
                                       stages_.on_applied(t);
+                                      return static_cast<std::uint64_t>(s.stamp_ns());
                                     });
   watch<msgs::ServoStatusPubSubType>(node, topics::kServoStatus, Role::kStatus, depth,
                                      [this](const msgs::ServoStatus& s) {
                                        if (taps_.servo_status) taps_.servo_status(s);
+                                       return static_cast<std::uint64_t>(s.stamp_ns());
                                      });
-  watch<msgs::GroundTruthPubSubType>(node, topics::kGroundTruth, Role::kStatus, depth,
-                                     [this](const msgs::GroundTruth& g) {
-                                       if (taps_.ground_truth) taps_.ground_truth(g);
-                                     });
+  watch<msgs::GroundTruthPubSubType>(
+      node, topics::kGroundTruth, Role::kStatus, depth, [this](const msgs::GroundTruth& g) {
+        misses_.on_trial(g.trial_id(), g.outcome() == msgs::OUTCOME_RUNNING,
+                         common::monotonic_ns());
+        if (taps_.ground_truth) taps_.ground_truth(g);
+        return std::uint64_t{0};
+      });
   watch<msgs::DiagnosticsPubSubType>(node, topics::kDiagnostics, Role::kDiagnostics, depth,
                                      [this](const msgs::Diagnostics& d) {
                                        NodeReport n = node_report(d, common::monotonic_ns());
                                        std::lock_guard lock(nodes_mutex_);
                                        nodes_[n.node] = std::move(n);
+                                       return static_cast<std::uint64_t>(d.stamp_ns());
                                      });
 }
 
@@ -132,9 +167,13 @@ TopicWatchers::~TopicWatchers() {
   for (auto& w : watches_) w->callback.clear();
 }
 
-void TopicWatchers::arrived(Watch& w, std::uint64_t now_ns) {
+void TopicWatchers::arrived(Watch& w, SampleStamps stamps) {
   std::lock_guard lock(w.mutex);
-  w.gaps.on_sample(now_ns);
+  w.gaps.on_sample(stamps.taken_ns);
+  if (const auto miss = attribute_gap(w.last, stamps, w.gaps.deadline_ns())) {
+    misses_.record(w.miss_index, *miss);
+  }
+  w.last = stamps;
 }
 
 std::vector<TopicInput> TopicWatchers::topics() {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "services/monitor/config.hpp"
+#include "services/monitor/miss_log.hpp"
 #include "services/monitor/report.hpp"
 #include "services/monitor/stages.hpp"
 #include "services/monitor/taps.hpp"
@@ -21,8 +22,11 @@ namespace tweezers::monitor {
 
 class TopicWatchers {
  public:
-  // taps (may be empty) also receive the samples; they must outlive this object.
-  TopicWatchers(runtime::Node& node, const MonitorConfig& config, const Taps& taps = {});
+  // Every gap longer than a topic's deadline goes to misses, attributed; sim/ground_truth
+  // gives it the trials' times. taps (may be empty) also receive the samples. Both must
+  // outlive this object.
+  TopicWatchers(runtime::Node& node, const MonitorConfig& config, MissLog& misses,
+                const Taps& taps = {});
   ~TopicWatchers();
   TopicWatchers(const TopicWatchers&) = delete;
   TopicWatchers& operator=(const TopicWatchers&) = delete;
@@ -39,14 +43,18 @@ class TopicWatchers {
     const runtime::TopicHealth* health = nullptr;
     std::mutex mutex;
     GapTracker gaps;
+    std::size_t miss_index = 0;      // in MissLog
+    SampleStamps last;               // the previous sample's, for the next gap's cause
     runtime::DataCallback callback;  // declared last in Watch: stopped first
   };
   template <class PST, class OnSample>
   void watch(runtime::Node& node, const std::string& topic, runtime::Role role,
              std::optional<int> depth, OnSample on_sample);
-  void arrived(Watch& w, std::uint64_t now_ns);
+  // on_sample returns the writer's stamp of the sample (0: none).
+  void arrived(Watch& w, SampleStamps stamps);
 
   const MonitorConfig& config_;
+  MissLog& misses_;
   const Taps taps_;
   std::vector<std::shared_ptr<void>> readers_;  // type-erased runtime::Reader<...>
   // After readers_, so the watches' callbacks stop before any reader goes.

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/clock.hpp"
+#include "services/monitor/background_thread.hpp"
 #include "services/monitor/web_assets.hpp"
 
 namespace tweezers::monitor {
@@ -34,6 +35,24 @@ std::uint64_t parse_id(const std::string& text) {
   return id;
 }
 
+// httplib's pool, its threads at nice 19: a client is served from what the pipeline
+// leaves of the cores.
+class BackgroundPool : public httplib::TaskQueue {
+ public:
+  explicit BackgroundPool(std::size_t threads) : pool_(threads) {}
+  void enqueue(std::function<void()> fn) override {
+    pool_.enqueue([fn = std::move(fn)] {
+      thread_local const bool lowered = lower_this_thread(Background::kNice19);
+      (void)lowered;
+      fn();
+    });
+  }
+  void shutdown() override { pool_.shutdown(); }
+
+ private:
+  httplib::ThreadPool pool_;
+};
+
 struct StreamCursor {
   bool first = true;
   DashboardState::Versions seen;
@@ -54,7 +73,7 @@ WebServer::WebServer(const std::string& bind_address, int port, const DashboardS
   if (port < 0 || port > 65535 || inet_pton(AF_INET, bind_address.c_str(), &addr) != 1) {
     throw std::runtime_error("http endpoint " + where + ": not an IPv4 address and port");
   }
-  server_->new_task_queue = [] { return new httplib::ThreadPool(kThreads); };
+  server_->new_task_queue = [] { return new BackgroundPool(kThreads); };
   // httplib's default is SO_REUSEPORT, with which a second monitor on the same port
   // would share it silently; SO_REUSEADDR alone lets a restart rebind but refuses that.
   server_->set_socket_options([](int sock) {
@@ -74,7 +93,10 @@ WebServer::WebServer(const std::string& bind_address, int port, const DashboardS
     port_ = -1;
   }
   if (port_ <= 0) throw std::runtime_error("http endpoint " + where + ": cannot listen");
-  thread_ = std::thread([this] { server_->listen_after_bind(); });
+  thread_ = std::thread([this] {
+    lower_this_thread(Background::kNice19);
+    server_->listen_after_bind();
+  });
   // httplib's stop() does nothing until its loop runs: wait for it, so that a server
   // destroyed at once still stops.
   for (int i = 0; i < 5000 && !server_->is_running(); ++i) {

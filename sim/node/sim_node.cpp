@@ -617,7 +617,10 @@ class SimNode {
           hold_if_silent(monotonic_ns());
           watch_servo_status();
           if (trial_over()) {
+            // The trial's last tick still streams, as an idle one: a tick without a
+            // joint state (and a frame) was a deadline miss at every boundary.
             finish_trial();
+            out = snapshot(frame_tick ? FrameKind::kIdle : FrameKind::kStateOnly);
           } else {
             out = snapshot(frame_tick ? FrameKind::kTrial : FrameKind::kStateOnly);
           }

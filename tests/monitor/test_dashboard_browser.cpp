@@ -170,7 +170,11 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
     EXPECT_EQ(c2.errors, 0) << dom_text(*later, "script-errors");
     EXPECT_EQ(browser->script_errors(), "");
     EXPECT_NE(later->find(">camera/frame<"), std::string::npos);
-    EXPECT_NE(later->find("not attributed"), std::string::npos);
+    // Misses come with their causes, and the figure of real lateness with the timer floor
+    // it is checked against.
+    EXPECT_EQ(later->find("not attributed"), std::string::npos);
+    EXPECT_NE(dom_text(*later, "timer-floor"), "–") << "no timer floor on the page";
+    EXPECT_NE(dom_text(*later, "misses-real"), "");
     EXPECT_NE(dom_text(*later, "strategy"), "–") << "no servo/status on the page";
   }
 

@@ -46,6 +46,14 @@ m::Report sample_report() {
   n.topics.push_back({"camera/frame", false, 6000, 3, 0, 1, 0, 0});
   n.counters.emplace_back("frames_dropped", 4);
   r.nodes.push_back(n);
+  // The monitor's reader of vision/features: 10 periods in writer-late gaps, one in a
+  // reader-busy gap within the timer floor.
+  m::MissLog log({"vision/features"}, 100'000);
+  log.record(0, {1'000'000, 42'000'000, 10, 38'000'000, m::MissCause::kWriterLate});
+  log.record(0, {60'000'000, 4'050'000, 1, 50'000, m::MissCause::kReaderBusy});
+  r.misses = log.summary();
+  // The tracker's 3 misses came before the monitor's first look: unexplained.
+  r.readers = m::ReaderMissTable{}.update(r.misses, r.nodes);
   return r;
 }
 
@@ -98,9 +106,17 @@ TEST(Prometheus, CarriesTheFiguresOfTheReport) {
            "tweezers_node_loop_lateness_seconds_count{node=\"trac\\\"ker\"} 60\n",
            "# TYPE tweezers_deadline_misses_total counter\n",
            "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
-           "cause=\"not_attributed\"} 12\n",
+           "cause=\"writer_late\"} 10\n",
+           "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
+           "cause=\"reader_busy\"} 1\n",
+           "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
+           "cause=\"delivery_late\"} 0\n",
            "tweezers_deadline_misses_total{topic=\"camera/frame\",reader=\"trac\\\"ker\","
-           "cause=\"not_attributed\"} 3\n",
+           "cause=\"unexplained\"} 3\n",
+           "tweezers_deadline_miss_events_total{topic=\"vision/features\",cause=\"writer_late\"} "
+           "1\n",
+           "tweezers_deadline_miss_events_within_timer_floor_total{topic=\"vision/features\"} 1\n",
+           "tweezers_monitor_timer_floor_seconds 0.0001\n",
            "tweezers_node_loop_overruns_total{node=\"trac\\\"ker\"} 2\n",
            "tweezers_node_topic_deadline_missed_total{node=\"trac\\\"ker\",topic=\"camera/frame\","
            "endpoint=\"reader\"} 3\n",
@@ -118,13 +134,15 @@ TEST(Prometheus, EachMissSeriesAppearsOnce) {
   self.node = "monitor";
   self.topics.push_back({"vision/features", false, 6000, 12, 0, 1, 0, 0});
   r.nodes.push_back(self);
+  r.readers = m::ReaderMissTable{}.update(r.misses, r.nodes);
   const std::string text = m::format_prometheus(r);
   const std::string series =
-      "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\",";
+      "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
+      "cause=\"writer_late\"}";
   const auto first = text.find(series);
   ASSERT_NE(first, std::string::npos);
   EXPECT_EQ(text.find(series, first + 1), std::string::npos) << text;
-  EXPECT_EQ(m::reader_misses(r).size(), 2u);
+  EXPECT_EQ(r.readers.size(), 2u);
 }
 
 TEST(Prometheus, NoQuantileOrSummaryIsLeft) {

@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 extern char** environ;
 namespace fs = std::filesystem;
 
@@ -154,7 +156,7 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
         "# TYPE tweezers_stage_latency_seconds histogram",
         "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.001\"}",
         "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
-        "cause=\"not_attributed\"}",
+        "cause=\"delivery_late\"}",
         "tweezers_node_loop_overruns_total{node=\"test-publisher\"}"}) {
     EXPECT_NE(metrics.find(name), std::string::npos) << name;
   }
@@ -239,6 +241,39 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
 
   // The publisher's own diagnostics reached the monitor.
   EXPECT_NE(summary.find("\"node\":\"test-publisher\""), std::string::npos) << summary;
+
+  // Every miss attributed from the stamps: in the pause the writer's stamps stop, so at
+  // least the 48 periods above are the writer's; the causes add up to the arrival-gap
+  // count, and none is left unexplained (every sample is stamped, on one clock).
+  const auto report = nlohmann::json::parse(summary.substr(summary.rfind("{\"stamp_ns\"")));
+  const auto& misses = report.at("misses");
+  EXPECT_GE(misses.at("timer_floor_us").get<double>(), 0.0);
+  for (const auto& t : misses.at("topics")) {
+    const std::string topic = t.at("topic").get<std::string>();
+    const auto& periods = t.at("periods");
+    std::uint64_t sum = 0;
+    for (const auto& [cause, n] : periods.items()) sum += n.get<std::uint64_t>();
+    const std::string gaps = object_with(summary, "\"topic\":\"" + topic + "\"");
+    EXPECT_EQ(static_cast<double>(sum), number(gaps, "gap_missed")) << topic << " " << t.dump();
+    EXPECT_EQ(periods.at("unexplained").get<int>(), 0) << topic << " " << t.dump();
+    if (topic == "vision/features" || topic == "hand/joint_state" || topic == "camera/frame") {
+      EXPECT_GE(periods.at("writer_late").get<int>(), 48) << topic << " " << t.dump();
+    }
+    std::printf("misses by cause at the monitor, %s: %s\n", topic.c_str(), periods.dump().c_str());
+  }
+  bool pause_seen = false;
+  for (const auto& e : misses.at("recent")) {
+    if (e.at("topic") == "vision/features" && e.at("gap_ms").get<double>() >= 195.0) {
+      pause_seen = true;
+      EXPECT_EQ(e.at("cause").get<std::string>(), "writer_late") << e.dump();
+      EXPECT_FALSE(e.at("within_timer_floor").get<bool>()) << e.dump();
+    }
+  }
+  EXPECT_TRUE(pause_seen) << misses.dump();
+  // The same in /metrics, per topic, reader and cause.
+  EXPECT_NE(metrics.find("tweezers_deadline_misses_total{topic=\"vision/features\","
+                         "reader=\"monitor\",cause=\"writer_late\"}"),
+            std::string::npos);
 }
 
 // The two processes under tweezers-launch: the launch file's domain (overridden on the

@@ -44,6 +44,10 @@ m::Report report_at(double uptime_s, double rate_hz, std::uint64_t missed) {
   n.node = "tracker";
   n.topics.push_back({"camera/frame", false, 100, 7, 0, 1, 0, 0});
   r.nodes.push_back(n);
+  m::MissLog log({"vision/features"}, 0);
+  log.record(0, {1'000'000, 9'000'000, 1, 3'000'000, m::MissCause::kDeliveryLate});
+  r.misses = log.summary();
+  r.readers = m::ReaderMissTable{}.update(r.misses, r.nodes);
   return r;
 }
 
@@ -73,11 +77,19 @@ TEST(DashboardState, KeepsABoundedHistoryAndTheLatestReport) {
   const std::string report = state.report_json();
   EXPECT_EQ(nlohmann::json::parse(report).at("point").at("rate_hz").at(0).get<double>(), 500.0)
       << report;
-  // Per-reader misses, the monitor's and each node's, with no cause made up.
-  EXPECT_NE(report.find("{\"topic\":\"camera/frame\",\"reader\":\"tracker\",\"missed\":7,"
-                        "\"cause\":\"not_attributed\"}"),
-            std::string::npos)
-      << report;
+  // Per-reader misses by cause, the monitor's and each node's (the tracker's before the
+  // monitor's first look: unexplained), and the monitor's misses one by one.
+  const auto parsed = nlohmann::json::parse(report);
+  const auto& readers = parsed.at("readers");
+  ASSERT_EQ(readers.size(), 2u) << report;
+  EXPECT_EQ(readers[0].at("causes").at("delivery_late").get<int>(), 1) << report;
+  EXPECT_EQ(readers[1].at("reader").get<std::string>(), "tracker") << report;
+  EXPECT_EQ(readers[1].at("missed").get<int>(), 7) << report;
+  EXPECT_EQ(readers[1].at("causes").at("unexplained").get<int>(), 7) << report;
+  const auto& recent = parsed.at("misses").at("recent");
+  ASSERT_EQ(recent.size(), 1u) << report;
+  EXPECT_EQ(recent[0].at("cause").get<std::string>(), "delivery_late") << report;
+  EXPECT_EQ(recent[0].at("topic").get<std::string>(), "vision/features") << report;
   EXPECT_NE(report.find("\"buckets\":[0,0,0,1,2,0,0,0,0,0,0,0]"), std::string::npos) << report;
 }
 

@@ -178,6 +178,30 @@ function renderStages() {
   }
 }
 
+// The monitor's latest misses one by one, newest first, in their trial's time.
+function renderMisses() {
+  const m = view.report.misses;
+  if (!m) return;
+  $('timer-floor').textContent = fmt(m.timer_floor_us, 0);
+  $('misses-real').textContent = String(view.report.misses_beyond_timer_floor);
+  const when = e => {
+    if (e.in_trial) return 'trial ' + e.trial_id + ' +' + fmt(e.since_trial_start_ms, 1) + ' ms';
+    if (e.since_trial_stop_ms >= 0) return 'after trial ' + e.trial_id + ' stop +' + fmt(e.since_trial_stop_ms, 1) + ' ms';
+    return e.trial_id ? 'trial ' + e.trial_id + ' starting' : 'before any trial';
+  };
+  const rows = m.recent.slice().reverse().map(e => {
+    const tr = document.createElement('tr');
+    cell(tr, when(e));
+    cell(tr, e.topic);
+    cell(tr, e.reader);
+    cell(tr, e.cause.replace(/_/g, ' '), 'cause');
+    cell(tr, fmt(e.gap_ms, 2), 'num');
+    cell(tr, fmt(e.excess_us, 0), 'num' + (e.within_timer_floor ? '' : ' warn'));
+    return tr;
+  });
+  $('miss-events').replaceChildren(...rows);
+}
+
 function renderReaders() {
   const readers = view.report.readers.slice().sort((a, b) => b.missed - a.missed);
   const rows = readers.map(r => {
@@ -185,10 +209,13 @@ function renderReaders() {
     cell(tr, r.topic);
     cell(tr, r.reader);
     cell(tr, String(r.missed), 'num' + (r.missed > 0 ? ' warn' : ''));
-    cell(tr, r.cause === 'not_attributed' ? 'not attributed' : r.cause, 'cause');
+    const causes = Object.entries(r.causes || {}).filter(([, n]) => n > 0)
+      .map(([c, n]) => c.replace(/_/g, ' ') + ' ' + n);
+    cell(tr, causes.length ? causes.join(' · ') : '–', 'cause');
     return tr;
   });
   $('readers').replaceChildren(...rows);
+  renderMisses();
   const nodes = view.report.nodes.map(n => {
     const tr = document.createElement('tr');
     cell(tr, n.node);
