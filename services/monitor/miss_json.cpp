@@ -39,6 +39,12 @@ void write_miss_summary(common::JsonWriter& j, const MissSummary& m, std::size_t
     j.key("periods");
     write_by_cause(j, t.periods);
     j.key("within_timer_floor").value(t.within_timer_floor).key("in_trial").value(t.in_trial);
+    j.key("longest");
+    if (t.longest.periods > 0) {
+      write_event(j, m, t.longest);
+    } else {
+      j.null();
+    }
     j.end_object();
   }
   j.end_array().key("recent").begin_array();

@@ -12,7 +12,8 @@
 namespace tweezers::monitor {
 
 // An object: reader, timer floor, events, per topic {events, periods} by cause, events
-// within the floor and in trials, and the latest recent_max misses (oldest first).
+// within the floor and in trials and the longest one, and the latest recent_max misses
+// (oldest first).
 void write_miss_summary(common::JsonWriter& j, const MissSummary& m, std::size_t recent_max);
 // An array of {topic, reader, missed, causes: {cause: periods}}.
 void write_reader_misses(common::JsonWriter& j, const std::vector<ReaderMisses>& readers);

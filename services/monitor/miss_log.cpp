@@ -17,7 +17,11 @@ double ms_between(std::uint64_t earlier, std::uint64_t later) noexcept {
 MissLog::MissLog(std::vector<std::string> topics, std::uint64_t timer_floor_ns,
                  std::size_t recent_capacity)
     : timer_floor_ns_(timer_floor_ns), ring_(std::max<std::size_t>(1, recent_capacity)) {
-  for (auto& t : topics) topics_.push_back({std::move(t), {}, {}, 0, 0});
+  for (auto& t : topics) {
+    TopicMisses m;
+    m.topic = std::move(t);
+    topics_.push_back(std::move(m));
+  }
 }
 
 void MissLog::on_trial(std::uint64_t trial_id, bool running, std::uint64_t now_ns) noexcept {
@@ -56,6 +60,7 @@ void MissLog::record(std::size_t topic, const GapMiss& miss) noexcept {
   if (e.in_trial) ++t.in_trial;
   e.since_start_ms = ms_between(trial_start_ns_, miss.expired_ns);
   e.since_stop_ms = ms_between(trial_stop_ns_, miss.expired_ns);
+  if (e.gap_ms > t.longest.gap_ms) t.longest = e;
   ring_[next_] = e;
   next_ = (next_ + 1) % ring_.size();
   ++events_;

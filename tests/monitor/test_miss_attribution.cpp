@@ -154,13 +154,19 @@ TEST(MissLog, PutsEachMissInItsTrialsTime) {
 
 TEST(MissLog, KeepsTheLatestAndCountsThemAll) {
   m::MissLog log({"camera/frame"}, 0, 2);
-  for (int i = 0; i < 5; ++i) log.record(0, miss_at(kT0 + i * kMs, MissCause::kDeliveryLate));
+  for (int i = 0; i < 5; ++i) {
+    log.record(0, miss_at(kT0 + static_cast<std::uint64_t>(i) * kMs, MissCause::kDeliveryLate,
+                          (i == 1 ? 9 : 1) * kMs));
+  }
   log.record(9, miss_at(kT0, MissCause::kDeliveryLate));  // not a logged topic: ignored
   const m::MissSummary s = log.summary();
   EXPECT_EQ(s.events_total, 5u);
   ASSERT_EQ(s.recent.size(), 2u);
   EXPECT_EQ(s.recent[0].expired_ns, kT0 + 3 * kMs);
   EXPECT_EQ(s.recent[1].expired_ns, kT0 + 4 * kMs);
+  // The longest stays after it has left the recent ones.
+  EXPECT_EQ(s.topics[0].longest.expired_ns, kT0 + kMs);
+  EXPECT_DOUBLE_EQ(s.topics[0].longest.gap_ms, 15.0);
   EXPECT_EQ(log.index_of("camera/frame"), 0u);
   EXPECT_EQ(log.index_of("nope"), 1u);
 }

@@ -80,13 +80,13 @@ TEST(DashboardState, KeepsABoundedHistoryAndTheLatestReport) {
   // Per-reader misses by cause, the monitor's and each node's (the tracker's before the
   // monitor's first look: unexplained), and the monitor's misses one by one.
   const auto parsed = nlohmann::json::parse(report);
-  const auto& readers = parsed.at("readers");
+  const auto& readers = parsed.at("report").at("readers");
   ASSERT_EQ(readers.size(), 2u) << report;
   EXPECT_EQ(readers[0].at("causes").at("delivery_late").get<int>(), 1) << report;
   EXPECT_EQ(readers[1].at("reader").get<std::string>(), "tracker") << report;
   EXPECT_EQ(readers[1].at("missed").get<int>(), 7) << report;
   EXPECT_EQ(readers[1].at("causes").at("unexplained").get<int>(), 7) << report;
-  const auto& recent = parsed.at("misses").at("recent");
+  const auto& recent = parsed.at("report").at("misses").at("recent");
   ASSERT_EQ(recent.size(), 1u) << report;
   EXPECT_EQ(recent[0].at("cause").get<std::string>(), "delivery_late") << report;
   EXPECT_EQ(recent[0].at("topic").get<std::string>(), "vision/features") << report;
