@@ -59,16 +59,19 @@ clients_ticks() {
   done
   echo "$sum"
 }
-uptime_now() { tail -1 "$work/monitor.jsonl" | jq -r '.uptime_s'; }
+# The monitor appends a line per second: the last one may be half written, so every read
+# skips lines that do not parse.
+last_report() { tail -n 3 "$work/monitor.jsonl" | jq -R -c 'fromjson? // empty' | tail -1; }
+uptime_now() { last_report | jq -r '.uptime_s'; }
 # The median of the monitor's per-second end-to-end p99s after uptime $1.
 monitor_p99() {
-  jq -r --argjson after "$1" 'select(.uptime_s > $after) | .stages[]
+  jq -R -r --argjson after "$1" 'fromjson? // empty | select(.uptime_s > $after) | .stages[]
       | select(.stage == "end_to_end") | .period | select(.count > 0) | .p99_us' \
     "$work/monitor.jsonl" | sort -n | awk '{ p[n++] = $1 } END { print n ? p[int((n - 1) / 2)] : "-" }'
 }
 # The monitor's attributed misses (events) per cause, summed over topics, at this moment.
 miss_counts() {
-  tail -1 "$work/monitor.jsonl" | jq -c '[.misses.topics[].events] | reduce .[] as $e ({};
+  last_report | jq -c '[.misses.topics[].events] | reduce .[] as $e ({};
       reduce ($e | keys[]) as $k (.; .[$k] += $e[$k]))'
 }
 

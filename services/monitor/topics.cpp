@@ -47,21 +47,33 @@ NodeReport node_report(const msgs::Diagnostics& d, std::uint64_t received_ns) {
   return n;
 }
 
-// The DDS reception time (CLOCK_REALTIME) on the process's time base, by its age at
-// taken_ns; 0 when it is not stamped or not plausible (a step of the wall clock).
-std::uint64_t received_on_time_base(const eprosima::fastdds::dds::SampleInfo& info,
-                                    std::uint64_t taken_ns) noexcept {
+std::int64_t realtime_ns() noexcept {
+  timespec t{};
+  clock_gettime(CLOCK_REALTIME, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000LL + t.tv_nsec;
+}
+
+// The DDS reception time (CLOCK_REALTIME) on the process's time base; 0 when it is not
+// stamped or not plausible (a step of the wall clock). The two clocks are read between
+// two reads of the time base, and again if the thread was preempted in between, so the
+// mapping is off by at most a few microseconds, not by a preemption.
+std::uint64_t received_on_time_base(const eprosima::fastdds::dds::SampleInfo& info) noexcept {
   const std::int64_t received = info.reception_timestamp.to_ns();
-  timespec now{};
-  clock_gettime(CLOCK_REALTIME, &now);
-  const std::int64_t age =
-      static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000LL + now.tv_nsec - received;
-  constexpr std::int64_t kPlausibleNs = 10'000'000'000LL;
-  if (received <= 0 || age < 0 || age > kPlausibleNs ||
-      static_cast<std::uint64_t>(age) >= taken_ns) {
-    return 0;
+  if (received <= 0) return 0;
+  constexpr std::uint64_t kTightNs = 20'000;
+  std::uint64_t before = 0, after = 0;
+  std::int64_t wall = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    before = common::monotonic_ns();
+    wall = realtime_ns();
+    after = common::monotonic_ns();
+    if (after - before <= kTightNs) break;
   }
-  return taken_ns - static_cast<std::uint64_t>(age);
+  const std::uint64_t now = before + (after - before) / 2;
+  const std::int64_t age = wall - received;
+  constexpr std::int64_t kPlausibleNs = 10'000'000'000LL;
+  if (age < 0 || age > kPlausibleNs || static_cast<std::uint64_t>(age) >= now) return 0;
+  return now - static_cast<std::uint64_t>(age);
 }
 
 }  // namespace
@@ -96,7 +108,7 @@ void TopicWatchers::watch(runtime::Node& node, const std::string& topic, Role ro
                [&](const Sample& s, const eprosima::fastdds::dds::SampleInfo& info) {
                  SampleStamps t;
                  t.taken_ns = common::monotonic_ns();
-                 t.received_ns = received_on_time_base(info, t.taken_ns);
+                 t.received_ns = std::min(received_on_time_base(info), t.taken_ns);
                  t.written_ns = on_sample(s);
                  t.done_ns = common::monotonic_ns();
                  arrived(*raw, t);
