@@ -62,7 +62,7 @@ clients_ticks() {
 # The monitor appends a line per second: the last one may be half written, so every read
 # skips lines that do not parse.
 last_report() { tail -n 3 "$work/monitor.jsonl" | jq -R -c 'fromjson? // empty' | tail -1; }
-uptime_now() { last_report | jq -r '.uptime_s'; }
+uptime_now() { last_report | jq -r '.uptime_s // 0'; }
 # The median of the monitor's per-second end-to-end p99s after uptime $1.
 monitor_p99() {
   jq -R -r --argjson after "$1" 'fromjson? // empty | select(.uptime_s > $after) | .stages[]
@@ -83,9 +83,11 @@ phase() {  # name
   c0=$(ticks_of "$monitor_pid")
   k0=$(clients_ticks)
   local start=$SECONDS
-  "$build/bin/tweezers-trials" --attach --realtime --json --scenario plane_slide \
-    --duration "$seconds" --trial-timeout 10 --domain "$domain" --out "$work/trials-$name" \
-    > "$work/trials-$name.json" 2> "$work/trials-$name.log" || {
+  # No matplotlib figures (minutes on a loaded machine): the runner's OpenCV previews.
+  TWEEZERS_PLOT_SCRIPT=/nonexistent/plot_trials.py \
+    "$build/bin/tweezers-trials" --attach --realtime --json --scenario plane_slide \
+      --duration "$seconds" --trial-timeout 10 --domain "$domain" --out "$work/trials-$name" \
+      > "$work/trials-$name.json" 2> "$work/trials-$name.log" || {
     echo "tweezers-trials failed in phase '$name':" >&2; tail -20 "$work/trials-$name.log" >&2; exit 1; }
   local wall=$((SECONDS - start))
   c1=$(ticks_of "$monitor_pid")
@@ -102,6 +104,10 @@ phase() {  # name
     '$b | with_entries(.value -= ($a[.key] // 0))')"
 }
 
+for _ in $(seq 100); do  # the monitor's first report written
+  [ -n "$(last_report)" ] && break
+  sleep 0.2
+done
 echo "real-time sim pipeline on domain $domain, dashboard at http://127.0.0.1:$port/, $seconds s per phase"
 phase "0-clients"
 for i in 1 2; do
