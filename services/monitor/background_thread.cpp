@@ -1,19 +1,12 @@
 #include "services/monitor/background_thread.hpp"
 
-#include <pthread.h>
-#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
 namespace tweezers::monitor {
 
-bool lower_this_thread(Background how) noexcept {
-  if (how == Background::kIdle) {
-    sched_param p{};
-    p.sched_priority = 0;
-    return pthread_setschedparam(pthread_self(), SCHED_IDLE, &p) == 0;
-  }
+bool lower_this_thread() noexcept {
   // On Linux a nice value belongs to the thread (its tid), not to the process.
   const auto tid = static_cast<id_t>(syscall(SYS_gettid));
   return setpriority(PRIO_PROCESS, tid, 19) == 0;

@@ -44,7 +44,7 @@ bool CameraView::offer(const FrameView& f, std::uint64_t now_ns) noexcept {
   if (!lock.owns_lock() || has_pending_) return false;  // the worker is busy: skip this one
   // Every step-th pixel of every step-th row, no narrower than the view: for a 1280 px
   // frame the delivery thread reads half the rows and writes a quarter of the frame, and
-  // the worker's area resize does the rest below the pipeline's priority.
+  // the worker's area resize does the rest, below the pipeline's priority.
   const int step = std::max(1, f.width / max_width_);
   const int w = (f.width + step - 1) / step;
   const int h = (f.height + step - 1) / step;
@@ -93,8 +93,8 @@ std::shared_ptr<const CameraImage> CameraView::next_after(std::uint64_t after_id
 }
 
 void CameraView::run() {
-  // Encoding is a luxury of the page: it runs only when a core has nothing else to do.
-  lower_this_thread(Background::kIdle);
+  // Encoding is a luxury of the page: below everything else (background_thread.hpp).
+  lower_this_thread();
   std::unique_lock lock(frame_mutex_);
   for (;;) {
     frame_ready_.wait(lock, [this] { return stop_ || has_pending_; });

@@ -3,7 +3,7 @@
 // is looking (a JPEG was asked for within the last few seconds), the delivery thread
 // copies a decimated frame (every n-th pixel, no narrower than the view) out of its
 // loan into a buffer allocated at start-up and hands it to this object's own thread
-// (SCHED_IDLE), which resizes it to the view, draws the tracked target and tip over it
+// (nice 19), which resizes it to the view, draws the tracked target and tip over it
 // and encodes one JPEG that every client shares, whatever their number. The delivery thread never
 // waits: when the worker is still busy with the previous frame, the new one is skipped.
 #include <atomic>

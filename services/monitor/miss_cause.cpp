@@ -20,6 +20,10 @@ const char* miss_cause_name(MissCause cause) noexcept {
 
 namespace {
 
+// DDS stamps the reception on the wall clock; mapped to the time base it may come out
+// a little before the writer's stamp of a sample delivered in microseconds.
+constexpr std::uint64_t kReceptionToleranceNs = 50'000;
+
 MissCause cause_at(const SampleStamps& previous, const SampleStamps& next,
                    std::uint64_t expired) noexcept {
   // Each stage after the one before it: anything else is a clock problem, not a stage.
@@ -31,8 +35,8 @@ MissCause cause_at(const SampleStamps& previous, const SampleStamps& next,
   // Written in time. Still busy with the previous sample when it ran out: the reader's
   // thread could neither receive nor take the next one.
   if (previous.done_ns > expired) return MissCause::kReaderBusy;
-  if (next.received_ns == 0) return MissCause::kUnexplained;
-  if (next.received_ns < next.written_ns || next.received_ns > next.taken_ns) {
+  if (next.received_ns == 0 || next.received_ns > next.taken_ns ||
+      next.received_ns + kReceptionToleranceNs < next.written_ns) {
     return MissCause::kUnexplained;
   }
   return next.received_ns > expired ? MissCause::kDeliveryLate : MissCause::kReaderBusy;

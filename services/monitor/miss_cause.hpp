@@ -9,9 +9,10 @@
 //   - in the reader's history but not taken, or the reader still busy with the previous
 //     sample (its delivery thread cannot receive while it runs): the reader was busy.
 // Stamps missing or out of order (a clock step, two hosts' clocks off PTP) leave the miss
-// unexplained and counted as such, never guessed. A node's reader, whose stamps the
-// monitor does not see, gets writer_late when the monitor saw the same writer late, else
-// delivery_or_reader (reader_misses.hpp).
+// unexplained and counted as such, never guessed (a reception up to 50 us before the
+// writer's stamp is the mapping of DDS's wall-clock stamp, not a clock problem). A node's reader,
+// whose stamps the monitor does not see, gets writer_late when the monitor saw the same writer
+// late, else delivery_or_reader (reader_misses.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <optional>

@@ -42,7 +42,7 @@ class BackgroundPool : public httplib::TaskQueue {
   explicit BackgroundPool(std::size_t threads) : pool_(threads) {}
   void enqueue(std::function<void()> fn) override {
     pool_.enqueue([fn = std::move(fn)] {
-      thread_local const bool lowered = lower_this_thread(Background::kNice19);
+      thread_local const bool lowered = lower_this_thread();
       (void)lowered;
       fn();
     });
@@ -94,7 +94,7 @@ WebServer::WebServer(const std::string& bind_address, int port, const DashboardS
   }
   if (port_ <= 0) throw std::runtime_error("http endpoint " + where + ": cannot listen");
   thread_ = std::thread([this] {
-    lower_this_thread(Background::kNice19);
+    lower_this_thread();
     server_->listen_after_bind();
   });
   // httplib's stop() does nothing until its loop runs: wait for it, so that a server

@@ -96,10 +96,15 @@ TEST(MissCause, UnexplainedWhenStampsAreMissingOrOutOfOrder) {
   SampleStamps skewed = sample(kT0 + 2 * kMs, 7 * kMs, 5 * kUs);
   skewed.written_ns = skewed.taken_ns + kMs;
   EXPECT_EQ(cause_of(a, skewed), MissCause::kUnexplained);
-  // Received before it was written.
+  // Received well before it was written.
   SampleStamps early = sample(kT0 + 2 * kMs, 7 * kMs, 5 * kUs);
-  early.received_ns = early.written_ns - kUs;
+  early.received_ns = early.written_ns - kMs;
   EXPECT_EQ(cause_of(a, early), MissCause::kUnexplained);
+  // A few microseconds before: the wall-clock reception stamp's mapping, not a clock
+  // problem; received at once, taken late.
+  SampleStamps mapped = sample(kT0 + 2 * kMs, 0, 7 * kMs);
+  mapped.received_ns = mapped.written_ns - 10 * kUs;
+  EXPECT_EQ(cause_of(a, mapped), MissCause::kReaderBusy);
 }
 
 TEST(MissCause, PeriodsCountWholeDeadlinesInTheGap) {
