@@ -58,7 +58,11 @@ int main(int argc, char** argv) {
   common::Cli cli("tweezers-hw-bridge",
                   "Bridges hand/joint_command to the actuator controller over UDP "
                   "(hw/PROTOCOL.md) with command safety, and publishes hand/joint_state.");
-  runtime::add_node_options(cli, "hw_bridge", "config/services/hw_bridge.yaml");
+  // No shared memory by default: the bridge is the last safety layer, and a peer SIGKILLed
+  // inside one of Fast DDS's shared-memory locks would otherwise stall its control loop
+  // 1 s per write or abort it (services/runtime/shared_memory.hpp).
+  runtime::add_node_options(cli, "hw_bridge", "config/services/hw_bridge.yaml",
+                            /*shared_memory=*/false);
   cli.option("controller-port", "N", "override: the controller's UDP port");
   cli.flag("json", "print the final counters as JSON on exit");
   cli.epilog("Stops on SIGINT/SIGTERM (sends a last hold). Exit: 0 ok, 1 error, 2 usage.");

@@ -2,7 +2,7 @@ tweezers_add_library(NAME runtime
   SOURCES role.cpp deadlines.cpp health.cpp housekeeping.cpp listeners.cpp node.cpp loop.cpp
     observer.cpp
     shutdown.cpp options.cpp
-    fault_transport.cpp security.cpp
+    fault_transport.cpp security.cpp shared_memory.cpp
   PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads)
 
 tweezers_add_executable(NAME tweezers-roundtrip SOURCES tools/roundtrip_main.cpp

@@ -11,6 +11,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/housekeeping.hpp"
 #include "services/runtime/loop.hpp"
+#include "services/runtime/shared_memory.hpp"
 
 namespace tweezers::runtime {
 
@@ -105,6 +106,7 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
                        options_.participant_profile + "'");
   }
   pqos.name(options_.name);
+  if (!options_.shared_memory) drop_shared_memory_transport(pqos);
   apply_fault_transport(options_.fault, options_.name, pqos, log_);
   apply_security(pqos, options_.security, options_.name, log_);
   {
@@ -154,6 +156,7 @@ DataWriterQos Node::writer_qos(Role role, const EntityOverrides& o) {
   }
   apply_overrides(qos, o);
   apply_fault_writer_qos(options_.fault, qos);
+  if (!options_.shared_memory) qos.data_sharing().off();
   return qos;
 }
 
@@ -164,6 +167,7 @@ DataReaderQos Node::reader_qos(Role role, const EntityOverrides& o) {
     throw RuntimeError("QoS profiles have no data_reader profile '" + reader_profile(role) + "'");
   }
   apply_overrides(qos, o);
+  if (!options_.shared_memory) qos.data_sharing().off();
   if (o.track_liveliness && !*o.track_liveliness) {
     qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
   }

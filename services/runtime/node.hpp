@@ -60,6 +60,9 @@ struct NodeOptions {
   // hot-path input comes by a transport (UDP from another host), not data-sharing.
   bool realtime_dds_threads = false;
   FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
+  // --shared-memory no: the node shares no memory with other processes, so no peer's
+  // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
+  bool shared_memory = true;
 };
 
 // Per-entity changes on top of the role's XML profile.

@@ -5,7 +5,7 @@
 namespace tweezers::runtime {
 
 void add_node_options(common::Cli& cli, const std::string& default_name,
-                      const std::string& default_config) {
+                      const std::string& default_config, bool shared_memory) {
   if (!default_config.empty()) {
     cli.option("config", "FILE", "service configuration (YAML)", default_config);
   }
@@ -26,6 +26,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "process: normal (default; the readers' data-sharing threads keep the process's "
              "policy) or realtime (for a node whose input comes over UDP from another host)",
              "normal");
+  cli.option("shared-memory", "yes|no",
+             "yes: same-host peers by data-sharing and the SHM transport; no: by loopback UDP "
+             "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
+             "stall or abort this node",
+             shared_memory ? "yes" : "no");
   cli.environment("TWEEZERS_DOMAIN", "DDS domain id when --domain is not given")
       .environment("FASTRTPS_DEFAULT_PROFILES_FILE",
                    "Fast DDS XML profiles when --qos is not given")
@@ -52,6 +57,11 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--dds-threads '" + dds_threads + "' is not normal or realtime");
   }
   o.realtime_dds_threads = dds_threads == "realtime";
+  const std::string shm = cli.get("shared-memory");
+  if (shm != "yes" && shm != "no") {
+    throw common::CliError("--shared-memory '" + shm + "' is not yes or no");
+  }
+  o.shared_memory = shm == "yes";
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
     o.deadlines.camera_rate_hz = cli.get_double("camera-rate");

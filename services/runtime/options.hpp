@@ -9,11 +9,13 @@
 
 namespace tweezers::runtime {
 
-// default_config may be "" when the node has no configuration file.
+// default_config may be "" when the node has no configuration file. shared_memory is the
+// node's default for --shared-memory (NodeOptions::shared_memory).
 void add_node_options(common::Cli& cli, const std::string& default_name,
-                      const std::string& default_config);
+                      const std::string& default_config, bool shared_memory = true);
 
-// Reads --name, --domain (or $TWEEZERS_DOMAIN), --qos. Throws common::CliError.
+// Reads --name, --domain (or $TWEEZERS_DOMAIN), --qos, --shared-memory. Throws
+// common::CliError.
 NodeOptions node_options(const common::Cli& cli);
 
 // Applies --log-level (or $TWEEZERS_LOG_LEVEL) to log. Throws common::CliError.

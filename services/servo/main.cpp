@@ -253,7 +253,10 @@ int main(int argc, char** argv) {
   common::Cli cli("tweezers-servo",
                   "Resolved-rate visual servoing of the tweezers tip onto the grain "
                   "(vision/features + hand/joint_state -> hand/joint_command, servo/status).");
-  rt::add_node_options(cli, "servo", "config/services/servo.yaml");
+  // No shared memory by default: the launch files restart the servo on failure, and a
+  // servo SIGKILLed inside one of Fast DDS's shared-memory locks would otherwise stall or
+  // abort its peers, the bridge included (services/runtime/shared_memory.hpp).
+  rt::add_node_options(cli, "servo", "config/services/servo.yaml", /*shared_memory=*/false);
   cli.flag("check",
            "load the configuration and the model, print the derived grip forces "
            "and task joints, and exit");
