@@ -13,11 +13,7 @@ fastdds shm clean >/dev/null 2>&1 || true
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 set +e
-# A failed test runs again, up to three times in all: test_hw_servo_restart fails about one
-# run in five (its bridge publishes no joint state for 2 s after the servo's SIGKILL; the
-# cause is open in docs/known-limits.md). The log keeps every attempt.
-ctest --test-dir "$build_dir" -j "${JOBS:-$(nproc)}" --output-on-failure --timeout 300 \
-  --repeat until-pass:3 "$@" \
+ctest --test-dir "$build_dir" -j "${JOBS:-$(nproc)}" --output-on-failure --timeout 300 "$@" \
   2>&1 | tee "$log"
 rc=${PIPESTATUS[0]}
 set -e
