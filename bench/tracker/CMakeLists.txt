@@ -1,5 +1,6 @@
 # The independent frames of tests/tracker, compiled in (the tests may be off here).
-add_executable(bench_tracker bench_tracker.cpp ${PROJECT_SOURCE_DIR}/tests/tracker/independent_frames.cpp)
+add_executable(bench_tracker bench_tracker.cpp bench_independent.cpp
+  ${PROJECT_SOURCE_DIR}/tests/tracker/independent_frames.cpp)
 target_link_libraries(bench_tracker PRIVATE tweezers::tracker tweezers::sim_render
                       benchmark::benchmark tweezers_warnings)
 set_target_properties(bench_tracker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,5 +1,6 @@
 // Tracker speed and accuracy on 1280x1024 frames rendered by sim_render (noise sigma 2),
-// side by side with ViSP's vpDot2 on the same frames when ViSP is available.
+// side by side with ViSP's vpDot2 on the same frames when ViSP is available; the same on
+// the independent frames in bench_independent.cpp.
 // Each benchmark reports rms_px: the position error over the frames it processed.
 #include <benchmark/benchmark.h>
 
@@ -12,17 +13,14 @@
 #include "services/tracker/tracker.hpp"
 #include "sim/render/renderer.hpp"
 
-#include "tests/tracker/independent_frames.hpp"
-
-#ifdef TWEEZERS_HAVE_VISP
 #include "bench/provenance_main.hpp"
+#ifdef TWEEZERS_HAVE_VISP
 #include "bench/tracker/visp_dot2.hpp"
 #endif
 
 namespace {
 
 using namespace tweezers;
-namespace testing_frames = tweezers::tracker::testing;
 
 struct Frame {
   std::vector<std::uint8_t> pixels;
@@ -281,124 +279,6 @@ void BM_VispDot2Acquisition(benchmark::State& state) {
       static_cast<double>(target.n) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_VispDot2Acquisition)->Unit(benchmark::kMicrosecond);
-#endif
-
-// The independent frames (tests/tracker/independent_frames.hpp: not the sim's renderer):
-// a sphere of radius 11 px on a parabola, the tweezers
-// from the right with their apex 25 px beside it, wobbling. Played forward only (a
-// parabola cannot be played back): 80 frames at 10 px/frame, then the track starts again,
-// its first three frames (acquisitions) outside the timing.
-const std::vector<testing_frames::IndependentFrame>& independent() {
-  static const std::vector<testing_frames::IndependentFrame> all = [] {
-    testing_frames::SequenceConfig c;
-    c.path = {.u0 = 250, .v0 = 700, .du = 10.0, .dv = -6.0, .au = -0.02, .av = 0.1};
-    const testing_frames::IndependentSequence seq(c);
-    std::vector<testing_frames::IndependentFrame> out;
-    for (int k = 0; k < 80; ++k) out.push_back(seq.frame(k));
-    return out;
-  }();
-  return all;
-}
-
-// Published (filtered) errors against the truth, ROI tracking of both features per frame.
-void BM_IndependentRoiTracking(benchmark::State& state) {
-  const auto& f = independent();
-  tracker::Tracker t(tracker::TrackerConfig{});
-  tracker::TrackerOutput out;
-  Rms target, tip;
-  double max_err = 0;
-  std::size_t i = 0;
-  int acquisitions = 0;
-  constexpr std::size_t kStart = 3;
-  for (auto _ : state) {
-    std::size_t k = i++ % (f.size() - kStart) + kStart;
-    if (k == kStart) {
-      state.PauseTiming();
-      t.reset();
-      for (std::size_t j = 0; j < kStart; ++j)
-        t.step(f[j].view(), f[j].stamp_ns, out, f[j].exposure_us);
-      state.ResumeTiming();
-    }
-    const auto& fr = f[k];
-    t.step(fr.view(), fr.stamp_ns, out, fr.exposure_us);
-    benchmark::DoNotOptimize(out);
-    acquisitions += out.acquisition_ran ? 1 : 0;
-    if (out.target.valid) {
-      target.add(out.target.u - fr.target_start.u, out.target.v - fr.target_start.v);
-      max_err = std::max(
-          max_err, std::hypot(out.target.u - fr.target_start.u, out.target.v - fr.target_start.v));
-    }
-    if (out.tip.valid) {
-      tip.add(out.tip.u - fr.tip_start.u, out.tip.v - fr.tip_start.v);
-      max_err =
-          std::max(max_err, std::hypot(out.tip.u - fr.tip_start.u, out.tip.v - fr.tip_start.v));
-    }
-  }
-  state.counters["target_rms_px"] = target.value();
-  state.counters["tip_rms_px"] = tip.value();
-  state.counters["max_px"] = max_err;
-  state.counters["acquisitions"] = acquisitions;
-}
-BENCHMARK(BM_IndependentRoiTracking)->Unit(benchmark::kMicrosecond);
-
-// Whole-frame acquisition of both features on the independent frames.
-void BM_IndependentAcquisition(benchmark::State& state) {
-  const auto& f = independent();
-  tracker::Tracker t(tracker::TrackerConfig{});
-  tracker::TrackerOutput out;
-  Rms target, tip;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& fr = f[i++ % f.size()];
-    t.reset();
-    t.step(fr.view(), fr.stamp_ns, out, fr.exposure_us);
-    benchmark::DoNotOptimize(out);
-    if (out.target.valid)
-      target.add(out.target.measured_u - fr.target_mid.u, out.target.measured_v - fr.target_mid.v);
-    if (out.tip.valid)
-      tip.add(out.tip.measured_u - fr.tip_mid.u, out.tip.measured_v - fr.tip_mid.v);
-  }
-  state.counters["target_rms_px"] = target.value();
-  state.counters["tip_rms_px"] = tip.value();
-  state.counters["found_frac"] =
-      static_cast<double>(target.n) / static_cast<double>(state.iterations());
-  state.counters["tip_found_frac"] =
-      static_cast<double>(tip.n) / static_cast<double>(state.iterations());
-}
-BENCHMARK(BM_IndependentAcquisition)->Unit(benchmark::kMicrosecond);
-
-#ifdef TWEEZERS_HAVE_VISP
-// vpDot2 tracking the disc on the same independent frames (its position against the
-// mid-exposure truth: it has no filter and no exposure model).
-void BM_VispDot2IndependentTracking(benchmark::State& state) {
-  const auto& f = independent();
-  bench::VispDot2 dot;
-  const int w = f[0].width, h = f[0].height;
-  auto init = [&](const testing_frames::IndependentFrame& fr) {
-    return dot.init(fr.pixels.data(), w, h, fr.target_mid.u, fr.target_mid.v, 130, 255);
-  };
-  if (!init(f[0])) {
-    state.SkipWithError("vpDot2 initTracking failed");
-    return;
-  }
-  Rms target;
-  std::size_t i = 1;
-  int failures = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % f.size();
-    const auto& fr = f[k];
-    double u = 0, v = 0;
-    if (k != 0 && dot.track(fr.pixels.data(), w, h, u, v)) {
-      target.add(u - fr.target_mid.u, v - fr.target_mid.v);
-    } else {
-      if (k != 0) ++failures;
-      init(fr);
-    }
-  }
-  state.counters["target_rms_px"] = target.value();
-  state.counters["failures"] = failures;
-}
-BENCHMARK(BM_VispDot2IndependentTracking)->Unit(benchmark::kMicrosecond);
 #endif
 
 }  // namespace

@@ -73,6 +73,12 @@ void KalmanCa2d::predict(std::uint64_t stamp_ns, double& x, double& y, double& s
   sd = started_ ? std::sqrt(predicted_cov(dt)[0][0]) : 0.0;
 }
 
+void KalmanCa2d::predict_velocity(std::uint64_t stamp_ns, double& vx, double& vy) const noexcept {
+  const double dt = started_ ? dt_since(stamp_ns) : 0.0;
+  vx = started_ ? propagate(x_, dt)[1] : 0.0;
+  vy = started_ ? propagate(y_, dt)[1] : 0.0;
+}
+
 double KalmanCa2d::nis(std::uint64_t stamp_ns, double mx, double my, double sd) const noexcept {
   if (!started_) return 0.0;
   const double dt = dt_since(stamp_ns);

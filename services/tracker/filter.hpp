@@ -29,6 +29,8 @@ class KalmanCa2d {
 
   // Position predicted at stamp_ns and its standard deviation per axis (process only).
   void predict(std::uint64_t stamp_ns, double& x, double& y, double& sd) const noexcept;
+  // Velocity predicted at stamp_ns [px/s] (0 before any measurement).
+  void predict_velocity(std::uint64_t stamp_ns, double& vx, double& vy) const noexcept;
   // The NIS of a measurement at stamp_ns against the prediction.
   double nis(std::uint64_t stamp_ns, double mx, double my, double sd) const noexcept;
   // Fuses a measurement (after gating); returns its NIS.

@@ -75,8 +75,15 @@ TargetRefiner::TargetRefiner(const TargetConfig& config, double bright_delta)
 
 int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, double range,
                           double step, double background, bool local_threshold) noexcept {
-  const double t0 = std::max(0.5, r - range - kInsideFar);
-  const double t1 = r + range + kOutsideFar;
+  // Motion blur spreads each edge over the disc's travel along the ray: the levels either
+  // side are read past that ramp (half the travel beyond where they are read unblurred),
+  // else the half-way level sits on the ramp and the shading's asymmetry (the lit limb)
+  // moves the edges by its share of the ramp's length. Past half the radius the disc is a
+  // streak, not a disc.
+  const double blur_half =
+      std::min(0.5 * r, 0.5 * std::sqrt(blur_x_ * blur_x_ + blur_y_ * blur_y_));
+  const double t0 = std::max(0.5, r - range - kInsideFar - blur_half);
+  const double t1 = r + range + kOutsideFar + blur_half;
   const int n = std::min(kMaxSamples, static_cast<int>((t1 - t0) / step) + 1);
   const double tn = t0 + (n - 1) * step;
   const double fixed_thr = background + 0.5 * bright_delta_;
@@ -104,15 +111,18 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
       // Levels read relative to the edge just found, not to the predicted radius, so an
       // off-centre prediction does not put them on the edge's ramp.
       const double te = t0 + pos * step;
+      const double h = std::min(blur_half, 0.5 * std::abs(c * blur_x_ + s * blur_y_));
       double inside = 0;
-      if (!mean_range(p, n, index_of(te - kInsideFar), index_of(te - kInsideNear), inside) ||
-          !mean_range(p, n, index_of(te + kOutsideNear), index_of(te + kOutsideFar), outside))
+      if (!mean_range(p, n, index_of(te - kInsideFar - h), index_of(te - kInsideNear - h),
+                      inside) ||
+          !mean_range(p, n, index_of(te + kOutsideNear + h), index_of(te + kOutsideFar + h),
+                      outside))
         continue;
       // Occluded (the tweezers outside the edge) or not the disc's edge at all; the table
       // (a little darker or brighter than the backdrop) is a valid outside.
       if (std::abs(outside - background) > kOutsideTolerance * bright_delta_) continue;
       if (inside - outside < 0.5 * bright_delta_) continue;
-      const int from = std::min(n - 1, index_of(te + kOutsideNear));
+      const int from = std::min(n - 1, index_of(te + kOutsideNear + h));
       if (!find_crossing(p, n, from, -1, 0.5 * (inside + outside), pos)) continue;
     }
     const double t = t0 + pos * step;

@@ -33,6 +33,11 @@ class TargetRefiner {
   // not from the coarse acquisition scan.
   void measure(const ImageView& img, double x0, double y0, double r0, double background,
                bool predicted, TargetMeasurement& out) noexcept;
+  // The disc's motion over the exposure [px] (from the track's velocity; 0: none known).
+  void set_blur(double bx, double by) noexcept {
+    blur_x_ = bx;
+    blur_y_ = by;
+  }
 
  private:
   // Centre and radius from full-resolution chords through a coarse centre (acquisition);
@@ -45,6 +50,7 @@ class TargetRefiner {
 
   TargetConfig config_;
   double bright_delta_;
+  double blur_x_ = 0.0, blur_y_ = 0.0;
   std::vector<double> cos_, sin_;
   std::vector<double> profile_;
   std::vector<double> ex_, ey_, residual_, outside_;

@@ -19,12 +19,14 @@ constexpr double kEndFirst = 0.5;
 constexpr double kEndSpacing = 0.25;
 constexpr double kEndMinWidth = 1.2;  // narrower sections are mostly noise
 constexpr double kEndMaxRms = 0.15;
+// Sections wider than this share of the shaft are on (or near) the point's shoulder.
+constexpr double kShoulderFraction = 0.75;
 // Width lost per px of length to count as a point (a half-angle of 3 degrees); a blunt end
 // keeps its width up to the crossing.
 constexpr double kEndMinTaper = 0.1;
 // A thin point fades long before its apex: its crossing lies about 1 px of width behind it.
 constexpr double kEndMaxShift = 8.0;
-// How fast the learnt taper follows each frame's (an average over ~10 frames).
+// How fast the learnt taper follows each frame's once it has seen ~10 (a running mean).
 constexpr double kTaperGain = 0.1;
 // A point is narrow: its cross-sections need not reach as far as the shaft's.
 constexpr double kEndHalfWidth = 8.0;
@@ -101,7 +103,8 @@ bool TipRefiner::section(const ImageView& img, double cx, double cy, double nx, 
 }
 
 double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
-                               double s_cross, double background, double dark) noexcept {
+                               double s_cross, double shaft, double background,
+                               double dark) noexcept {
   // The half-way crossing on the midline is the end of a blunt silhouette, but a pointed
   // one is thinner than a pixel near its apex and fades before it ends (by ~0.5-1 px).
   // Where the widths behind the crossing shrink linearly (a point), the apex is where
@@ -113,8 +116,11 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
   // 8 px behind the crossing, which a thin point needs; a short point's shoulder breaks
   // the line there and the farthest sections are dropped (below).
   const int sections = kEndSections;
+  // Motion along the axis during the exposure rounds the point over half its travel on
+  // either side of the apex: behind that the widths are still the taper's line.
+  const double blur = std::min(kEndMaxShift, 0.5 * std::abs(blur_x_ * dx + blur_y_ * dy));
   for (int i = 0; i < sections; ++i) {
-    const double s = s_cross - kEndFirst - i * kEndSpacing;
+    const double s = s_cross - kEndFirst - blur - i * kEndSpacing;
     double mx = 0, my = 0, w = 0;
     AreaSums& a = end_area_[static_cast<std::size_t>(found)];
     if (!section(img, ox + dx * s, oy + dy * s, nx, ny, kEndHalfWidth, background, dark, mx, my, w,
@@ -135,7 +141,8 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
   for (int i = 0; i < found; ++i) {
     const AreaSums& a = end_area_[static_cast<std::size_t>(i)];
     const double w = kSectionStep * (a.n * outside - a.sum) / (outside - dark);
-    if (w < kEndMinWidth) continue;
+    // A short point's shoulder, rounded by the optics, is not on the taper's line.
+    if (w < kEndMinWidth || w > kShoulderFraction * shaft) continue;
     end_s_[static_cast<std::size_t>(m)] = end_s_[static_cast<std::size_t>(i)];
     end_w_[static_cast<std::size_t>(m)] = w;
     ++m;
@@ -171,7 +178,10 @@ double TipRefiner::pointed_end(const ImageView& img, double ox, double oy, doubl
     // The taper is the tweezers' own and changes slowly with the view, while one frame's
     // slope is noisy (a 5 % error moves the apex by ~0.2 px): the line through this frame's
     // widths has the slope learnt over the track's frames.
-    taper_ = taper_ > 0.0 ? (1.0 - kTaperGain) * taper_ + kTaperGain * -b : -b;
+    // The mean of the frames' slopes while they are few, then a running mean over ~10.
+    ++tapers_;
+    const double gain = std::max(kTaperGain, 1.0 / tapers_);
+    taper_ = taper_ > 0.0 ? (1.0 - gain) * taper_ + gain * -b : -b;
     const double mean_s = ss / m;
     const double s_apex = mean_s + (sw / m) / taper_;
     if (s_apex < s_cross - 0.5 || s_apex > s_cross + kEndMaxShift) break;
@@ -195,6 +205,7 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
   const int sections = config_.sections;
   int usable = 0;
   double nearest = 1e300;
+  double shaft = 0.0;  // the widest section: the shaft's width, or the point's far back
   for (int j = 0; j < sections; ++j) {
     const auto k = static_cast<std::size_t>(j);
     const double d = config_.section_start_px + j * config_.section_spacing_px;
@@ -206,6 +217,7 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
       // The midline profile starts inside the silhouette: at the nearest section wide
       // enough for its midline to be fully dark (a prediction past the tip makes the
       // first sections cut the thin point).
+      shaft = std::max(shaft, width_[k]);
       if (d < nearest && width_[k] >= kInsideMinWidth) {
         nearest = d;
         out.width = width_[k];
@@ -256,7 +268,7 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
   }
   const double s_cross = s0 + pos * kAxialStep;
   end_sd_ = kBluntEndSd;
-  const double s_tip = pointed_end(img, ox, oy, dx, dy, s_cross, background, dark);
+  const double s_tip = pointed_end(img, ox, oy, dx, dy, s_cross, shaft, background, dark);
   out.x = ox + dx * s_tip;
   out.y = oy + dy * s_tip;
   out.axis_x = dx;

@@ -30,8 +30,16 @@ class TipRefiner {
   // dark: grey levels around and inside the silhouette.
   void measure(const ImageView& img, double x0, double y0, double ax, double ay, double background,
                double dark, TipMeasurement& out) noexcept;
+  // The tip's motion over the exposure [px] (from the track's velocity; 0: none known).
+  void set_blur(double bx, double by) noexcept {
+    blur_x_ = bx;
+    blur_y_ = by;
+  }
   // Forgets what past frames taught (the point's taper).
-  void forget() noexcept { taper_ = 0.0; }
+  void forget() noexcept {
+    taper_ = 0.0;
+    tapers_ = 0;
+  }
 
  private:
   // The samples of a section around its dark run, for its dark area.
@@ -46,10 +54,11 @@ class TipRefiner {
                AreaSums* area = nullptr) noexcept;
 
   double pointed_end(const ImageView& img, double ox, double oy, double dx, double dy,
-                     double s_cross, double background, double dark) noexcept;
+                     double s_cross, double shaft, double background, double dark) noexcept;
 
   TipConfig config_;
   double dark_delta_;
+  double blur_x_ = 0.0, blur_y_ = 0.0;
   std::vector<double> profile_;
   std::vector<double> mx_, my_, dist_, width_;
   std::unique_ptr<bool[]> use_;
@@ -57,6 +66,7 @@ class TipRefiner {
   std::vector<AreaSums> end_area_;
   double end_sd_ = 0.0;  // the last end's standard deviation along the axis
   double taper_ = 0.0;   // width lost per px toward the apex, learnt over frames (0: none yet)
+  int tapers_ = 0;       // frames it was learnt from
 };
 
 }  // namespace tweezers::tracker

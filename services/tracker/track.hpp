@@ -26,6 +26,9 @@ class FeatureTrack {
   void predict(std::uint64_t stamp_ns, double& x, double& y, double& sd) const noexcept {
     filter_.predict(stamp_ns, x, y, sd);
   }
+  void predict_velocity(std::uint64_t stamp_ns, double& vx, double& vy) const noexcept {
+    filter_.predict_velocity(stamp_ns, vx, vy);
+  }
   // A measurement in this frame (sd: its own standard deviation per axis, floored at the
   // configured minimum); true when it was accepted.
   bool measured(std::uint64_t stamp_ns, double mx, double my, double sd) noexcept;

@@ -138,6 +138,9 @@ void Tracker::track_target(const ImageView& img, std::uint64_t stamp_ns) noexcep
   if (!target_track_.tracking) return;
   double u = 0, v = 0, sd = 0;
   target_filter_.predict(stamp_ns, u, v, sd);
+  double vx = 0, vy = 0;
+  target_filter_.predict_velocity(stamp_ns, vx, vy);
+  target_refiner_.set_blur(vx * exposure_s_, vy * exposure_s_);
   const double ox = img.origin_x, oy = img.origin_y;
   if (kTargetRoiSigmas * sd > kTargetFineRange) {
     // Too uncertain for one fine round: chords from the prediction, as in acquisition.
@@ -155,6 +158,9 @@ void Tracker::track_tip(const ImageView& img, std::uint64_t stamp_ns) noexcept {
   if (!tip_track_.tracking) return;
   double u = 0, v = 0, sd = 0;
   tip_filter_.predict(stamp_ns, u, v, sd);
+  double vx = 0, vy = 0;
+  tip_filter_.predict_velocity(stamp_ns, vx, vy);
+  tip_refiner_.set_blur(vx * exposure_s_, vy * exposure_s_);
   if (kTipRoiSigmas * sd > config_.tip.section_start_px + config_.tip.search_px) {
     tip_track_.tracking = false;
     return;
@@ -248,6 +254,9 @@ StepStatus Tracker::step(const ImageView& img, std::uint64_t exposure_start_ns, 
   if (img.data == nullptr || img.width < 2 || img.height < 2) return StepStatus::kEmptyImage;
   if (img.width > config_.max_width || img.height > config_.max_height)
     return StepStatus::kTooLarge;
+  exposure_s_ = 1e-6 * exposure_us;
+  target_refiner_.set_blur(0.0, 0.0);
+  tip_refiner_.set_blur(0.0, 0.0);
   acq_ox_ = img.origin_x;
   acq_oy_ = img.origin_y;
   target_m_ = TargetMeasurement{};

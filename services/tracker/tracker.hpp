@@ -96,7 +96,8 @@ class Tracker {
   TargetMeasurement target_m_;
   TipMeasurement tip_m_;
   double background_ = 0.0;
-  double acq_ox_ = 0.0;  // this frame's origin on the sensor
+  double exposure_s_ = 0.0;  // this frame's
+  double acq_ox_ = 0.0;      // this frame's origin on the sensor
   double acq_oy_ = 0.0;
   double dark_ = 0.0;
   double radius_ = 0.0;

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <string>
@@ -130,6 +131,42 @@ TEST(TrackerTracking, MotionBlurIsMeasuredAtMidExposureAndReportedAtItsStart) {
   }
   EXPECT_NEAR(out.target.u, u0, 0.2);  // the frame's stamp is the exposure start
   EXPECT_NEAR(out.target.du, du, 60.0);
+}
+
+// A grain thrown up into the view from below its bottom edge, as in the sim's upward case
+// (500 Hz, ~5500 px/s, decelerating under gravity: ~46500 px/s^2 at the tips' depth),
+// first only partly visible. Its velocity is right from the track's second frame, so the
+// servo's case detection could read it (it reads positions: services/servo/strategy.hpp).
+TEST(TrackerTracking, AGrainEnteringTheViewHasItsVelocityFromItsSecondFrame) {
+  sim_render::Renderer renderer(sensor(2.0));
+  Tracker tracker(TrackerConfig{});
+  TrackerOutput out;
+  constexpr double kPeriod = 0.002, kV0 = -5500.0, kG = 46500.0, kStart = 1024.0 + 12.0;
+  int valid = 0;
+  char reported[256] = "";
+  int used = 0;
+  for (int k = 0; k < 12; ++k) {
+    const double t = k * kPeriod;
+    auto s = scene(700.0, kStart + kV0 * t + 0.5 * kG * t * t, 24, 300, 600, k);
+    s.exposure_s = 0.0003;
+    s.disc.dv = kV0 + kG * t;
+    const auto f = render(renderer, s);
+    tracker.step(f.view(), static_cast<std::uint64_t>(k) * 2 * kPeriodNs, out, 300);
+    if (!out.target.valid) {
+      EXPECT_EQ(valid, 0) << "frame " << k << ": lost once found";
+      continue;
+    }
+    used += std::snprintf(reported + used, sizeof reported - static_cast<std::size_t>(used),
+                          " %.0f", out.target.dv);
+    if (valid++ == 0) continue;
+    SCOPED_TRACE("frame " + std::to_string(k));
+    EXPECT_NEAR(out.target.dv, s.disc.dv, 300.0);
+    EXPECT_NEAR(out.target.du, 0.0, 300.0);
+    EXPECT_NEAR(out.target.v, s.disc.v, 0.5);
+  }
+  std::printf("entering grain: dv from its first valid frame:%s px/s\n", reported);
+  EXPECT_GE(valid, 9);
+  EXPECT_EQ(out.target_restarts, 0U);
 }
 
 TEST(TrackerTracking, ReacquiresTheTargetAfterItLeavesAndReentersTheView) {
