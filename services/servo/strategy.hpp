@@ -10,10 +10,11 @@
 // speed falls below a threshold, and stays (no switching back and forth on a noisy speed).
 //
 // Both decisions read the image speed from the target's positions over the last
-// detect_frames frames (exposure stamps), not from the tracker's velocity: its filter
-// starts every track at zero velocity and restarts on a jump, which happens again and
-// again while the grain enters the view, so a fast rising grain's first velocities can
-// read near zero and look like the plane case.
+// detect_frames frames (exposure stamps), not from the tracker's velocity. The tracker's
+// filter once restarted at zero velocity while the grain entered the view; it now takes
+// the velocity from a track's first two measurements, so both read the same motion from
+// the second frame on, but a track's first frame still reports velocity 0, and positions
+// keep the decision independent of the filter's tuning.
 #include <array>
 #include <cstdint>
 

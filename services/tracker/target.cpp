@@ -79,20 +79,22 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
   // side are read past that ramp (half the travel beyond where they are read unblurred),
   // else the half-way level sits on the ramp and the shading's asymmetry (the lit limb)
   // moves the edges by its share of the ramp's length. Past half the radius the disc is a
-  // streak, not a disc.
+  // streak, not a disc. Each ray samples only as far as its own share of the blur needs.
   const double blur_half =
-      std::min(0.5 * r, 0.5 * std::sqrt(blur_x_ * blur_x_ + blur_y_ * blur_y_));
-  const double t0 = std::max(0.5, r - range - kInsideFar - blur_half);
-  const double t1 = r + range + kOutsideFar + blur_half;
-  const int n = std::min(kMaxSamples, static_cast<int>((t1 - t0) / step) + 1);
-  const double tn = t0 + (n - 1) * step;
+      local_threshold ? std::min(0.5 * r, 0.5 * std::sqrt(blur_x_ * blur_x_ + blur_y_ * blur_y_))
+                      : 0.0;
   const double fixed_thr = background + 0.5 * bright_delta_;
   double* p = profile_.data();
-  auto index_of = [&](double t) { return round_to_int((t - t0) / step); };
   int found = 0;
   for (std::size_t k = 0; k < cos_.size(); ++k) {
     use_[k] = false;
     const double c = cos_[k], s = sin_[k];
+    const double h = std::min(blur_half, 0.5 * std::abs(c * blur_x_ + s * blur_y_));
+    const double t0 = std::max(0.5, r - range - kInsideFar - h);
+    const double t1 = r + range + kOutsideFar + h;
+    const int n = std::min(kMaxSamples, static_cast<int>((t1 - t0) / step) + 1);
+    const double tn = t0 + (n - 1) * step;
+    auto index_of = [&](double t) { return round_to_int((t - t0) / step); };
     // The image is convex: both ends inside means every sample is.
     if (!img.contains(cx + c * t0, cy + s * t0) || !img.contains(cx + c * tn, cy + s * tn))
       continue;
@@ -111,7 +113,6 @@ int TargetRefiner::search(const ImageView& img, double cx, double cy, double r, 
       // Levels read relative to the edge just found, not to the predicted radius, so an
       // off-centre prediction does not put them on the edge's ramp.
       const double te = t0 + pos * step;
-      const double h = std::min(blur_half, 0.5 * std::abs(c * blur_x_ + s * blur_y_));
       double inside = 0;
       if (!mean_range(p, n, index_of(te - kInsideFar - h), index_of(te - kInsideNear - h),
                       inside) ||

@@ -20,7 +20,7 @@ constexpr double kEndSpacing = 0.25;
 constexpr double kEndMinWidth = 1.2;  // narrower sections are mostly noise
 constexpr double kEndMaxRms = 0.15;
 // Sections wider than this share of the shaft are on (or near) the point's shoulder.
-constexpr double kShoulderFraction = 0.75;
+constexpr double kShoulderFraction = 0.85;
 // Width lost per px of length to count as a point (a half-angle of 3 degrees); a blunt end
 // keeps its width up to the crossing.
 constexpr double kEndMinTaper = 0.1;

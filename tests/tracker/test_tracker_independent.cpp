@@ -32,15 +32,13 @@ SequenceConfig issue_scene(double radius = 11.0, std::uint64_t seed = 1) {
   return c;
 }
 
-// slack: how far past the targets a case may be (the fastest: see its test).
-void expect_published(const testing::SequenceErrors& e, const std::string& what,
-                      double slack = 1.0) {
+void expect_published(const testing::SequenceErrors& e, const std::string& what) {
   SCOPED_TRACE(what + ": " + e.summary());
   EXPECT_GE(e.target.valid, 0.95 * e.target.frames);
   EXPECT_GE(e.tip.valid, 0.95 * e.tip.frames);
-  EXPECT_LE(e.target.published.rms(), slack * kTargetRms);
+  EXPECT_LE(e.target.published.rms(), kTargetRms);
   EXPECT_LE(e.target.published.max, kMaxError);
-  EXPECT_LE(e.tip.published.rms(), slack * kTipRms);
+  EXPECT_LE(e.tip.published.rms(), kTipRms);
   EXPECT_LE(e.tip.published.max, kMaxError);
   EXPECT_EQ(e.target_restarts, 0U);
   EXPECT_EQ(e.tip_restarts, 0U);
@@ -83,9 +81,7 @@ TEST(TrackerIndependent, SpeedsUpTo15PxPerFrameFromEitherSideAtVariousAngles) {
         const std::string what = "speed " + std::to_string(speed) + (right ? " right" : " left") +
                                  " angle " + std::to_string(angle);
         std::printf("%s: %s\n", what.c_str(), e.summary().c_str());
-        // At 15 px/frame (4.5 px of motion blur) three of the six cases are 5-15 % past
-        // the targets (target 0.052-0.054 px, tip 0.34 px rms): not met there.
-        expect_published(e, what, speed > 10.0 ? 1.15 : 1.0);
+        expect_published(e, what);
       }
     }
   }
@@ -94,8 +90,8 @@ TEST(TrackerIndependent, SpeedsUpTo15PxPerFrameFromEitherSideAtVariousAngles) {
 TEST(TrackerIndependent, RawTipOnTaperedTipsOfVariousWidthsTapersAndAngles) {
   testing::ErrorStats all;
   int n = 0;
-  for (const double half_width : {4.0, 7.0, 11.0}) {
-    for (const double taper : {7.0, 12.0, 20.0, 30.0}) {
+  for (const double half_width : {3.0, 7.0, 11.0}) {
+    for (const double taper : {7.0, 12.0, 20.0, 40.0}) {
       for (const double angle : {-35.0, -12.0, 0.0, 18.0, 40.0}) {
         SequenceConfig c;
         c.path = Parabola{.u0 = 640, .v0 = 500, .du = 0.6, .dv = 0.3};
@@ -115,11 +111,10 @@ TEST(TrackerIndependent, RawTipOnTaperedTipsOfVariousWidthsTapersAndAngles) {
                      std::to_string(taper) + " angle " + std::to_string(angle) + ": " +
                      e.summary());
         EXPECT_EQ(e.tip.valid, e.tip.frames);
-        // Per case the target is not met everywhere: the thinnest point (7 degrees) loses
-        // only 0.25 px of width per px of length, so a width error moves its apex four
-        // times as far (up to 0.65 px rms), and an axis along the pixel rows keeps its
-        // sub-pixel phase error from frame to frame (up to 0.38 px). Over all cases it is.
-        EXPECT_LE(e.tip.measured.rms(), 0.7);
+        // The thinnest point (7 degrees) loses only 0.25 px of width per px of length, so
+        // a width error moves its apex four times as far: up to 0.49 px rms per case, the
+        // target not met there (known limit). Every other case meets it.
+        EXPECT_LE(e.tip.measured.rms(), taper < 10.0 ? 0.5 : kTipRms);
         EXPECT_LE(e.tip.measured.max, kMaxError);
         all.sq += e.tip.measured.sq;
         all.n += e.tip.measured.n;
