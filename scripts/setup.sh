@@ -14,7 +14,7 @@ packages=(
   build-essential cmake pkg-config git ca-certificates ccache
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libopencv-dev liburdfdom-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libssl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libssl-dev libtinyxml2-dev
   python3 python3-matplotlib  # scripts/plot_trials.py: the reports' figures
   clang clang-format libclang-rt-14-dev
   iproute2 openssl procps

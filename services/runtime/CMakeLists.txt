@@ -2,8 +2,9 @@ tweezers_add_library(NAME runtime
   SOURCES role.cpp deadlines.cpp health.cpp housekeeping.cpp listeners.cpp node.cpp loop.cpp
     observer.cpp
     shutdown.cpp options.cpp
-    fault_transport.cpp security.cpp
-  PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads)
+    fault_transport.cpp security.cpp security_check.cpp
+  PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads
+  PRIVATE_DEPS OpenSSL::Crypto tinyxml2::tinyxml2)
 
 tweezers_add_executable(NAME tweezers-roundtrip SOURCES tools/roundtrip_main.cpp
   DEPS tweezers::runtime)

@@ -3,10 +3,12 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 
 #include "services/runtime/node.hpp"
+#include "services/runtime/security_check.hpp"
 
 namespace tweezers::runtime {
 
@@ -95,6 +97,7 @@ void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos,
                     common::Logger& log) {
   const auto files = resolve_security(options, node_name);
   if (!files) return;
+  check_security_files(*files, static_cast<long long>(std::time(nullptr)));
   auto& props = qos.properties().properties();
   for (const auto& [name, value] : security_properties(*files)) props.emplace_back(name, value);
   log.info("DDS Security on: identity '%s', permissions %s", files->identity.c_str(),

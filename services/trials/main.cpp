@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,6 +25,7 @@
 #include "services/runtime/node.hpp"
 #include "services/runtime/observer.hpp"
 #include "services/runtime/options.hpp"
+#include "services/runtime/security_check.hpp"
 #include "services/runtime/shutdown.hpp"
 #include "services/trials/cycle_stats.hpp"
 #include "services/trials/figures.hpp"
@@ -480,7 +482,10 @@ int main(int argc, char** argv) {
     const std::string qos = tr::resolve_qos_file(cli.get_or("qos", ""));
     if (cli.has("security")) {  // inherited by the launcher and, through it, every node
       ::setenv("TWEEZERS_SECURITY_DIR", fs::absolute(cli.get("security")).c_str(), 1);
-      tr::resolve_security({}, "trials");  // a missing file is refused before anything starts
+      // A missing or bad file is refused before anything starts.
+      if (const auto files = tr::resolve_security({}, "trials")) {
+        tr::check_security_files(*files, static_cast<long long>(std::time(nullptr)));
+      }
     }
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);

@@ -14,6 +14,10 @@ tweezers_add_test(NAME test_security_access DDS SOURCES test_access.cpp
 target_compile_definitions(test_security_access PRIVATE SECURITY_PEER="$<TARGET_FILE:security_peer>")
 add_dependencies(test_security_access security_peer)
 
+# Which secured topics keep data-sharing (the pools the process maps).
+tweezers_add_test(NAME test_security_data_sharing DDS SOURCES test_data_sharing.cpp
+  DEPS tweezers::runtime LABELS integration TIMEOUT 240)
+
 # The secured pipeline: a whole pipeline like tests/pipeline's, so it runs alone.
 add_executable(test_security_trials_bin test_secured_trials.cpp)
 target_link_libraries(test_security_trials_bin PRIVATE nlohmann_json::nlohmann_json
