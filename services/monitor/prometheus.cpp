@@ -229,6 +229,8 @@ std::string format_prometheus(const Report& r) {
   w.family("tweezers_node_events_total", "counter", "Named event counters of every node.");
   for (const auto& n : r.nodes) {
     for (const auto& [name, value] : n.counters) {
+      // A node's "matched w:topic" entries are match counts, not events.
+      if (name.rfind("matched ", 0) == 0) continue;
       w.sample("tweezers_node_events_total", label("node", n.node) + "," + label("name", name),
                value);
     }

@@ -3,6 +3,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <type_traits>
@@ -220,6 +221,18 @@ void Node::publish_diagnostics() {
     h.samples_lost(static_cast<uint32_t>(t.samples_lost));
     h.malformed(static_cast<uint32_t>(t.malformed));
     d.topics().push_back(h);
+  }
+  // How many remote endpoints each of the node's own has matched, before the named
+  // counters so none is cut: with DDS Security one side of a link can be matched while the
+  // other is not, and only both sides' counts tell that a link is up (the trial runner
+  // waits for it, services/trials/readiness.hpp).
+  for (const auto& t : health_.topics()) {
+    if (d.counters().size() >= 32) break;
+    if (t.topic == topics::kDiagnostics) continue;
+    msgs::Counter c;
+    copy_string(c.name(), std::string("matched ") + (t.is_writer ? "w:" : "r:") + t.topic);
+    c.value(static_cast<std::uint64_t>(std::max(t.matched, 0)));
+    d.counters().push_back(c);
   }
   for (const auto& [name, value] : health_.counters()) {
     if (d.counters().size() >= 32) break;

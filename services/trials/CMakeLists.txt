@@ -1,5 +1,6 @@
 tweezers_add_library(NAME trials SOURCES outcome_stats.cpp cycle_stats.cpp plot.cpp report.cpp pipeline_process.cpp
   floor_priority.cpp restarts.cpp progress.cpp run_configs.cpp figures.cpp seed_list.cpp
+  readiness.cpp
   PUBLIC_DEPS tweezers::common tweezers::launch PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs)
 # The figures' script, found in the source tree by a build from it, else installed beside bin/.
 target_compile_definitions(tweezers_trials PRIVATE

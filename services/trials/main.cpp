@@ -33,6 +33,7 @@
 #include "services/trials/outcome_stats.hpp"
 #include "services/trials/pipeline_process.hpp"
 #include "services/trials/progress.hpp"
+#include "services/trials/readiness.hpp"
 #include "services/trials/report.hpp"
 #include "services/trials/run_configs.hpp"
 #include "services/trials/seed_list.hpp"
@@ -139,23 +140,26 @@ class Runner {
     }
   }
 
-  // Waits until the sim and the servo listen on system/trial and the sim publishes.
+  // Waits until every link of the pipeline is up on both of its sides: each node's
+  // endpoints, from the match counts in its diagnostics (the sim, the tracker and the
+  // servo must have reported), and the runner's own, against the endpoints on the other
+  // side of each topic (readiness.hpp). With DDS Security a one-sided match is common at
+  // start-up: a trial started then loses its first frames or waits for its trial message.
   void wait_ready(PipelineProcess* pipeline) {
     const std::uint64_t end = monotonic_ns() + static_cast<std::uint64_t>(o_.ready_timeout_s * 1e9);
+    std::string missing;
     while (monotonic_ns() < end && !shutdown_.requested()) {
       if (pipeline && !pipeline->running()) {
         throw std::runtime_error("the pipeline exited before it was ready; its log ends with:\n" +
                                  pipeline->log_tail());
       }
-      if (trial_.matched() >= 2 && truth_.matched() >= 1) return;
+      missing = unready_links(endpoints(), {"sim", "tracker", "servo"});
+      if (missing.empty()) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     throw std::runtime_error(
-        "the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) +
-        " s (system/trial readers matched: " + std::to_string(trial_.matched()) +
-        ", want the sim and the servo; sim/ground_truth writers: " +
-        std::to_string(truth_.matched()) + ")" +
-        (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
+        "the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) + " s: " +
+        missing + (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
   }
 
   TrialRecord run_trial(const std::string& scenario, std::uint64_t trial_id, std::uint64_t seed,
@@ -346,6 +350,17 @@ class Runner {
       }
       for (const auto& c : d.counters()) counters_[node + " " + c.name().c_str()] = c.value();
     }
+  }
+
+  // The nodes' endpoints as their latest diagnostics report them, and the runner's own.
+  std::vector<Endpoint> endpoints() {
+    pump_side_topics();
+    std::vector<Endpoint> out = endpoints_from_counters(counters_);
+    for (const auto& t : node_.health().topics()) {
+      if (t.topic == tr::topics::kDiagnostics) continue;
+      out.push_back({"trials", (t.is_writer ? "w:" : "r:") + t.topic, t.matched});
+    }
+    return out;
   }
 
   const Options& o_;

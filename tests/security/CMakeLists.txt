@@ -26,5 +26,5 @@ set_target_properties(test_security_trials_bin PROPERTIES RUNTIME_OUTPUT_DIRECTO
                       ${PROJECT_BINARY_DIR}/tests)
 tweezers_take_domain(domain)
 add_test(NAME test_security_trials COMMAND test_security_trials_bin)
-set_tests_properties(test_security_trials PROPERTIES TIMEOUT 400 LABELS integration RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+set_tests_properties(test_security_trials PROPERTIES TIMEOUT 600 LABELS integration RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
   ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};TWEEZERS_BIN_DIR=${PROJECT_BINARY_DIR}/bin;${security_env}")

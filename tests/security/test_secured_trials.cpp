@@ -1,11 +1,9 @@
-// The secured pipeline completes trials: tweezers-trials --security DIR, which every
-// process it starts (launcher, sim, tracker, servo, monitor) inherits as
-// $TWEEZERS_SECURITY_DIR, each loading the certificate of its own node name.
-//
-// Debian's Fast DDS 2.9.1 now and then leaves two secured participants unmatched for
-// good (the sim never hears the servo; no security error is logged), so the trials get
-// no outcome. That is a library fault, not a permission: the test says so and runs the
-// pipeline a second time; both runs failing fails the test (docs/design/security-model.md).
+// The secured pipeline starts and completes trials, start after start: tweezers-trials
+// --security DIR, which every process it starts (launcher, sim, tracker, servo, monitor)
+// inherits as $TWEEZERS_SECURITY_DIR, each loading the certificate of its own node name.
+// Each start must give every trial an outcome: the runner starts the first trial only
+// once every link of the lockstep loop has matched on both of its sides
+// (docs/design/security-model.md, "Start-up").
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -25,7 +23,7 @@ struct TrialsRun {
 
 TrialsRun run_secured(const std::string& dir, const std::string& out) {
   const std::string cmd = bin_path("tweezers-trials") + " --security " + dir +
-                          " --scenario plane_slide --json --trials 4 --seed 7 --trial-timeout 10" +
+                          " --scenario plane_slide --json --trials 2 --seed 7 --trial-timeout 20" +
                           " --domain " + std::to_string(test_domain()) + " --out " + out +
                           " --launch " + source_path("config/launch/sim.yaml") + " --qos " +
                           source_path("config/qos/tweezers.xml");
@@ -51,36 +49,35 @@ int count(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-TEST(SecuredPipeline, CompletesLockstepTrials) {
+TEST(SecuredPipeline, StartsAndCompletesLockstepTrialsFiveTimes) {
   const std::string dir = security_test::fresh_dir("trials_dir");
   security_test::make_security(dir);
-  TrialsRun run = run_secured(dir, security_test::fresh_dir("trials_out"));
-  if (run.exit_code != 0) {
-    std::printf(
-        "security figures: first secured run got no outcome (sim heard no servo/status %d "
-        "times): running again\n",
-        count(run.log, "no servo/status"));
-    run = run_secured(dir, security_test::fresh_dir("trials_out_2"));
-  }
-  ASSERT_EQ(run.exit_code, 0) << run.log;
-  ASSERT_TRUE(run.report.contains("trials"));
-  ASSERT_EQ(run.report["trials"].size(), 4u);
+  constexpr int kStarts = 5;
   int grasped = 0;
-  for (const auto& t : run.report["trials"]) {
-    EXPECT_NE(t["outcome"], "no_result") << t.dump();
-    grasped += t["outcome"] == "grasped" ? 1 : 0;
+  int killed = 0;
+  for (int start = 1; start <= kStarts; ++start) {
+    const TrialsRun run =
+        run_secured(dir, security_test::fresh_dir("trials_out_" + std::to_string(start)));
+    ASSERT_EQ(run.exit_code, 0) << "start " << start << " of " << kStarts << ":\n" << run.log;
+    ASSERT_TRUE(run.report.contains("trials"));
+    ASSERT_EQ(run.report["trials"].size(), 2u);
+    for (const auto& t : run.report["trials"]) {
+      EXPECT_NE(t["outcome"], "no_result") << "start " << start << ": " << t.dump();
+      grasped += t["outcome"] == "grasped" ? 1 : 0;
+    }
+    // Every process of the pipeline ran secured, under its own identity.
+    for (const char* id : {"sim", "tracker", "servo", "monitor"}) {
+      EXPECT_NE(run.log.find("DDS Security on: identity '" + std::string(id) + "'"),
+                std::string::npos)
+          << id << " did not run secured:\n"
+          << run.log;
+    }
+    // A Fast DDS 2.9.1 fault: secured participants often hang in their destructor; the
+    // launcher kills them after its grace period. Reported, not failed on.
+    killed += count(run.log, "did not stop within");
   }
-  // Every process of the pipeline ran secured, under its own identity.
-  for (const char* id : {"sim", "tracker", "servo", "monitor"}) {
-    EXPECT_NE(run.log.find("DDS Security on: identity '" + std::string(id) + "'"),
-              std::string::npos)
-        << id << " did not run secured:\n"
-        << run.log;
-  }
-  // Also a Fast DDS 2.9.1 fault: secured participants often hang in their destructor;
-  // the launcher kills them after its grace period. Reported, not failed on.
   std::printf(
-      "security figures: secured lockstep plane_slide: %d of 4 grasped, %d of 4 "
-      "processes killed at exit after the grace period\n",
-      grasped, count(run.log, "did not stop within"));
+      "security figures: secured lockstep plane_slide, %d starts: %d of %d trials grasped, "
+      "%d processes killed at exit after the grace period\n",
+      kStarts, grasped, 2 * kStarts, killed);
 }

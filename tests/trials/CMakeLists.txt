@@ -6,3 +6,5 @@ tweezers_add_test(NAME test_trials_progress SOURCES test_progress.cpp
 # ci_required: CI's machine has python3-matplotlib (scripts/setup.sh), so a skip is a fault.
 tweezers_add_test(NAME test_trials_figures SOURCES test_figures.cpp
   DEPS tweezers::trials LABELS integration ci_required)
+tweezers_add_test(NAME test_trials_readiness SOURCES test_readiness.cpp
+  DEPS tweezers::trials LABELS unit)
