@@ -3,6 +3,7 @@ tweezers_add_library(NAME runtime
     observer.cpp
     shutdown.cpp options.cpp
     fault_transport.cpp security.cpp security_check.cpp
+    participant_log.cpp
   PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads
   PRIVATE_DEPS OpenSSL::Crypto tinyxml2::tinyxml2)
 

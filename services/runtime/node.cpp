@@ -86,7 +86,8 @@ struct Node::Diag {
   bool stop = false;
 };
 
-Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(options)), log_(log) {
+Node::Node(NodeOptions options, common::Logger& log)
+    : options_(std::move(options)), log_(log), participant_log_(log) {
   const std::string qos_file = resolve_qos_file(options_.qos_file);
   auto* factory = DomainParticipantFactory::get_instance();
   // Loading the same file twice (several nodes in one process) is harmless; a broken
@@ -113,7 +114,9 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
     // housekeeping.hpp says why.
     std::optional<NormalSchedulingScope> normal;
     if (!options_.realtime_dds_threads) normal.emplace();
-    participant_ = factory->create_participant(options_.domain_id, pqos);
+    // No status goes to the participant's listener: only discovery and authentication.
+    participant_ = factory->create_participant(options_.domain_id, pqos, &participant_log_,
+                                               StatusMask::none());
   }
   if (participant_ == nullptr) {
     throw RuntimeError("cannot create a DDS participant on domain " +

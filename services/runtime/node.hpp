@@ -32,6 +32,7 @@
 #include "services/runtime/deadlines.hpp"
 #include "services/runtime/fault_transport.hpp"
 #include "services/runtime/health.hpp"
+#include "services/runtime/participant_log.hpp"
 #include "services/runtime/reader.hpp"
 #include "services/runtime/role.hpp"
 #include "services/runtime/security.hpp"
@@ -161,6 +162,7 @@ class Node {
   NodeOptions options_;
   common::Logger& log_;
   HealthRegistry health_;
+  ParticipantLog participant_log_;  // outlives the participant it listens to
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

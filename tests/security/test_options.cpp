@@ -1,6 +1,7 @@
 // The security hook's choices on plain data: which files, which identity, and a clear
-// refusal when something is missing (no DDS here).
+// refusal naming the file when something is missing or bad (no DDS here).
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +13,7 @@
 #include "security_dirs.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/security.hpp"
+#include "services/runtime/security_check.hpp"
 
 namespace tr = tweezers::runtime;
 namespace fs = std::filesystem;
@@ -109,4 +111,146 @@ TEST(SecurityOptions, NodeRefusesBeforeMakingAParticipant) {
   o.qos_file = security_test::source_path("config/qos/tweezers.xml");
   o.security = {.dir = security_test::fresh_dir("absent")};
   EXPECT_THROW(tr::Node(o, log), tr::RuntimeError);
+}
+
+namespace {
+
+// The error check_security_files gives for the servo's files in dir ("" when none).
+std::string check_error(const std::string& dir, const std::string& identity = "servo") {
+  try {
+    const auto files = tr::resolve_security({.dir = dir}, identity);
+    tr::check_security_files(*files, static_cast<long long>(std::time(nullptr)));
+  } catch (const tr::RuntimeError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A permissions document with one grant for the servo, valid [from, until].
+std::string servo_permissions(const std::string& from, const std::string& until) {
+  const std::string path = security_test::fresh_dir("servo_permissions.xml");
+  std::ofstream(path) << "<?xml version=\"1.0\"?><dds><permissions><grant name=\"servo\">"
+                         "<subject_name>CN=servo,O=tweezers</subject_name><validity><not_before>"
+                      << from << "</not_before><not_after>" << until
+                      << "</not_after></validity><allow_rule><domains><id>0</id></domains>"
+                         "<publish><topics><topic>*</topic></topics></publish></allow_rule>"
+                         "<default>DENY</default></grant></permissions></dds>\n";
+  return path;
+}
+
+class BadSecurityFiles : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    legit_ = new std::string(security_test::fresh_dir("bad_legit"));
+    security_test::make_security(*legit_);
+  }
+  static void TearDownTestSuite() { delete legit_; }
+  // A copy of the deployment's directory to spoil.
+  static std::string copy(const std::string& name) {
+    const std::string dir = security_test::fresh_dir(name);
+    fs::copy(*legit_, dir);
+    return dir;
+  }
+  static std::string* legit_;
+};
+std::string* BadSecurityFiles::legit_ = nullptr;
+
+}  // namespace
+
+TEST_F(BadSecurityFiles, TheDeploymentsFilesPass) {
+  for (const char* id : {"sim", "tracker", "servo", "monitor", "trials", "operator"}) {
+    EXPECT_EQ(check_error(*legit_, id), "") << id;
+  }
+  EXPECT_EQ(tr::certificate_subject(*legit_ + "/servo.cert.pem"), "CN=servo,O=tweezers");
+}
+
+TEST_F(BadSecurityFiles, CertificateOfAnotherCa) {
+  const std::string rogue = security_test::fresh_dir("bad_rogue");
+  security_test::make_security(rogue, "--ca-name 'rogue CA'");
+  const std::string dir = copy("bad_wrong_ca");
+  for (const char* f : {"servo.cert.pem", "servo.key.pem"}) {
+    fs::copy_file(rogue + "/" + f, dir + "/" + f, fs::copy_options::overwrite_existing);
+  }
+  const std::string e = check_error(dir);
+  EXPECT_NE(e.find(dir + "/servo.cert.pem"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not verify against the identity CA"), std::string::npos) << e;
+  // The documents of another permissions CA: the forged permissions of an intruder.
+  const std::string forged = copy("bad_forged");
+  fs::copy_file(rogue + "/permissions.p7s", forged + "/permissions.p7s",
+                fs::copy_options::overwrite_existing);
+  const std::string f = check_error(forged);
+  EXPECT_NE(f.find(forged + "/permissions.p7s"), std::string::npos) << f;
+  EXPECT_NE(f.find("is not signed by the permissions CA"), std::string::npos) << f;
+}
+
+TEST_F(BadSecurityFiles, KeyOfAnotherIdentityAndNotPem) {
+  const std::string dir = copy("bad_key");
+  fs::copy_file(dir + "/tracker.key.pem", dir + "/servo.key.pem",
+                fs::copy_options::overwrite_existing);
+  const std::string e = check_error(dir);
+  EXPECT_NE(e.find(dir + "/servo.key.pem"), std::string::npos) << e;
+  EXPECT_NE(e.find("is not the key of"), std::string::npos) << e;
+  std::ofstream(dir + "/servo.cert.pem") << "not a certificate\n";
+  const std::string c = check_error(dir);
+  EXPECT_NE(c.find(dir + "/servo.cert.pem"), std::string::npos) << c;
+  EXPECT_NE(c.find("is not a PEM certificate"), std::string::npos) << c;
+}
+
+TEST_F(BadSecurityFiles, UnsignedPermissions) {
+  const std::string dir = copy("bad_unsigned");
+  fs::copy_file(security_test::source_path("config/security/permissions.xml"),
+                dir + "/permissions.p7s", fs::copy_options::overwrite_existing);
+  const std::string e = check_error(dir);
+  EXPECT_NE(e.find(dir + "/permissions.p7s"), std::string::npos) << e;
+  EXPECT_NE(e.find("is not an S/MIME signed document"), std::string::npos) << e;
+}
+
+TEST_F(BadSecurityFiles, ExpiredAndNotYetValidPermissions) {
+  const std::string expired = security_test::fresh_dir("bad_expired");
+  security_test::make_security(
+      expired, "--permissions " + servo_permissions("2020-01-01T00:00:00", "2021-01-01T00:00:00"));
+  const std::string e = check_error(expired);
+  EXPECT_NE(e.find(expired + "/permissions.p7s"), std::string::npos) << e;
+  EXPECT_NE(e.find("grant 'servo' expired at 2021-01-01T00:00:00"), std::string::npos) << e;
+  const std::string early = security_test::fresh_dir("bad_early");
+  security_test::make_security(
+      early, "--permissions " + servo_permissions("2090-01-01T00:00:00", "2091-01-01T00:00:00"));
+  const std::string n = check_error(early);
+  EXPECT_NE(n.find("is not valid before 2090-01-01T00:00:00"), std::string::npos) << n;
+  // An identity the permissions have no grant for.
+  const std::string dir = copy("bad_no_grant");
+  fs::copy_file(expired + "/permissions.p7s", dir + "/permissions.p7s",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(expired + "/permissions_ca.pem", dir + "/permissions_ca.pem",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(expired + "/governance.p7s", dir + "/governance.p7s",
+                fs::copy_options::overwrite_existing);
+  const std::string g = check_error(dir, "tracker");
+  EXPECT_NE(g.find("has no grant for subject 'CN=tracker,O=tweezers'"), std::string::npos) << g;
+}
+
+TEST_F(BadSecurityFiles, SignedGovernanceThatIsNotXml) {
+  const std::string broken = security_test::fresh_dir("broken_governance.xml");
+  std::ofstream(broken) << "<dds><domain_access_rules><domain_rule>\n</dds>\n";
+  const std::string dir = security_test::fresh_dir("bad_xml");
+  security_test::make_security(dir, "--governance " + broken);
+  const std::string e = check_error(dir);
+  EXPECT_NE(e.find(dir + "/governance.p7s"), std::string::npos) << e;
+  EXPECT_NE(e.find("holds no well-formed XML"), std::string::npos) << e;
+}
+
+TEST_F(BadSecurityFiles, NodeRefusesWithTheFileInsteadOfAParticipant) {
+  const std::string dir = copy("bad_node");
+  fs::copy_file(security_test::source_path("config/security/governance.xml"),
+                dir + "/governance.p7s", fs::copy_options::overwrite_existing);
+  tweezers::common::Logger log("test_security");
+  tr::NodeOptions o{.name = "servo", .domain_id = 0};
+  o.qos_file = security_test::source_path("config/qos/tweezers.xml");
+  o.security = {.dir = dir};
+  try {
+    tr::Node node(o, log);
+    FAIL() << "a participant was made with an unsigned governance";
+  } catch (const tr::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/governance.p7s"), std::string::npos) << e.what();
+  }
 }
