@@ -114,6 +114,12 @@ tr::EntityOverrides observed(const std::string& topic, tr::Role role) {
   return o;
 }
 
+// The pipeline did not come up within --ready-timeout (it is still running).
+class NotReady : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Runner {
  public:
   Runner(const Options& o, tr::Node& node, tr::ShutdownSignal& shutdown)
@@ -157,9 +163,16 @@ class Runner {
       if (missing.empty()) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    throw std::runtime_error(
-        "the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) + " s: " +
-        missing + (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
+    throw NotReady("the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) +
+                   " s: " + missing +
+                   (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
+  }
+
+  // What the nodes of a pipeline that was stopped reported, forgotten.
+  void forget_nodes() {
+    pump_side_topics();
+    counters_.clear();
+    misses_by_reader_.clear();
   }
 
   TrialRecord run_trial(const std::string& scenario, std::uint64_t trial_id, std::uint64_t seed,
@@ -507,18 +520,19 @@ int main(int argc, char** argv) {
     if (ec) throw std::runtime_error("cannot create --out '" + o.out_dir + "': " + ec.message());
 
     std::optional<PipelineProcess> pipeline;
+    std::vector<std::string> args;
     if (!o.attach) {
       if (!fs::is_regular_file(o.launch_file, ec)) {
         throw std::runtime_error("launch file '" + o.launch_file + "' does not exist");
       }
       // --exit-with-parent: a runner that dies (even by SIGKILL) takes the pipeline along.
-      std::vector<std::string> args = {bin_dir() + "/tweezers-launch",
-                                       o.launch_file,
-                                       "--exit-with-parent",
-                                       "--domain",
-                                       std::to_string(domain),
-                                       "--qos",
-                                       qos};
+      args = {bin_dir() + "/tweezers-launch",
+              o.launch_file,
+              "--exit-with-parent",
+              "--domain",
+              std::to_string(domain),
+              "--qos",
+              qos};
       if (o.realtime) {
         args.push_back("--set");
         args.push_back("sim.arg=--realtime");
@@ -540,7 +554,22 @@ int main(int argc, char** argv) {
     tr::Node node({.name = "trials", .domain_id = domain, .qos_file = qos}, log);
     Runner runner(o, node, shutdown);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
-    runner.wait_ready(pipeline ? &*pipeline : nullptr);
+    // A secured pipeline can come up with two participants whose authentication handshake
+    // never ends (Fast DDS 2.9.1, docs/design/security-model.md): their link stays
+    // unmatched on both sides. A launched pipeline that is not ready in time is started
+    // once more, with a warning naming what was not up.
+    for (int attempt = 1;; ++attempt) {
+      try {
+        runner.wait_ready(pipeline ? &*pipeline : nullptr);
+        break;
+      } catch (const NotReady& e) {
+        if (!pipeline || attempt > 1) throw;
+        log.warn("%s; starting the pipeline once more", e.what());
+        pipeline.reset();
+        runner.forget_nodes();
+        pipeline.emplace(args, o.out_dir + "/pipeline.log");
+      }
+    }
 
     // In real time, a plain 1 kHz sleep loop runs beside the trials: its lateness is the
     // floor under any deadline figure on this machine.
