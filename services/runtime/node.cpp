@@ -3,6 +3,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <type_traits>
@@ -86,7 +87,8 @@ struct Node::Diag {
   bool stop = false;
 };
 
-Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(options)), log_(log) {
+Node::Node(NodeOptions options, common::Logger& log)
+    : options_(std::move(options)), log_(log), participant_log_(log) {
   const std::string qos_file = resolve_qos_file(options_.qos_file);
   auto* factory = DomainParticipantFactory::get_instance();
   // Loading the same file twice (several nodes in one process) is harmless; a broken
@@ -114,7 +116,9 @@ Node::Node(NodeOptions options, common::Logger& log) : options_(std::move(option
     // housekeeping.hpp says why.
     std::optional<NormalSchedulingScope> normal;
     if (!options_.realtime_dds_threads) normal.emplace();
-    participant_ = factory->create_participant(options_.domain_id, pqos);
+    // No status goes to the participant's listener: only discovery and authentication.
+    participant_ = factory->create_participant(options_.domain_id, pqos, &participant_log_,
+                                               StatusMask::none());
   }
   if (participant_ == nullptr) {
     throw RuntimeError("cannot create a DDS participant on domain " +
@@ -224,6 +228,18 @@ void Node::publish_diagnostics() {
     h.samples_lost(static_cast<uint32_t>(t.samples_lost));
     h.malformed(static_cast<uint32_t>(t.malformed));
     d.topics().push_back(h);
+  }
+  // How many remote endpoints each of the node's own has matched, before the named
+  // counters so none is cut: with DDS Security one side of a link can be matched while the
+  // other is not, and only both sides' counts tell that a link is up (the trial runner
+  // waits for it, services/trials/readiness.hpp).
+  for (const auto& t : health_.topics()) {
+    if (d.counters().size() >= 32) break;
+    if (t.topic == topics::kDiagnostics) continue;
+    msgs::Counter c;
+    copy_string(c.name(), std::string("matched ") + (t.is_writer ? "w:" : "r:") + t.topic);
+    c.value(static_cast<std::uint64_t>(std::max(t.matched, 0)));
+    d.counters().push_back(c);
   }
   for (const auto& [name, value] : health_.counters()) {
     if (d.counters().size() >= 32) break;

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,6 +25,7 @@
 #include "services/runtime/node.hpp"
 #include "services/runtime/observer.hpp"
 #include "services/runtime/options.hpp"
+#include "services/runtime/security_check.hpp"
 #include "services/runtime/shutdown.hpp"
 #include "services/trials/cycle_stats.hpp"
 #include "services/trials/figures.hpp"
@@ -31,6 +33,7 @@
 #include "services/trials/outcome_stats.hpp"
 #include "services/trials/pipeline_process.hpp"
 #include "services/trials/progress.hpp"
+#include "services/trials/readiness.hpp"
 #include "services/trials/report.hpp"
 #include "services/trials/run_configs.hpp"
 #include "services/trials/seed_list.hpp"
@@ -112,6 +115,12 @@ tr::EntityOverrides observed(const std::string& topic, tr::Role role) {
   return o;
 }
 
+// The pipeline did not come up within --ready-timeout (it is still running).
+class NotReady : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Runner {
  public:
   Runner(const Options& o, tr::Node& node, tr::ShutdownSignal& shutdown)
@@ -138,23 +147,33 @@ class Runner {
     }
   }
 
-  // Waits until the sim and the servo listen on system/trial and the sim publishes.
+  // Waits until every link of the pipeline is up on both of its sides: each node's
+  // endpoints, from the match counts in its diagnostics (the sim, the tracker and the
+  // servo must have reported), and the runner's own, against the endpoints on the other
+  // side of each topic (readiness.hpp). With DDS Security a one-sided match is common at
+  // start-up: a trial started then loses its first frames or waits for its trial message.
   void wait_ready(PipelineProcess* pipeline) {
     const std::uint64_t end = monotonic_ns() + static_cast<std::uint64_t>(o_.ready_timeout_s * 1e9);
+    std::string missing;
     while (monotonic_ns() < end && !shutdown_.requested()) {
       if (pipeline && !pipeline->running()) {
         throw std::runtime_error("the pipeline exited before it was ready; its log ends with:\n" +
                                  pipeline->log_tail());
       }
-      if (trial_.matched() >= 2 && truth_.matched() >= 1) return;
+      missing = unready_links(endpoints(), {"sim", "tracker", "servo"});
+      if (missing.empty()) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    throw std::runtime_error(
-        "the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) +
-        " s (system/trial readers matched: " + std::to_string(trial_.matched()) +
-        ", want the sim and the servo; sim/ground_truth writers: " +
-        std::to_string(truth_.matched()) + ")" +
-        (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
+    throw NotReady("the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) +
+                   " s: " + missing +
+                   (pipeline ? "; its log ends with:\n" + pipeline->log_tail() : std::string()));
+  }
+
+  // What the nodes of a pipeline that was stopped reported, forgotten.
+  void forget_nodes() {
+    pump_side_topics();
+    counters_.clear();
+    misses_by_reader_.clear();
   }
 
   TrialRecord run_trial(const std::string& scenario, std::uint64_t trial_id, std::uint64_t seed,
@@ -347,6 +366,17 @@ class Runner {
     }
   }
 
+  // The nodes' endpoints as their latest diagnostics report them, and the runner's own.
+  std::vector<Endpoint> endpoints() {
+    pump_side_topics();
+    std::vector<Endpoint> out = endpoints_from_counters(counters_);
+    for (const auto& t : node_.health().topics()) {
+      if (t.topic == tr::topics::kDiagnostics) continue;
+      out.push_back({"trials", (t.is_writer ? "w:" : "r:") + t.topic, t.matched});
+    }
+    return out;
+  }
+
   const Options& o_;
   tr::Node& node_;
   tr::ShutdownSignal& shutdown_;
@@ -482,7 +512,10 @@ int main(int argc, char** argv) {
     const std::string qos = tr::resolve_qos_file(cli.get_or("qos", ""));
     if (cli.has("security")) {  // inherited by the launcher and, through it, every node
       ::setenv("TWEEZERS_SECURITY_DIR", fs::absolute(cli.get("security")).c_str(), 1);
-      tr::resolve_security({}, "trials");  // a missing file is refused before anything starts
+      // A missing or bad file is refused before anything starts.
+      if (const auto files = tr::resolve_security({}, "trials")) {
+        tr::check_security_files(*files, static_cast<long long>(std::time(nullptr)));
+      }
     }
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
@@ -491,18 +524,19 @@ int main(int argc, char** argv) {
     if (video_options.enabled()) check_video_output(video_options);  // before any process starts
 
     std::optional<PipelineProcess> pipeline;
+    std::vector<std::string> args;
     if (!o.attach) {
       if (!fs::is_regular_file(o.launch_file, ec)) {
         throw std::runtime_error("launch file '" + o.launch_file + "' does not exist");
       }
       // --exit-with-parent: a runner that dies (even by SIGKILL) takes the pipeline along.
-      std::vector<std::string> args = {bin_dir() + "/tweezers-launch",
-                                       o.launch_file,
-                                       "--exit-with-parent",
-                                       "--domain",
-                                       std::to_string(domain),
-                                       "--qos",
-                                       qos};
+      args = {bin_dir() + "/tweezers-launch",
+              o.launch_file,
+              "--exit-with-parent",
+              "--domain",
+              std::to_string(domain),
+              "--qos",
+              qos};
       if (o.realtime) {
         args.push_back("--set");
         args.push_back("sim.arg=--realtime");
@@ -526,7 +560,22 @@ int main(int argc, char** argv) {
     std::optional<VideoTap> video;
     if (video_options.enabled()) video.emplace(node.options(), video_options, log);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", domain);
-    runner.wait_ready(pipeline ? &*pipeline : nullptr);
+    // A secured pipeline can come up with two participants whose authentication handshake
+    // never ends (Fast DDS 2.9.1, docs/design/security-model.md): their link stays
+    // unmatched on both sides. A launched pipeline that is not ready in time is started
+    // once more, with a warning naming what was not up.
+    for (int attempt = 1;; ++attempt) {
+      try {
+        runner.wait_ready(pipeline ? &*pipeline : nullptr);
+        break;
+      } catch (const NotReady& e) {
+        if (!pipeline || attempt > 1) throw;
+        log.warn("%s; starting the pipeline once more", e.what());
+        pipeline.reset();
+        runner.forget_nodes();
+        pipeline.emplace(args, o.out_dir + "/pipeline.log");
+      }
+    }
 
     // In real time, a plain 1 kHz sleep loop runs beside the trials: its lateness is the
     // floor under any deadline figure on this machine.

@@ -8,3 +8,5 @@ tweezers_add_test(NAME test_trials_figures SOURCES test_figures.cpp
   DEPS tweezers::trials LABELS integration ci_required)
 tweezers_add_test(NAME test_trials_video SOURCES test_trials_video.cpp
   DEPS tweezers::trials_video opencv_imgproc opencv_imgcodecs opencv_videoio LABELS unit)
+tweezers_add_test(NAME test_trials_readiness SOURCES test_readiness.cpp
+  DEPS tweezers::trials LABELS unit)
