@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
-#include "../test_env.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace rt = tweezers::runtime;
 

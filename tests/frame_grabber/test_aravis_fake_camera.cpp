@@ -24,7 +24,6 @@
 #include <thread>
 #include <vector>
 
-#include "../test_env.hpp"
 #include "common/child_process.hpp"
 #include "common/clock.hpp"
 #include "common/log.hpp"
@@ -34,6 +33,7 @@
 #include "services/runtime/node.hpp"
 #include "services/runtime/observer.hpp"
 #include "services/runtime/role.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::frame_grabber {
 namespace {

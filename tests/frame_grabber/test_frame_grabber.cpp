@@ -11,30 +11,14 @@
 #include <opencv2/videoio.hpp>
 #include <vector>
 
-#include "../test_env.hpp"
 #include "services/frame_grabber/config.hpp"
 #include "services/frame_grabber/opencv_sources.hpp"
 #include "services/frame_grabber/publisher.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::frame_grabber {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("frame_grabber_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + "_" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 // A 64x48 frame whose pixel (x, y) is base + x (mod 256) in every channel.
 cv::Mat pattern(int base, int type = CV_8UC1) {
@@ -52,12 +36,12 @@ std::vector<std::uint8_t> buffer(std::size_t n = 64 * 48) {
 }
 
 TEST(ImageSequence, FolderInNameOrderConvertedToMono8) {
-  TempDir dir;
+  const test::TempDir dir("frame_grabber");
   ASSERT_TRUE(cv::imwrite(dir.file("b.png"), pattern(20, CV_8UC3)));  // colour
   ASSERT_TRUE(cv::imwrite(dir.file("a.png"), pattern(10)));
   ASSERT_TRUE(cv::imwrite(dir.file("c.png"), pattern(30, CV_16UC1)));  // 16 bit
   std::ofstream(dir.file("notes.txt")) << "not an image";
-  ImageSequenceSource src(dir.path.string(), Roi{}, false);
+  ImageSequenceSource src(dir.str(), Roi{}, false);
   ASSERT_EQ(src.files().size(), 3U);
   auto out = buffer();
   FrameInfo info;
@@ -75,7 +59,7 @@ TEST(ImageSequence, FolderInNameOrderConvertedToMono8) {
 }
 
 TEST(ImageSequence, GlobPatternCropAndLoop) {
-  TempDir dir;
+  const test::TempDir dir("frame_grabber");
   ASSERT_TRUE(cv::imwrite(dir.file("f0.pgm"), pattern(0)));
   ASSERT_TRUE(cv::imwrite(dir.file("f1.pgm"), pattern(100)));
   ASSERT_TRUE(cv::imwrite(dir.file("other.png"), pattern(200)));
@@ -97,11 +81,11 @@ TEST(ImageSequence, GlobPatternCropAndLoop) {
 }
 
 TEST(ImageSequence, CorruptFileFailsItsGrabAndTheNextOneWorks) {
-  TempDir dir;
+  const test::TempDir dir("frame_grabber");
   ASSERT_TRUE(cv::imwrite(dir.file("0.png"), pattern(0)));
   std::ofstream(dir.file("1.png")) << "\x89PNG\r\n garbage";
   ASSERT_TRUE(cv::imwrite(dir.file("2.png"), pattern(50)));
-  ImageSequenceSource src(dir.path.string(), Roi{}, false);
+  ImageSequenceSource src(dir.str(), Roi{}, false);
   auto out = buffer();
   FrameInfo info;
   EXPECT_EQ(src.grab(out, info), GrabStatus::kOk);
@@ -113,14 +97,14 @@ TEST(ImageSequence, CorruptFileFailsItsGrabAndTheNextOneWorks) {
 }
 
 TEST(ImageSequence, BadRoiTooSmallBufferAndNoFilesAreErrors) {
-  TempDir dir;
+  const test::TempDir dir("frame_grabber");
   ASSERT_TRUE(cv::imwrite(dir.file("0.png"), pattern(0)));
-  ImageSequenceSource wide(dir.path.string(), Roi{50, 0, 32, 10}, true);
+  ImageSequenceSource wide(dir.str(), Roi{50, 0, 32, 10}, true);
   auto out = buffer();
   FrameInfo info;
   EXPECT_EQ(wide.grab(out, info), GrabStatus::kError);
   EXPECT_NE(wide.error().find("roi"), std::string::npos) << wide.error();
-  ImageSequenceSource whole(dir.path.string(), Roi{}, true);
+  ImageSequenceSource whole(dir.str(), Roi{}, true);
   auto small = buffer(100);
   EXPECT_EQ(whole.grab(small, info), GrabStatus::kError);
   EXPECT_NE(whole.error().find("buffer"), std::string::npos) << whole.error();
@@ -128,7 +112,7 @@ TEST(ImageSequence, BadRoiTooSmallBufferAndNoFilesAreErrors) {
 }
 
 TEST(VideoFile, FramesAreReadInOrderThenEnd) {
-  TempDir dir;
+  const test::TempDir dir("frame_grabber");
   const std::string path = dir.file("clip.avi");
   {
     cv::VideoWriter w(path, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30,

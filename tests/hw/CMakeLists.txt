@@ -17,7 +17,7 @@ if(TARGET tweezers-hw-bridge)
 endif()
 if(TARGET tweezers::hw_emulator)
   tweezers_add_test(NAME test_hw_no_alloc SOURCES test_no_alloc.cpp
-    DEPS tweezers::hw_emulator tweezers::hw_bridge_config LABELS unit)
+    DEPS tweezers::hw_emulator tweezers::hw_bridge_config tweezers::test_alloc_counter LABELS unit)
 endif()
 if(TARGET tweezers::hw_emulator)
   tweezers_add_test(NAME test_hw_emulator_errors SOURCES test_error_report.cpp

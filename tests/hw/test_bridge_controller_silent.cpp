@@ -19,6 +19,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
 #include "tests/hw/emulator_process.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::hw::testing {
 namespace {
@@ -29,7 +30,7 @@ constexpr std::size_t kWrist = 1;
 constexpr int kRepliesBeforeSilence = 5000;
 
 TEST(BridgeNode, SilentControllerIsReportedAndMotionIsHeld) {
-  const int domain = std::atoi(env_or_throw("TWEEZERS_TEST_DOMAIN").c_str());
+  const int domain = tweezers::test::test_domain();
   EmulatorProcess emu({"--silent-after", std::to_string(kRepliesBeforeSilence)});
   ChildProcess bridge({env_or_throw("TWEEZERS_BIN_DIR") + "/tweezers-hw-bridge", "--config",
                        env_or_throw("TWEEZERS_SOURCE_DIR") + "/config/services/hw_bridge.yaml",

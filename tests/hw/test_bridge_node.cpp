@@ -13,14 +13,13 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
 #include "tests/hw/emulator_process.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::hw::testing {
 namespace {
 
 constexpr std::size_t kWrist = 1;
-int test_domain() {
-  return std::atoi(env_or_throw("TWEEZERS_TEST_DOMAIN").c_str());
-}
+using tweezers::test::test_domain;
 
 class BridgeNodeTest : public ::testing::Test {
  protected:

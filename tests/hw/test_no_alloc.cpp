@@ -1,11 +1,8 @@
 // The control path allocates nothing after start-up (DESIGN.md 7, as Drake's LimitMalloc
 // tests do): supervisor submit/tick, link receive/send and the emulator's serve loop,
-// over a real loopback socket, counted by a replaced global operator new.
+// over a real loopback socket, with every allocation of the binary counted
+// (tests/support/alloc_counter.hpp).
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "common/clock.hpp"
 #include "hw/bridge/bridge_config.hpp"
@@ -13,27 +10,7 @@
 #include "hw/emulator/server.hpp"
 #include "hw/link/controller_link.hpp"
 #include "tests/hw/child_process.hpp"
-
-namespace {
-// Process-wide by necessity: operator new has no context to carry a counter in.
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-// noinline: inlined into gtest's `new TestClass` (-O2 with the sanitizers), GCC 12 reports
-// free() of operator new's memory (-Wmismatched-new-delete), not seeing that the
-// replacement above allocates with malloc.
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "tests/support/alloc_counter.hpp"
 
 namespace tweezers::hw::testing {
 namespace {
@@ -54,22 +31,20 @@ TEST(NoAlloc, ControlPathAllocatesNothing) {
   cmd.qdot_d[1] = 0.5;
   // Simulated time, 1 ms per period, so the test does not depend on the machine's speed.
   std::uint64_t t = common::monotonic_ns();
-  const auto period = [&](bool count) {
+  const auto period = [&] {
     t += 1'000'000;
-    g_counting.store(count);
     link.receive(t);
     ++cmd.seq;
     cmd.stamp_ns = t;
     sup.submit(cmd, t);
     link.send(t);
     server.serve_once(-1, 200'000);
-    g_counting.store(false);
   };
-  for (int i = 0; i < 50; ++i) period(false);  // warm-up: first state, activation
+  for (int i = 0; i < 50; ++i) period();  // warm-up: first state, activation
   ASSERT_EQ(sup.lifecycle(), safety::Lifecycle::kActive);
-  g_allocations.store(0);
-  for (int i = 0; i < 3000; ++i) period(true);
-  EXPECT_EQ(g_allocations.load(), 0);
+  const tweezers::test::AllocationCounter counter;
+  for (int i = 0; i < 3000; ++i) period();
+  EXPECT_EQ(counter.count(), 0);
   EXPECT_GT(link.counters().states, 2000U);  // the loop really ran the flow
   EXPECT_GT(server.counters().dropped, 100U);
 }

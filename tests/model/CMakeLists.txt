@@ -5,10 +5,10 @@ tweezers_add_test(NAME test_model
           test_contact.cpp test_finger_skin.cpp test_grip.cpp
   DEPS tweezers::model
   LABELS unit)
-# Its own binary: it replaces operator new to count allocations.
+# Its own binary: it counts every allocation (tests/support/alloc_counter.hpp).
 tweezers_add_test(NAME test_model_no_allocation
   SOURCES test_no_allocation.cpp
-  DEPS tweezers::model
+  DEPS tweezers::model tweezers::test_alloc_counter
   LABELS unit)
 # The tools, run as processes from TWEEZERS_BIN_DIR.
 tweezers_add_test(NAME test_model_tools

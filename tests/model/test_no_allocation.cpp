@@ -1,67 +1,25 @@
 // The per-cycle path (FK, Jacobian, image Jacobian, pseudo-inverse, grip analysis) must not
-// allocate: this binary counts every operator new.
+// allocate: this binary counts every allocation (tests/support/alloc_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
+#include <cmath>
 #include <memory>
 
 #include "model/grip.hpp"
 #include "model/image_jacobian.hpp"
 #include "model/kinematics.hpp"
 #include "test_paths.hpp"
-
-// Eigen allocates with std::malloc, not operator new, so malloc itself is counted (glibc lets
-// the executable interpose it and exports its own as __libc_*); operator new goes through
-// malloc in libstdc++.
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if defined(__SANITIZE_ADDRESS__)
-// Under AddressSanitizer malloc is ASan's: memory from an interposed __libc_malloc would be
-// freed by ASan's free. ASan reports every allocation to a hook instead (declared here:
-// GCC ships no sanitizer/allocator_interface.h; libasan exports it).
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
-                                                                             std::size_t),
-                                                         void (*free_hook)(const volatile void*));
-namespace {
-void count_allocation(const volatile void*, std::size_t) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-void ignore_free(const volatile void*) {}  // ASan refuses to install a null hook
-[[maybe_unused]] const int g_hooks_installed =
-    __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
-}  // namespace
-#else
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* malloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
-}
-}
-#endif
+#include "tests/support/alloc_counter.hpp"
 
 namespace tweezers::model {
 namespace {
 
 // The counter must see what it is meant to catch, or the test below proves nothing.
 TEST(NoAllocation, CounterSeesEigenAndNew) {
-  const long before = g_allocations.load();
+  const tweezers::test::AllocationCounter counter;
   Eigen::MatrixXd m = Eigen::MatrixXd::Random(8, 8);
   auto p = std::make_unique<int>(3);
-  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_GE(counter.count(), 2);
   EXPECT_TRUE(std::isfinite(m.sum() + *p));
 }
 
@@ -80,7 +38,7 @@ TEST(NoAllocation, PerCycleCallsAllocateNothing) {
   Eigen::Vector2d uv;
   double sink = 0.0;
 
-  const long before = g_allocations.load();
+  const tweezers::test::AllocationCounter counter;
   for (int step = 0; step < 1000; ++step) {
     q[1] = 1e-4 * step;
     const PassiveState passive{1e-4 * step, 0.01};
@@ -93,8 +51,7 @@ TEST(NoAllocation, PerCycleCallsAllocateNothing) {
     const ToolLoad load{0.1, 2e-3, 2e-3};
     sink += analyze_grip(grip, 3.0, load).max_moment + soft_finger_window(grip, load).lower;
   }
-  const long after = g_allocations.load();
-  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -3,7 +3,7 @@
 // tweezers_add_test) so the tests run from any working directory.
 #include <cstdlib>
 #include <string>
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::model::test {
 

@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../test_env.hpp"
 #include "services/monitor/prometheus.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace m = tweezers::monitor;
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 struct ToolResult {
   int exit_code = -1;

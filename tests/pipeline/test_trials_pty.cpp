@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace {
 

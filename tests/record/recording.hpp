@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include "../test_env.hpp"
 #include "common/child_process.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::test {
 

@@ -4,10 +4,10 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
-#include "../test_env.hpp"
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace rt = tweezers::runtime;
 namespace msgs = tweezers::msgs;

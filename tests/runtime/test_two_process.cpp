@@ -8,11 +8,11 @@
 #include <thread>
 #include <vector>
 
-#include "../test_env.hpp"
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "peer_process.hpp"
 #include "services/runtime/node.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace security_test {
 

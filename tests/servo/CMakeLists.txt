@@ -11,7 +11,7 @@ target_compile_definitions(test_servo_loop PRIVATE
 
 tweezers_add_test(NAME test_servo_no_alloc
   SOURCES test_no_alloc.cpp
-  DEPS tweezers::servo LABELS unit)
+  DEPS tweezers::servo tweezers::test_alloc_counter LABELS unit)
 target_compile_definitions(test_servo_no_alloc PRIVATE
   TWEEZERS_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
 

@@ -8,13 +8,13 @@
 #include <memory>
 #include <string>
 
-#include "../test_env.hpp"
 #include "model/camera.hpp"
 #include "model/kinematics.hpp"
 #include "model/robot_model.hpp"
 #include "model/tool_params.hpp"
 #include "services/servo/config.hpp"
 #include "services/servo/controller.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::servo::testing {
 

@@ -2,9 +2,9 @@
 
 #include <string>
 
-#include "../test_env.hpp"
 #include "common/config.hpp"
 #include "services/servo/config.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::servo {
 namespace {

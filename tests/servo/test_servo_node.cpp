@@ -18,6 +18,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
 #include "services/runtime/role.hpp"
+#include "tests/support/test_env.hpp"
 
 extern char** environ;
 
@@ -26,11 +27,6 @@ namespace {
 
 namespace rt = tweezers::runtime;
 using namespace std::chrono_literals;
-
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  return v != nullptr ? v : "";
-}
 
 class Process {
  public:
@@ -65,10 +61,9 @@ bool take_within(Reader& r, T& out, std::chrono::milliseconds timeout) {
 }
 
 TEST(ServoNode, ResetsOnTrialStartAndCommandsPerFeatures) {
-  const std::string bin = env("TWEEZERS_BIN_DIR") + "/tweezers-servo";
-  const std::string src = env("TWEEZERS_SOURCE_DIR");
-  const std::string domain = env("TWEEZERS_TEST_DOMAIN");
-  ASSERT_FALSE(domain.empty());
+  const std::string bin = test::bin_path("tweezers-servo");
+  const std::string src = test::source_dir();
+  const std::string domain = std::to_string(test::test_domain());
   const auto robot = model::RobotModel::from_urdf_file(src + "/config/robot/hand.urdf");
 
   Process servo({bin, "--config", src + "/config/services/servo.yaml", "--domain", domain,

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "../test_env.hpp"
 #include "tests/servo/sim_loop.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::servo::testing {
 namespace {

@@ -1,33 +1,12 @@
 // render() allocates nothing once the Renderer is built (DESIGN.md section 7: the sim's
-// frame loop runs at up to 1 kHz). Counts calls to operator new in this test binary only,
-// as Drake's LimitMalloc tests do.
+// frame loop runs at up to 1 kHz). Counts every allocation of this test binary
+// (tests/support/alloc_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "sim/render/renderer.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// noinline: inlined into gtest's `new TestClass` (-O2 with the sanitizers), GCC 12 reports
-// free() of operator new's memory (-Wmismatched-new-delete), not seeing that the
-// replacement above allocates with malloc.
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "tests/support/alloc_counter.hpp"
 
 namespace tweezers::sim_render {
 namespace {
@@ -48,14 +27,14 @@ TEST(RendererAllocations, NoneAfterConstruction) {
   sc.tweezers.grip_v = 300.0;
   sc.tweezers.tip_du = 3000.0;
   renderer.render(sc, frame);  // warm-up outside the count
-  const long before = allocations.load();
+  const tweezers::test::AllocationCounter counter;
   for (int k = 0; k < 50; ++k) {
     sc.frame_seed = static_cast<std::uint64_t>(k);
     sc.disc.u += 0.37;
     sc.roi = (k % 2 == 0) ? Roi{0, 0, kMaxWidth, kMaxHeight} : Roi{320, 256, 640, 512};
     renderer.render(sc, frame);
   }
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(counter.count(), 0);
   EXPECT_GT(renderer.last_sample_count(), 1);
 }
 

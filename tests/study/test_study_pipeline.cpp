@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace fs = std::filesystem;
 using tweezers::test::bin_path;

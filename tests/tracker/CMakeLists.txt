@@ -1,7 +1,7 @@
 tweezers_add_test(NAME test_tracker_accuracy SOURCES test_tracker_accuracy.cpp
   DEPS tweezers::tracker tweezers::sim_render LABELS unit)
 tweezers_add_test(NAME test_tracker_tracking SOURCES test_tracker_tracking.cpp
-  DEPS tweezers::tracker tweezers::sim_render LABELS unit)
+  DEPS tweezers::tracker tweezers::sim_render tweezers::test_alloc_counter LABELS unit)
 tweezers_add_test(NAME test_tracker_config SOURCES test_tracker_config.cpp
   DEPS tweezers::tracker LABELS unit)
 tweezers_add_test(NAME test_tracker_offline SOURCES test_tracker_offline.cpp

@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,8 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
 #include "services/runtime/role.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_env.hpp"
 
 extern char** environ;
 
@@ -46,16 +47,11 @@ class Child {
   pid_t pid_ = -1;
 };
 
-std::string env_or(const char* name, const char* fallback) {
-  const char* v = std::getenv(name);
-  return v != nullptr ? v : fallback;
-}
-
 TEST(TrackerNode, GrabberToTrackerToFeatures) {
-  const std::string bin = env_or("TWEEZERS_BIN_DIR", "");
+  const std::string bin = test::env_or("TWEEZERS_BIN_DIR", "");
   if (bin.empty()) GTEST_SKIP() << "TWEEZERS_BIN_DIR not set (run through ctest)";
-  const std::string src = env_or("TWEEZERS_SOURCE_DIR", ".");
-  const std::string domain = env_or("TWEEZERS_TEST_DOMAIN", "77");
+  const std::string src = test::source_dir();
+  const std::string domain = std::to_string(test::test_domain());
 
   // Declared first, so it runs last: removes the shared-memory segments of the stopped
   // processes, as every DDS test here does.
@@ -71,11 +67,10 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
   // A filter with no confidence in its model (huge process noise, a jump restarts at once):
   // the published position is the frame's own measurement, so it can be held to
   // sub-pixel truth although the looping sequence jumps back every third frame.
-  const std::string config = ::testing::TempDir() + "tracker_node_" + domain + ".yaml";
-  {
-    std::ofstream(config) << "filter: {target_jerk_px_s3: 1.0e11, tip_jerk_px_s3: 1.0e11, "
-                             "jump_frames: 1}\n";
-  }
+  const test::TempDir dir("tracker_node");
+  const std::string config =
+      dir.write("tracker.yaml",
+                "filter: {target_jerk_px_s3: 1.0e11, tip_jerk_px_s3: 1.0e11, jump_frames: 1}\n");
   Child tracker({bin + "/tweezers-tracker", "--config", config, "--domain", domain, "--camera-rate",
                  "200", "--log-level", "warn"});
   ASSERT_TRUE(tracker.started());
@@ -134,7 +129,6 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
     }
   }
   EXPECT_EQ(resets, 1U) << "the tracker did not report the reset of trial 7";
-  std::remove(config.c_str());
 }
 
 }  // namespace

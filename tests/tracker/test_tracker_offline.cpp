@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "../test_env.hpp"
 #include "services/tracker/offline.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_env.hpp"
 #include "tests/tracker/scene_helper.hpp"
 
 namespace tweezers::tracker {
@@ -39,21 +40,6 @@ double tip_u(std::size_t k) {
   return 180.62 + 1.5 * static_cast<double>(k);
 }
 constexpr double kTipV = 190.28;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("tracker_offline_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
@@ -93,7 +79,7 @@ TEST(TrackerOffline, CommittedPngSequenceIsTrackedToSubPixel) {
 }
 
 TEST(TrackerOffline, CorruptAndTruncatedFilesAreRefusedAndTheRestIsProcessed) {
-  TempDir dir;
+  const test::TempDir dir("tracker_offline");
   const std::string png = read_bytes(data("seq_0.png"));
   write_bytes(dir.file("truncated.png"), png.substr(0, png.size() / 3));
   std::string garbled = png;
@@ -156,7 +142,7 @@ TEST(TrackerOffline, OversizedHeadersAreRefusedBeforeDecoding) {
 }
 
 TEST(TrackerOffline, VideoFileIsTrackedFrameByFrame) {
-  TempDir dir;
+  const test::TempDir dir("tracker_offline");
   const std::string path = dir.file("clip.avi");
   sim_render::Renderer renderer(testing::sensor(2.0, 3, 320, 240));
   {
@@ -198,7 +184,7 @@ TEST(TrackerOffline, VideoFileIsTrackedFrameByFrame) {
 TEST(TrackerOffline, ExecutableExitsNonZeroAfterABadFileButPrintsEveryFrame) {
   const char* bin = std::getenv("TWEEZERS_BIN_DIR");
   if (bin == nullptr) GTEST_SKIP() << "TWEEZERS_BIN_DIR not set (run through ctest)";
-  TempDir dir;
+  const test::TempDir dir("tracker_offline");
   write_bytes(dir.file("bad.png"), "not a png");
   const std::string out = dir.file("out.jsonl");
   const std::string cmd = std::string(bin) + "/tweezers-tracker --config " + source_dir() +
@@ -225,13 +211,13 @@ TEST(TrackerOffline, ExecutableExitsNonZeroAfterABadFileButPrintsEveryFrame) {
 }
 
 TEST(TrackerOffline, ADirectoryGivenAsAnImageOrVideoIsNamedAsOne) {
-  TempDir dir;
+  const test::TempDir dir("tracker_offline");
   fs::create_directories(dir.file("frames.png"));
   Tracker tracker(TrackerConfig{});
   std::vector<OfflineFrame> frames;
   const auto sink = [&](const OfflineFrame& f) { frames.push_back(f); };
   run_images(tracker, {dir.file("frames.png")}, 1'000'000, sink);
-  run_video(tracker, dir.path.string(), 1'000'000, sink);
+  run_video(tracker, dir.str(), 1'000'000, sink);
   ASSERT_EQ(frames.size(), 2U);
   for (const auto& f : frames) {
     EXPECT_FALSE(f.ok);

@@ -2,39 +2,13 @@
 // tips closing on the grain, and step() allocating nothing.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <string>
 #include <utility>
 
 #include "services/tracker/tracker.hpp"
+#include "tests/support/alloc_counter.hpp"
 #include "tests/tracker/scene_helper.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counting every allocation in this test binary (as Drake's LimitMalloc does). GCC
-// cannot see that these replace the global operators and flags free() as mismatched.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-[[gnu::noinline]] void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-// noinline: inlined into gtest's `new TestClass` (-O2 with the sanitizers), GCC 12 reports
-// free() of operator new's memory (-Wmismatched-new-delete), not seeing that the
-// replacement above allocates with malloc.
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-#pragma GCC diagnostic pop
 
 namespace tweezers::tracker {
 namespace {
@@ -320,14 +294,14 @@ TEST(TrackerTracking, StepAllocatesNothing) {
     frames.push_back(render(renderer, s));
   }
   TrackerOutput out;
-  const long before = g_allocations.load();
-  ASSERT_GT(before, 0);  // the counter does see this binary's allocations
+  ASSERT_GT(tweezers::test::allocation_count(), 0);  // it does see this binary's allocations
+  const tweezers::test::AllocationCounter counter;
   for (int rep = 0; rep < 10; ++rep) {
     for (std::size_t k = 0; k < frames.size(); ++k) {
       tracker.step(frames[k].view(), (rep * 20 + k) * kPeriodNs, out);
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::trials {
 namespace {

@@ -1,22 +1,14 @@
 // The timer floor runs at the launch file's top SCHED_FIFO priority.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-#include <fstream>
 #include <string>
 
-#include "../test_env.hpp"
 #include "common/config.hpp"
 #include "services/trials/floor_priority.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace {
-
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path =
-      ::testing::TempDir() + "floor_" + std::to_string(::getpid()) + "_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
 
 TEST(FloorPriority, IsTheShippedPipelinesTopPriority) {
   EXPECT_EQ(
@@ -24,25 +16,27 @@ TEST(FloorPriority, IsTheShippedPipelinesTopPriority) {
 }
 
 TEST(FloorPriority, IgnoresDisabledProcessesAndIsZeroWithoutAny) {
-  const std::string file = write_file("mixed",
+  const tweezers::test::TempDir dir("floor");
+  const std::string file = dir.write("mixed.yaml",
+                                     "processes:\n"
+                                     "  - name: a\n"
+                                     "    executable: /bin/true\n"
+                                     "    rt_priority: 40\n"
+                                     "  - name: b\n"
+                                     "    executable: /bin/true\n"
+                                     "    rt_priority: 95\n"
+                                     "    enabled: false\n");
+  EXPECT_EQ(tweezers::trials::top_rt_priority(file), 40);
+  const std::string plain = dir.write("plain.yaml",
                                       "processes:\n"
                                       "  - name: a\n"
-                                      "    executable: /bin/true\n"
-                                      "    rt_priority: 40\n"
-                                      "  - name: b\n"
-                                      "    executable: /bin/true\n"
-                                      "    rt_priority: 95\n"
-                                      "    enabled: false\n");
-  EXPECT_EQ(tweezers::trials::top_rt_priority(file), 40);
-  const std::string plain = write_file("plain",
-                                       "processes:\n"
-                                       "  - name: a\n"
-                                       "    executable: /bin/true\n");
+                                      "    executable: /bin/true\n");
   EXPECT_EQ(tweezers::trials::top_rt_priority(plain), 0);
 }
 
 TEST(FloorPriority, BadFileIsAnErrorNamingIt) {
-  const std::string file = write_file("bad", "processes:\n  - name: a\n    rt_priority: 400\n");
+  const tweezers::test::TempDir dir("floor");
+  const std::string file = dir.write("bad.yaml", "processes:\n  - name: a\n    rt_priority: 400\n");
   try {
     tweezers::trials::top_rt_priority(file);
     FAIL() << "a bad launch file was accepted";
