@@ -8,6 +8,7 @@
 #include "common/cli.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "hw/bridge/bridge_config.hpp"
 #include "hw/bridge/diagnostics.hpp"
 #include "hw/bridge/messages.hpp"
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
   if (auto rc = cli.parse(argc, argv)) return *rc;
 
   common::Logger log("hw_bridge");
-  try {
+  return common::run_main(log, [&]() -> int {
     runtime::configure_logger(cli, log);
     hw::bridge::BridgeConfig config = hw::bridge::BridgeConfig::load(cli.get("config"));
     if (cli.has("controller-port")) {
@@ -160,11 +161,5 @@ int main(int argc, char** argv) {
     node.publish_diagnostics();
     if (cli.has("json")) std::printf("%s\n", summary_json(sup, link, loop.stats()).c_str());
     return 0;
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -10,6 +10,7 @@
 #include "common/clock.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "hw/emulator/emulator_config.hpp"
 #include "hw/emulator/error_report.hpp"
 #include "hw/emulator/server.hpp"
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
   if (auto rc = cli.parse(argc, argv)) return *rc;
 
   common::Logger log("hw-emulator");
-  try {
+  return common::run_main(log, [&]() -> int {
     const auto level = common::parse_log_level(cli.get("log-level"));
     if (!level) throw common::CliError("--log-level: unknown level '" + cli.get("log-level") + "'");
     log.set_level(*level);
@@ -114,11 +115,5 @@ int main(int argc, char** argv) {
              static_cast<unsigned long long>(server.counters().commands),
              static_cast<unsigned long long>(server.counters().replies));
     return 0;
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -10,6 +10,7 @@
 
 #include "common/cli.hpp"
 #include "common/json.hpp"
+#include "common/run_main.hpp"
 #include "model/finger_skin.hpp"
 #include "model/grip.hpp"
 #include "model/kinematics.hpp"
@@ -240,15 +241,9 @@ int main(int argc, char** argv) {
           "Exit status: 0 ok (with --sweep: the paper's trends hold), 1 bad input or a trend\n"
           "broken, 2 usage error.\n");
   if (auto code = cli.parse(argc, argv)) return *code;
-  try {
+  return tweezers::common::run_main("tweezers-finger", [&]() -> int {
     if (!cli.positionals().empty()) throw CliError("unexpected argument " + cli.positionals()[0]);
     const Inputs in = read_inputs(cli);
     return cli.has("sweep") ? sweep(in, cli.has("json")) : report(in, cli.has("json"));
-  } catch (const CliError& e) {
-    std::fprintf(stderr, "tweezers-finger: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tweezers-finger: %s\n", e.what());
-    return 1;
-  }
+  });
 }

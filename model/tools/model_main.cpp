@@ -9,6 +9,7 @@
 #include "common/cli.hpp"
 #include "common/config.hpp"
 #include "common/json.hpp"
+#include "common/run_main.hpp"
 #include "model/camera.hpp"
 #include "model/image_jacobian.hpp"
 #include "model/kinematics.hpp"
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
       "  tweezers-model jacobian --q 0,0.1,0,0,0,0,0.2,0,0,0,0 --json\n"
       "Exit status: 0 ok, 1 bad model or input, 2 usage error.\n");
   if (auto code = cli.parse(argc, argv)) return *code;
-  try {
+  return tweezers::common::run_main("tweezers-model", [&]() -> int {
     const std::string command = cli.chosen_command();
     if (command.empty()) {
       throw tweezers::common::CliError("expected a COMMAND: joints, fk or jacobian (see --help)");
@@ -225,11 +226,5 @@ int main(int argc, char** argv) {
     const auto robot = model::RobotModel::from_urdf_file(sub.get("urdf"));
     if (command == "joints") return joints(robot, sub.has("json"));
     return fk_or_jacobian(sub, robot, command == "jacobian");
-  } catch (const tweezers::common::CliError& e) {
-    std::fprintf(stderr, "tweezers-model: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tweezers-model: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -14,6 +14,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/frame_grabber/aravis_factory.hpp"
 #include "services/frame_grabber/config.hpp"
@@ -209,7 +210,7 @@ int main(int argc, char** argv) {
           "grabber.camera_incomplete, grabber.camera_lost_frames, grabber.camera_timeouts.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("frame_grabber");
-  try {
+  return common::run_main(log, [&]() -> int {
     runtime::configure_logger(cli, log);
     if (cli.has("list")) return list_cameras();
     const frame_grabber::FrameGrabberConfig config = load_config(cli);
@@ -235,11 +236,5 @@ int main(int argc, char** argv) {
     if (cli.has("stats")) stats.emplace(count > 0 ? static_cast<std::size_t>(count) : 1U << 20);
     Loop loop{config, *source, node, writer, shutdown, count, stats ? &*stats : nullptr};
     return loop.run();
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

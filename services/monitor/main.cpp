@@ -14,6 +14,7 @@
 #include "common/clock.hpp"
 #include "common/log.hpp"
 #include "common/provenance.hpp"
+#include "common/run_main.hpp"
 #include "services/monitor/config.hpp"
 #include "services/monitor/dashboard.hpp"
 #include "services/monitor/liveliness_log.hpp"
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   cli.flag("json", "print the final summary as JSON on stdout at exit");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("monitor");
-  try {
+  return common::run_main(log, [&]() -> int {
     runtime::configure_logger(cli, log);
     monitor::MonitorConfig config = monitor::MonitorConfig::load(cli.get("config"));
     // The deployment's camera rate (--camera-rate or $TWEEZERS_CAMERA_RATE_HZ, which the
@@ -148,11 +149,5 @@ int main(int argc, char** argv) {
       }
     }
     return 0;
-  } catch (const common::CliError& e) {  // a bad option value: a usage error
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -17,6 +17,7 @@
 #include "common/clock.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
 #include "services/record/mcap_writer.hpp"
@@ -224,14 +225,8 @@ int main(int argc, char** argv) {
           "--duration 60");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("record");
-  try {
+  return common::run_main(log, [&]() -> int {
     rt::configure_logger(cli, log);
     return run(cli, log, shutdown);
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -15,6 +15,7 @@
 #include "common/clock.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "services/record/catalog.hpp"
 #include "services/record/lockstep_queue.hpp"
 #include "services/record/mcap_reader.hpp"
@@ -331,14 +332,8 @@ int main(int argc, char** argv) {
           "--topics camera/frame,hand/joint_state,system/trial");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("replay");
-  try {
+  return common::run_main(log, [&]() -> int {
     rt::configure_logger(cli, log);
     return run(cli, log, shutdown);
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

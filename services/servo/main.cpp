@@ -11,6 +11,7 @@
 #include "common/clock.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "model/camera.hpp"
 #include "model/robot_model.hpp"
 #include "model/tool_params.hpp"
@@ -261,11 +262,9 @@ int main(int argc, char** argv) {
   cli.epilog("exit codes: 0 ok, 1 bad configuration or model, 2 usage error");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("servo");
-  try {
+  // An option value refused after parsing (--domain, --log-level) exits 1 here, not 2.
+  return common::run_main(log, {.usage = 1}, [&]() -> int {
     rt::configure_logger(cli, log);
     return run(cli, log, shutdown);
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -10,6 +10,7 @@
 #include "common/child_process.hpp"
 #include "common/cli.hpp"
 #include "common/config.hpp"
+#include "common/run_main.hpp"
 #include "services/study/cell_runner.hpp"
 #include "services/study/config_tree.hpp"
 #include "services/study/seeds.hpp"
@@ -172,7 +173,8 @@ int main(int argc, char** argv) {
       "Progress goes to stderr. Exit status: 0 when every trial produced an outcome, 1 "
       "otherwise or on error, 2 on bad options.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
-  try {
+  // A study file that is not valid is a usage error of this tool, like a bad option.
+  return tweezers::common::run_main("tweezers-study", {.config = 2}, [&]() -> int {
     const auto& pos = cli.positionals();
     if (pos.empty()) throw CliError("give a command: run STUDY_FILE or merge REPORT.json...");
     if (pos[0] == "run") {
@@ -181,14 +183,5 @@ int main(int argc, char** argv) {
     }
     if (pos[0] == "merge") return merge(cli, {pos.begin() + 1, pos.end()});
     throw CliError("unknown command '" + pos[0] + "' (run or merge)");
-  } catch (const CliError& e) {
-    std::fprintf(stderr, "tweezers-study: %s\n", e.what());
-    return 2;
-  } catch (const tweezers::common::ConfigError& e) {
-    std::fprintf(stderr, "tweezers-study: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tweezers-study: %s\n", e.what());
-    return 1;
-  }
+  });
 }

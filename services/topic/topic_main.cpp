@@ -11,6 +11,7 @@
 #include "common/cli.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "services/record/catalog.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
@@ -190,14 +191,8 @@ int main(int argc, char** argv) {
           "Example: tweezers-topic hz camera/frame --file run.mcap");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("topic");
-  try {
+  return common::run_main(log, [&]() -> int {
     rt::configure_logger(cli, log);
     return run(cli, log, shutdown);
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -5,6 +5,7 @@
 
 #include "common/cli.hpp"
 #include "common/log.hpp"
+#include "common/run_main.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
 #include "services/tracker/config.hpp"
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
           "config/services/tracker.yaml --image f0.png f1.png --json");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   common::Logger log("tracker");
-  try {
+  return common::run_main(log, [&]() -> int {
     runtime::configure_logger(cli, log);
     const tracker::TrackerConfig config = tracker::load_tracker_config(cli.get("config"));
     const bool images = !cli.get_all("image").empty();
@@ -61,11 +62,5 @@ int main(int argc, char** argv) {
       return 1;
     }
     return 0;
-  } catch (const common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

@@ -18,6 +18,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/idle_poll.hpp"
+#include "common/run_main.hpp"
 #include "common/trace_stamps.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/loop.hpp"
@@ -423,7 +424,7 @@ int main(int argc, char** argv) {
       "options.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   tweezers::common::Logger log("trials", tweezers::common::LogLevel::kWarn);
-  try {
+  return tweezers::common::run_main(log, [&]() -> int {
     tr::configure_logger(cli, log);
     Options o;
     const std::string scenario = cli.get("scenario");
@@ -665,11 +666,5 @@ int main(int argc, char** argv) {
     }
     if (!all_decided) log.error("some trials produced no outcome within --trial-timeout");
     return all_decided && !shutdown.requested() ? 0 : 1;
-  } catch (const tweezers::common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

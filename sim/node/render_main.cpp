@@ -7,6 +7,7 @@
 
 #include "common/cli.hpp"
 #include "common/json.hpp"
+#include "common/run_main.hpp"
 #include "model/tool_params.hpp"
 #include "services/runtime/options.hpp"
 #include "services/runtime/shutdown.hpp"
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
           "Example:\n  tweezers-sim render --scenario upward --seed 3 --time 0.15 --out f.png "
           "--json\nExit codes: 0 ok, 1 bad configuration or file, 2 usage error.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
-  try {
+  return common::run_main("tweezers-sim", [&]() -> int {
     if (cli.chosen_command().empty()) {
       common::Logger log("sim");
       runtime::configure_logger(cli, log);
@@ -120,11 +121,5 @@ int main(int argc, char** argv) {
       return sim::run_sim_node(config, runtime::node_options(cli), log, shutdown);
     }
     return render(cli.subcommand("render"));
-  } catch (const common::CliError& e) {
-    std::fprintf(stderr, "tweezers-sim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tweezers-sim: %s\n", e.what());
-    return 1;
-  }
+  });
 }

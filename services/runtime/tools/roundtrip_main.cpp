@@ -16,6 +16,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/json.hpp"
+#include "common/run_main.hpp"
 #include "common/stats.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
@@ -184,7 +185,8 @@ int main(int argc, char** argv) {
   cli.flag("echo", "run as the echo side (started by the measuring side)");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   tweezers::common::Logger log(cli.has("echo") ? "roundtrip-echo" : "roundtrip");
-  try {
+  // An option value refused after parsing (--domain, --log-level) exits 1 here, not 2.
+  return tweezers::common::run_main(log, {.usage = 1}, [&]() -> int {
     tr::configure_logger(cli, log);
     tr::NodeOptions options = tr::node_options(cli);
     if (cli.has("echo")) {
@@ -246,8 +248,5 @@ int main(int argc, char** argv) {
     if (cli.has("json")) std::puts(j.str().c_str());
     if (!ok) log.error("some samples did not come back (see the table)");
     return ok ? 0 : 1;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }
