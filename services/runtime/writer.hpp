@@ -80,6 +80,14 @@ class Writer {
     writer_->discard_loan(p);
   }
 
+  // Tells the readers this writer is alive without publishing. A topic whose liveliness is
+  // manual (vision/features, config/qos/tweezers.xml) is asserted by each write; a writer
+  // with nothing to publish for a while calls this, or its readers report it lost. False
+  // when Fast DDS refuses (the kind is automatic, or the writer is not enabled).
+  bool assert_liveliness() noexcept {
+    return writer_->assert_liveliness() == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   int matched() const noexcept { return health_->matched.load(); }
   // Waits until at least n readers matched; false on timeout.
   bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {

@@ -147,7 +147,7 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
     // vision/features' liveliness is manual (config/qos/tweezers.xml): writes assert it,
     // and this does while no frames come, so an idle tracker is not reported lost.
     if (common::monotonic_ns() - last_frame_ns.load(std::memory_order_relaxed) > kIdleNs) {
-      features.native()->assert_liveliness();
+      features.assert_liveliness();
     }
   }
   node.publish_diagnostics();
