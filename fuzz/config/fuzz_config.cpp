@@ -15,13 +15,13 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "common/launch_spec.hpp"
 #include "hw/bridge/bridge_config.hpp"
 #include "hw/emulator/emulator_config.hpp"
 #include "model/camera.hpp"
 #include "model/model_error.hpp"
 #include "model/tool_params.hpp"
 #include "services/frame_grabber/config.hpp"
-#include "services/launch/launch_spec.hpp"
 #include "services/monitor/config.hpp"
 #include "services/servo/config.hpp"
 #include "services/tracker/config.hpp"

@@ -18,8 +18,8 @@
 #include "common/cli.hpp"
 #include "common/idle_poll.hpp"
 #include "common/json.hpp"
+#include "common/launch_spec.hpp"
 #include "common/log.hpp"
-#include "services/launch/launch_spec.hpp"
 #include "services/launch/shm_zombies.hpp"
 #include "services/launch/supervisor.hpp"
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/launch_spec.hpp"
 #include "common/log.hpp"
-#include "services/launch/launch_spec.hpp"
 #include "services/launch/line_buffer.hpp"
 
 namespace tweezers::launch {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "services/launch/launch_spec.hpp"
+#include "common/launch_spec.hpp"
 
 namespace tweezers::trials {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "services/launch/launch_spec.hpp"
+#include "common/launch_spec.hpp"
 
 namespace tweezers::trials {
 

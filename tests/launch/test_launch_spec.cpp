@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/config.hpp"
-#include "services/launch/launch_spec.hpp"
+#include "common/launch_spec.hpp"
 #include "services/launch/line_buffer.hpp"
 
 namespace launch = tweezers::launch;

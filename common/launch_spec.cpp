@@ -1,4 +1,4 @@
-#include "services/launch/launch_spec.hpp"
+#include "common/launch_spec.hpp"
 
 #include <unistd.h>
 
