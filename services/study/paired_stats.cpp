@@ -6,16 +6,6 @@
 
 namespace tweezers::study {
 
-Interval wilson(std::size_t k, std::size_t n, double z) {
-  if (n == 0) return {0.0, 1.0};
-  const double nn = static_cast<double>(n);
-  const double p = static_cast<double>(k) / nn;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
-  const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / (1.0 + z2 / nn);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
 PairCounts count_pairs(const std::vector<bool>& variant, const std::vector<bool>& baseline) {
   if (variant.size() != baseline.size())
     throw std::invalid_argument("paired outcomes of different lengths");
@@ -56,7 +46,7 @@ PairedDifference paired_difference(const PairCounts& c) {
   const std::size_t k1 = c.both + c.variant_only;   // variant successes
   const std::size_t k2 = c.both + c.baseline_only;  // baseline successes
   const double p1 = static_cast<double>(k1) / nn, p2 = static_cast<double>(k2) / nn;
-  const Interval w1 = wilson(k1, n), w2 = wilson(k2, n);
+  const Interval w1 = common::wilson_interval(k1, n), w2 = common::wilson_interval(k2, n);
   const double a = static_cast<double>(c.both), b = static_cast<double>(c.variant_only);
   const double cc = static_cast<double>(c.baseline_only), dd = static_cast<double>(c.neither);
   const double denom = (a + b) * (cc + dd) * (a + cc) * (b + dd);

@@ -5,15 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/stats.hpp"
+
 namespace tweezers::study {
 
-struct Interval {
-  double low = 0.0;
-  double high = 0.0;
-};
-
-// Wilson score interval for k successes in n (z = 1.96: 95%); {0, 1} for n = 0.
-Interval wilson(std::size_t k, std::size_t n, double z = 1.959963984540054);
+using common::Interval;
 
 // Two variants on the same n seeds: both succeeded, only the variant, only the
 // baseline, neither.

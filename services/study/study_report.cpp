@@ -86,7 +86,7 @@ CellSummary summarize_cell(const StudyReport& r, const Cell& c) {
   }
   s.outcomes.assign(outcomes.begin(), outcomes.end());
   s.rate = s.n ? static_cast<double>(s.grasped) / static_cast<double>(s.n) : 0.0;
-  const Interval ci = wilson(s.grasped, s.n);
+  const Interval ci = common::wilson_interval(s.grasped, s.n);
   s.ci_low = ci.low;
   s.ci_high = ci.high;
   const Cell* base = find_cell(r, r.baseline, c.scenario);

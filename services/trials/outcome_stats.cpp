@@ -4,16 +4,6 @@
 
 namespace tweezers::trials {
 
-Interval wilson_interval(std::size_t k, std::size_t n, double z) {
-  if (n == 0) return {0.0, 1.0};
-  const double nn = static_cast<double>(n);
-  const double p = static_cast<double>(k) / nn;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
-  const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / (1.0 + z2 / nn);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
 ScenarioSummary summarize_trials(const std::string& scenario,
                                  const std::vector<TrialRecord>& records,
                                  std::uint64_t deadline_misses,
@@ -31,7 +21,7 @@ ScenarioSummary summarize_trials(const std::string& scenario,
     }
   }
   s.success_rate = s.trials ? static_cast<double>(s.grasped) / static_cast<double>(s.trials) : 0.0;
-  s.success_ci = wilson_interval(s.grasped, s.trials);
+  s.success_ci = common::wilson_interval(s.grasped, s.trials);
   s.time_to_grasp_ms = common::summarize(ttg_ms);
   s.deadline_misses = deadline_misses;
   s.e2e_latency_us = common::summarize(e2e_latency_us);

@@ -33,14 +33,7 @@ struct TrialRecord {
   bool restart_overlap = false;   // a pipeline process was down during it (restarts.hpp)
 };
 
-struct Interval {
-  double low = 0.0;
-  double high = 0.0;
-};
-
-// Wilson score interval for k successes in n trials at z (1.96: 95%). Well behaved at
-// k = 0 and k = n, unlike the normal approximation.
-Interval wilson_interval(std::size_t k, std::size_t n, double z = 1.959963984540054);
+using common::Interval;
 
 struct ScenarioSummary {
   std::string scenario;

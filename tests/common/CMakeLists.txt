@@ -1,5 +1,5 @@
 tweezers_add_test(NAME test_common SOURCES test_config.cpp test_cli.cpp test_json.cpp test_clock.cpp
-  test_idle_poll.cpp test_provenance.cpp test_run_main.cpp
+  test_idle_poll.cpp test_provenance.cpp test_run_main.cpp test_stats.cpp
   DEPS tweezers::common nlohmann_json::nlohmann_json LABELS unit)
 # Every executable's command line, run as processes from TWEEZERS_BIN_DIR.
 tweezers_add_test(NAME test_cli_tools SOURCES test_cli_tools.cpp LABELS integration)

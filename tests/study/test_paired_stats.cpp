@@ -9,18 +9,6 @@
 
 namespace ts = tweezers::study;
 
-TEST(StudyStats, WilsonMatchesTheClosedForm) {
-  const auto none = ts::wilson(0, 10);
-  EXPECT_DOUBLE_EQ(none.low, 0.0);
-  EXPECT_NEAR(none.high, 0.27753, 1e-5);
-  const auto half = ts::wilson(5, 10);
-  EXPECT_NEAR(half.low, 0.23659, 1e-5);
-  EXPECT_NEAR(half.high, 0.76341, 1e-5);
-  const auto empty = ts::wilson(0, 0);
-  EXPECT_EQ(empty.low, 0.0);
-  EXPECT_EQ(empty.high, 1.0);
-}
-
 TEST(StudyStats, McNemarExactIsTheBinomialTail) {
   // 2 P(X <= 2), X ~ Bin(14, 1/2) = 2 (1 + 14 + 91) / 2^14.
   EXPECT_NEAR(ts::mcnemar_exact_p(12, 2), 212.0 / 16384.0, 1e-12);
@@ -65,7 +53,8 @@ TEST(StudyStats, AllLostIsMinusOneWithinBounds) {
   EXPECT_DOUBLE_EQ(d.difference, -1.0);
   EXPECT_GE(d.ci95.low, -1.0);
   // No correlation term (phi = 0 with an empty margin): -1 + sqrt(2) * Wilson(0, 20).high.
-  EXPECT_NEAR(d.ci95.high, -1.0 + std::sqrt(2.0) * ts::wilson(0, 20).high, 1e-12);
+  EXPECT_NEAR(d.ci95.high, -1.0 + std::sqrt(2.0) * tweezers::common::wilson_interval(0, 20).high,
+              1e-12);
   EXPECT_LT(d.ci95.high, -0.75);
 }
 

@@ -7,19 +7,6 @@
 
 using namespace tweezers::trials;
 
-TEST(Wilson, KnownValues) {
-  // 8 of 10: Wilson 95% interval is [0.490, 0.943].
-  const Interval i = wilson_interval(8, 10);
-  EXPECT_NEAR(i.low, 0.4902, 1e-3);
-  EXPECT_NEAR(i.high, 0.9433, 1e-3);
-  const Interval all = wilson_interval(10, 10);
-  EXPECT_NEAR(all.high, 1.0, 1e-12);
-  EXPECT_NEAR(all.low, 0.7225, 1e-3);
-  const Interval none = wilson_interval(0, 10);
-  EXPECT_NEAR(none.low, 0.0, 1e-12);
-  EXPECT_NEAR(none.high, 0.2775, 1e-3);
-}
-
 TEST(Summary, CountsOutcomesAndTimeToGrasp) {
   std::vector<TrialRecord> r = {{1, 0, Outcome::kGrasped, 0.100, 1.0},
                                 {2, 0, Outcome::kGrasped, 0.120, 1.0},
