@@ -20,6 +20,13 @@ add_test(NAME test_pipeline_determinism
 set_tests_properties(test_pipeline_determinism PROPERTIES TIMEOUT 400 LABELS integration
   RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
 
+# Lockstep outcomes and times for seed 7 against tests/pipeline/data/lockstep_seed7.json.
+tweezers_take_domain(domain)
+add_test(NAME test_pipeline_golden
+         COMMAND test_pipeline_trials_bin --gtest_filter=Pipeline.LockstepSeedSeven*)
+set_tests_properties(test_pipeline_golden PROPERTIES TIMEOUT 400 LABELS integration
+  RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
+
 tweezers_add_test(NAME test_pipeline_tracker_pause DDS SOURCES test_tracker_pause.cpp
   DEPS tweezers::runtime nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
 # Each runs a whole pipeline (four processes plus the driver); on a 2-core machine two at

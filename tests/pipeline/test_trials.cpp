@@ -80,3 +80,27 @@ TEST(Pipeline, SameSeedSameOutcomesAndTimesInLockstep) {
     EXPECT_EQ(a["trials"][i]["time_to_grasp_ms"], b["trials"][i]["time_to_grasp_ms"]) << i;
   }
 }
+
+// Lockstep outcomes and times for a fixed seed, held to a golden file written by the
+// same command: a change that is meant to leave the pipeline's behaviour alone (a
+// refactoring of the servo, the sim or the tracker) must leave every trial's outcome and
+// time to the frame as they were. A change that is meant to alter them rewrites the file
+// (tests/pipeline/data/README.md has the command) and says why in its commit.
+TEST(Pipeline, LockstepSeedSevenMatchesTheGoldenFile) {
+  if (std::getenv("TWEEZERS_TRIAL_SCENARIO") != nullptr)
+    GTEST_SKIP() << "run once, in test_pipeline_golden";
+  std::ifstream in(source_path("tests/pipeline/data/lockstep_seed7.json"));
+  ASSERT_TRUE(in) << "no tests/pipeline/data/lockstep_seed7.json";
+  const nlohmann::json golden = nlohmann::json::parse(in);
+  const auto report =
+      run_trials("all", test_domain(), ::testing::TempDir() + "trials_golden", 3, 7);
+  ASSERT_TRUE(report.contains("trials"));
+  const auto& trials = report["trials"];
+  ASSERT_EQ(trials.size(), golden.size());
+  for (std::size_t i = 0; i < golden.size(); ++i) {
+    for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
+      EXPECT_EQ(trials[i][key], golden[i][key])
+          << "trial " << i << " (" << golden[i].dump() << "): " << key;
+    }
+  }
+}
