@@ -18,6 +18,7 @@ add_dependencies(test_security_access security_peer)
 add_executable(test_security_trials_bin test_secured_trials.cpp)
 target_link_libraries(test_security_trials_bin PRIVATE nlohmann_json::nlohmann_json
                       GTest::gtest_main tweezers_warnings)
+target_include_directories(test_security_trials_bin PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
 set_target_properties(test_security_trials_bin PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/tests)
 tweezers_take_domain(domain)
