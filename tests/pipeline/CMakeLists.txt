@@ -2,6 +2,7 @@
 add_executable(test_pipeline_trials_bin test_trials.cpp)
 target_link_libraries(test_pipeline_trials_bin PRIVATE nlohmann_json::nlohmann_json
                       GTest::gtest_main tweezers_warnings)
+target_include_directories(test_pipeline_trials_bin PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
 set_target_properties(test_pipeline_trials_bin PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/tests)
 
