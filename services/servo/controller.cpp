@@ -5,6 +5,7 @@
 
 #include "common/config.hpp"
 #include "model/tool_params.hpp"
+#include "services/servo/controller_setup.hpp"
 #include "services/servo/saturation.hpp"
 
 namespace tweezers::servo {
@@ -13,55 +14,6 @@ namespace {
 
 [[noreturn]] void config_fail(const std::string& where, const std::string& what) {
   throw common::ConfigError(where + ": " + what);
-}
-
-ToolGeometry tool_geometry(const model::RobotModel& robot, model::KinematicsWorkspace& ws,
-                           const std::string& tool_link, model::LinkIndex tip,
-                           const model::GripModel& grip) {
-  ToolGeometry t;
-  t.inertia = model::tool_inertia(robot, tool_link);
-  const model::LinkIndex tool = robot.link_index(tool_link);
-  const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
-  const model::PassiveState open{0.0, grip.spring.max_opening()};
-  t.world_from_tool = model::link_pose(robot, ws, home, open, tool);
-  t.grip_axis = (t.world_from_tool.linear() * robot.link(tool).axis).normalized();
-  t.tip_point = model::link_position(robot, ws, home, open, tip);
-  return t;
-}
-
-// Free fall in the image: pixels per second squared at the tip's home, by projecting it
-// and a point 1 cm below it (v grows downward in the image).
-InterceptParams intercept_params(const ServoConfig& c, const model::Camera& camera,
-                                 const model::RobotModel& robot, model::KinematicsWorkspace& ws,
-                                 model::LinkIndex tip, const model::GripModel& grip) {
-  const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
-  const Eigen::Vector3d x =
-      model::link_position(robot, ws, home, {0.0, grip.spring.max_opening()}, tip);
-  const Eigen::Vector2d a = camera.project(x);
-  const Eigen::Vector2d b = camera.project(Eigen::Vector3d(x - Eigen::Vector3d(0.0, 0.0, 0.01)));
-  InterceptParams p;
-  p.gravity_px_s2 = 9.81 * (b.y() - a.y()) / 0.01;
-  p.meet_v_px = camera.intrinsics().height - c.downward_meet_margin_px;
-  p.accel_px_s2 = p.gravity_px_s2 * c.downward_tip_accel / 9.81;
-  p.speed_px_s = p.gravity_px_s2 * c.downward_tip_speed / 9.81;
-  p.min_samples = std::max(c.strategy.detect_frames, 2);
-  return p;
-}
-
-// The strategy's air row: a grain resting on the table (centre at z = radius) plus the
-// clearance, projected at the tip's home (the grains start near the tweezers' plane).
-StrategyParams strategy_params(const ServoConfig& c, const model::Camera& camera,
-                               const model::RobotModel& robot, model::KinematicsWorkspace& ws,
-                               model::LinkIndex tip, const model::GripModel& grip) {
-  StrategyParams p = c.strategy;
-  if (c.strategy_table_clearance_m > 0.0) {
-    const Eigen::VectorXd home = Eigen::VectorXd::Zero(robot.num_actuated());
-    Eigen::Vector3d x =
-        model::link_position(robot, ws, home, {0.0, grip.spring.max_opening()}, tip);
-    x.z() = 0.5 * c.downward_grain_diameter + c.strategy_table_clearance_m;
-    p.air_row_px = camera.project(x).y();
-  }
-  return p;
 }
 
 bool finite_state(const JointStateIn& s, int n) noexcept {
@@ -99,7 +51,9 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
       grasp_(config.grasp),
       freshness_(config.freshness),
       rate_(config.rate),
-      intercept_(intercept_params(config, camera, robot, ws_, tip_, grip)) {
+      intercept_(intercept_params(config, camera, robot, ws_, tip_, grip)),
+      data_(n_),
+      tool_on_tip_chain_(on_chain(robot, tool_, tip_)) {
   if (n_ > kMaxJoints) {
     throw common::ConfigError(cfg_.source + ": the robot has " + std::to_string(n_) +
                               " actuated joints, more than the messages carry (16)");
@@ -143,8 +97,6 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
       dt_ +
       std::max(0.0, grip.spring.squeeze_for_opening(cfg_.downward_grain_diameter) - forces_.air) /
           cfg_.downward_squeeze_rate;
-  q_ = Eigen::VectorXd::Zero(n_);
-  j2_ = Eigen::Matrix2Xd::Zero(2, n_);
   j_ = TaskMat::Zero(2, n_);
   null_ = JointVec::Zero(n_);
   qdot_ = JointVec::Zero(n_);
@@ -226,34 +178,9 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     hold(cmd, status);
     return fresh;
   }
-
-  for (int i = 0; i < n_; ++i) q_(i) = js.q[static_cast<std::size_t>(i)];
-  if (!have_ref_passive_) {
-    have_ref_passive_ = true;
-    ref_passive_ = js.passive_angle;
-  }
-  // The passive joint turning away from where the grip held it means the tweezers
-  // pivot at the fingers: point contact (Table I). Sliding is not told apart here.
-  contact_ = std::abs(js.passive_angle - ref_passive_) > cfg_.contact_angle_tol
-                 ? Contact::kPoint
-                 : Contact::kSoftFinger;
-
-  const model::PassiveState passive{js.passive_angle, js.grip_opening};
-  Eigen::Vector2d uv_model;
-  if (!model::image_jacobian(camera_, robot_, ws_, q_, passive, tip_, j2_, &uv_model)) {
+  if (!measure(f, js)) {
     hold(cmd, status);
     return StepResult::kBadInput;
-  }
-  const double xi_u = f.tip.valid ? f.tip.u : uv_model.x();
-  const double xi_v = f.tip.valid ? f.tip.v : uv_model.y();
-  // Tip image velocity: the tracker's, else predicted from the measured joint speeds.
-  double tip_du = f.tip.du, tip_dv = f.tip.dv;
-  if (!f.tip.valid) {
-    tip_du = tip_dv = 0.0;
-    for (int i = 0; i < n_; ++i) {
-      tip_du += j2_(0, i) * js.qdot[static_cast<std::size_t>(i)];
-      tip_dv += j2_(1, i) * js.qdot[static_cast<std::size_t>(i)];
-    }
   }
 
   strategy_.update(f.target, image_time_ns(f));
@@ -261,73 +188,17 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     if (!have_first_) {
       have_first_ = true;
       first_ns_ = image_time_ns(f);
-      tip_v0_ = xi_v;
+      tip_v0_ = data_.xi_v;
     }
     intercept_.add(f.target.u, f.target.v, plan_time(f));
   }
   const Strategy strategy = strategy_.strategy();
-
-  double e_u = f.target.u - xi_u;
-  double e_v = f.target.v - xi_v;
-  double ff_u = cfg_.feedforward ? f.target.du : 0.0;
-  double ff_v = cfg_.feedforward ? f.target.dv : 0.0;
-  // Upward phase I servoes u only: v's desired value is where the tip already is, held
-  // (the paper's "substituting only the u component"), so the tip moves in u alone.
-  if (!strategy_.servo_v()) {
-    if (!have_v_lock_) {
-      have_v_lock_ = true;
-      v_lock_ = xi_v;
-    }
-    e_v = v_lock_ - xi_v;
-    ff_v = 0.0;
-  }
-
-  const double err = std::hypot(f.target.u - xi_u, f.target.v - xi_v);
-  error_u_ = f.target.u - xi_u;
-  error_v_ = f.target.v - xi_v;
-  double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
-  // Downward: the grain is aimed at a point jaw_point_m behind the tip point along the
-  // jaws, not at the tip point, so a grain still overtaking the tips a little when the
-  // arms touch is between them (the capture zone runs from the tip point back).
-  double jaw_u = 0.0, jaw_v = 0.0;
-  if (strategy == Strategy::kDownward && cfg_.downward_jaw_point_m > 0.0) {
-    const Eigen::Isometry3d tool = model::link_pose(robot_, ws_, q_, passive, tool_);
-    const Eigen::Vector3d tip = model::link_position(robot_, ws_, q_, passive, tip_);
-    const Eigen::Vector2d a = camera_.project(tip);
-    const Eigen::Vector2d b =
-        camera_.project(Eigen::Vector3d(tip - cfg_.downward_jaw_point_m * tool.linear().col(0)));
-    if (a.allFinite() && b.allFinite()) {
-      jaw_u = a.x() - b.x();
-      jaw_v = a.y() - b.y();
-    }
-  }
-  double close_err = err;
-  double close_within = 0.0;  // the grasp's own tolerance
-  // Only while approaching: once closing, the held grain no longer falls as fitted.
-  if (strategy == Strategy::kDownward && cfg_.downward_meet_margin_px > 0.0 && f.target.valid &&
-      grasp_.state() == GraspState::kApproach) {
-    // Close ahead: what counts is where the tip and the grain are when the arms touch,
-    // close_lead_s_ from now. The grain by its fitted fall; the tip by the plan's motion
-    // over that time, from where it is. Measured now, a falling grain that the tip is
-    // catching up with is only "on the tip" once it is already passing it.
-    const double t = plan_time(f), t1 = t + close_lead_s_;
-    const double v0 = tip_v0_ - cfg_.downward_rise_px;
-    const InterceptRef r0 = intercept_.reference(t, v0);
-    const InterceptRef r1 = intercept_.reference(t1, v0);
-    double gu = 0.0, gv = 0.0, gdu = 0.0, gdv = 0.0;
-    if (r0.valid && r1.valid && intercept_.predict(t1, gu, gv, gdu, gdv)) {
-      close_within = cfg_.downward_close_within_px;
-      close_err = std::hypot(gu + jaw_u - (xi_u + r1.u - r0.u), gv + jaw_v - (xi_v + r1.v - r0.v));
-      // The tip's velocity from the measured joint speeds: the tracker's lags while the
-      // tip accelerates down (its filter), which read as a grain still passing.
-      double jdu = 0.0, jdv = 0.0;
-      for (int i = 0; i < n_; ++i) {
-        jdu += j2_(0, i) * js.qdot[static_cast<std::size_t>(i)];
-        jdv += j2_(1, i) * js.qdot[static_cast<std::size_t>(i)];
-      }
-      rel_speed = std::hypot(gdu - (jdu + r1.du - r0.du), gdv - (jdv + r1.dv - r0.dv));
-    }
-  }
+  Reference ref = tracking_reference(f);
+  const double err = std::hypot(f.target.u - data_.xi_u, f.target.v - data_.xi_v);
+  error_u_ = f.target.u - data_.xi_u;
+  error_v_ = f.target.v - data_.xi_v;
+  jaw_offset(strategy);
+  const CloseCheck close = close_check(f, strategy, err);
   // The grasp's clock is the camera's frame count: the 200 ms count from when the vision
   // sensor saw the grain (Sec. IV-C), and a simulation that runs slower or faster than
   // the wall clock (whose stamps must then be moved up now and then to stay fresh) keeps
@@ -335,9 +206,9 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   const std::uint64_t image_ns = image_time_ns(f);
   const GraspState g = grasp_.update({.now_ns = image_ns,
                                       .target_valid = f.target.valid,
-                                      .error_px = close_err,
-                                      .on_target_px = close_within,
-                                      .relative_speed = rel_speed,
+                                      .error_px = close.error_px,
+                                      .on_target_px = close.within_px,
+                                      .relative_speed = close.relative_speed,
                                       .may_close = strategy_.may_close(),
                                       .grip_opening = js.grip_opening});
   if (!f.target.valid || strategy == Strategy::kNone || g == GraspState::kWait ||
@@ -348,51 +219,171 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
 
   double k = cfg_.gain;
   if (strategy == Strategy::kPlane) {
-    // The table is z = 0 (docs/frames.md); hysteresis keeps a bounce from toggling it.
-    const double tip_z = model::link_position(robot_, ws_, q_, passive, tip_).z();
-    if (tip_z < cfg_.touch_height_m) {
-      near_table_ = true;
-    } else if (tip_z > 2.0 * cfg_.touch_height_m) {
-      near_table_ = false;
-    }
-    // Eq. 10 with |dxi/dx| against the rigid-grip kinematics (passive angle frozen where
-    // the grip held it): after touchdown the tip moves less in the image than the hand's
-    // motion says, and the gain rises.
-    const Eigen::Vector3d x = model::link_position(
-        robot_, ws_, q_, model::PassiveState{ref_passive_, js.grip_opening}, tip_);
-    const double rate = rate_.update(xi_u, xi_v, x.x(), x.y(), x.z());
-    k = eq10_gain(cfg_.gain, rate_.has_rate() ? rate : cfg_.plane.b, cfg_.plane);
+    k = plane_gain(js);
   } else if (strategy == Strategy::kDownward && cfg_.downward_meet_margin_px > 0.0) {
-    const InterceptRef ref = intercept_.reference(plan_time(f), tip_v0_ - cfg_.downward_rise_px);
-    if (ref.valid) {
-      e_u = ref.u + jaw_u - xi_u;
-      e_v = ref.v + jaw_v - xi_v;
-      ff_u = ref.du;
-      ff_v = ref.dv;
-    }
+    intercept_reference(f, ref);
   } else if (strategy == Strategy::kDownward) {
-    if (!have_down_gain_) {
-      have_down_gain_ = true;
-      const double left =
-          std::max(cfg_.grasp.timeout_s - grasp_.since_seen(image_ns) - cfg_.downward_closing_s,
-                   cfg_.frame_period_s);
-      down_gain_ = downward_gain(err, {.tolerance = cfg_.grasp.on_target_px,
-                                       .time_left = left,
-                                       .k_min = cfg_.downward_k_min,
-                                       .k_max = cfg_.downward_k_max});
-    }
-    k = down_gain_;
+    k = downward_gain(err, image_ns);
   }
   gain_ = k;
+  act(k, ref, cmd, status);
+  return StepResult::kOk;
+}
 
-  j_ = j2_;
+bool Controller::measure(const FeaturesIn& f, const JointStateIn& js) noexcept {
+  CycleData& d = data_;
+  for (int i = 0; i < n_; ++i) d.q(i) = js.q[static_cast<std::size_t>(i)];
+  if (!have_ref_passive_) {
+    have_ref_passive_ = true;
+    ref_passive_ = js.passive_angle;
+  }
+  // The passive joint turning away from where the grip held it means the tweezers
+  // pivot at the fingers: point contact (Table I). Sliding is not told apart here.
+  contact_ = std::abs(js.passive_angle - ref_passive_) > cfg_.contact_angle_tol
+                 ? Contact::kPoint
+                 : Contact::kSoftFinger;
+
+  // The cycle's one forward-kinematics pass: the image Jacobian walks the tip's chain,
+  // which leaves the world pose of every link on it in ws_, the tool's among them.
+  d.passive = {js.passive_angle, js.grip_opening};
+  if (!model::image_jacobian(camera_, robot_, ws_, d.q, d.passive, tip_, d.image_j,
+                             &d.tip_uv_model)) {
+    return false;
+  }
+  d.tip_world = ws_.pose(tip_).translation();
+  d.tool_world =
+      tool_on_tip_chain_ ? ws_.pose(tool_) : model::link_pose(robot_, ws_, d.q, d.passive, tool_);
+  d.xi_u = f.tip.valid ? f.tip.u : d.tip_uv_model.x();
+  d.xi_v = f.tip.valid ? f.tip.v : d.tip_uv_model.y();
+  // Tip image velocity: the tracker's, else predicted from the measured joint speeds.
+  d.joint_du = d.joint_dv = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    d.joint_du += d.image_j(0, i) * js.qdot[static_cast<std::size_t>(i)];
+    d.joint_dv += d.image_j(1, i) * js.qdot[static_cast<std::size_t>(i)];
+  }
+  d.tip_du = f.tip.valid ? f.tip.du : d.joint_du;
+  d.tip_dv = f.tip.valid ? f.tip.dv : d.joint_dv;
+  return true;
+}
+
+Reference Controller::tracking_reference(const FeaturesIn& f) noexcept {
+  Reference r;
+  r.e_u = f.target.u - data_.xi_u;
+  r.e_v = f.target.v - data_.xi_v;
+  r.ff_u = cfg_.feedforward ? f.target.du : 0.0;
+  r.ff_v = cfg_.feedforward ? f.target.dv : 0.0;
+  // Upward phase I servoes u only: v's desired value is where the tip already is, held
+  // (the paper's "substituting only the u component"), so the tip moves in u alone.
+  if (!strategy_.servo_v()) {
+    if (!have_v_lock_) {
+      have_v_lock_ = true;
+      v_lock_ = data_.xi_v;
+    }
+    r.e_v = v_lock_ - data_.xi_v;
+    r.ff_v = 0.0;
+  }
+  return r;
+}
+
+void Controller::jaw_offset(Strategy strategy) noexcept {
+  // Downward: the grain is aimed at a point jaw_point_m behind the tip point along the
+  // jaws, not at the tip point, so a grain still overtaking the tips a little when the
+  // arms touch is between them (the capture zone runs from the tip point back).
+  CycleData& d = data_;
+  d.jaw_u = d.jaw_v = 0.0;
+  if (strategy != Strategy::kDownward || !(cfg_.downward_jaw_point_m > 0.0)) return;
+  const Eigen::Vector2d a = camera_.project(d.tip_world);
+  const Eigen::Vector2d b = camera_.project(
+      Eigen::Vector3d(d.tip_world - cfg_.downward_jaw_point_m * d.tool_world.linear().col(0)));
+  if (a.allFinite() && b.allFinite()) {
+    d.jaw_u = a.x() - b.x();
+    d.jaw_v = a.y() - b.y();
+  }
+}
+
+CloseCheck Controller::close_check(const FeaturesIn& f, Strategy strategy,
+                                   double err) const noexcept {
+  const CycleData& d = data_;
+  CloseCheck c{.error_px = err,
+               .within_px = 0.0,
+               .relative_speed = std::hypot(f.target.du - d.tip_du, f.target.dv - d.tip_dv)};
+  // Only while approaching: once closing, the held grain no longer falls as fitted.
+  if (strategy != Strategy::kDownward || !(cfg_.downward_meet_margin_px > 0.0) || !f.target.valid ||
+      grasp_.state() != GraspState::kApproach) {
+    return c;
+  }
+  // Close ahead: what counts is where the tip and the grain are when the arms touch,
+  // close_lead_s_ from now. The grain by its fitted fall; the tip by the plan's motion
+  // over that time, from where it is. Measured now, a falling grain that the tip is
+  // catching up with is only "on the tip" once it is already passing it.
+  const double t = plan_time(f), t1 = t + close_lead_s_;
+  const double v0 = tip_v0_ - cfg_.downward_rise_px;
+  const InterceptRef r0 = intercept_.reference(t, v0);
+  const InterceptRef r1 = intercept_.reference(t1, v0);
+  double gu = 0.0, gv = 0.0, gdu = 0.0, gdv = 0.0;
+  if (r0.valid && r1.valid && intercept_.predict(t1, gu, gv, gdu, gdv)) {
+    c.within_px = cfg_.downward_close_within_px;
+    c.error_px =
+        std::hypot(gu + d.jaw_u - (d.xi_u + r1.u - r0.u), gv + d.jaw_v - (d.xi_v + r1.v - r0.v));
+    // The tip's velocity from the measured joint speeds: the tracker's lags while the
+    // tip accelerates down (its filter), which read as a grain still passing.
+    c.relative_speed =
+        std::hypot(gdu - (d.joint_du + r1.du - r0.du), gdv - (d.joint_dv + r1.dv - r0.dv));
+  }
+  return c;
+}
+
+double Controller::plane_gain(const JointStateIn& js) noexcept {
+  // The table is z = 0 (docs/frames.md); hysteresis keeps a bounce from toggling it.
+  const double tip_z = data_.tip_world.z();
+  if (tip_z < cfg_.touch_height_m) {
+    near_table_ = true;
+  } else if (tip_z > 2.0 * cfg_.touch_height_m) {
+    near_table_ = false;
+  }
+  // Eq. 10 with |dxi/dx| against the rigid-grip kinematics (passive angle frozen where
+  // the grip held it): after touchdown the tip moves less in the image than the hand's
+  // motion says, and the gain rises. Not the measured configuration: its own pass.
+  const Eigen::Vector3d x = model::link_position(
+      robot_, ws_, data_.q, model::PassiveState{ref_passive_, js.grip_opening}, tip_);
+  const double rate = rate_.update(data_.xi_u, data_.xi_v, x.x(), x.y(), x.z());
+  return eq10_gain(cfg_.gain, rate_.has_rate() ? rate : cfg_.plane.b, cfg_.plane);
+}
+
+void Controller::intercept_reference(const FeaturesIn& f, Reference& r) const noexcept {
+  const InterceptRef ref = intercept_.reference(plan_time(f), tip_v0_ - cfg_.downward_rise_px);
+  if (ref.valid) {
+    r.e_u = ref.u + data_.jaw_u - data_.xi_u;
+    r.e_v = ref.v + data_.jaw_v - data_.xi_v;
+    r.ff_u = ref.du;
+    r.ff_v = ref.dv;
+  }
+}
+
+double Controller::downward_gain(double err, std::uint64_t image_ns) noexcept {
+  if (!have_down_gain_) {
+    have_down_gain_ = true;
+    const double left =
+        std::max(cfg_.grasp.timeout_s - grasp_.since_seen(image_ns) - cfg_.downward_closing_s,
+                 cfg_.frame_period_s);
+    down_gain_ = servo::downward_gain(err, {.tolerance = cfg_.grasp.on_target_px,
+                                            .time_left = left,
+                                            .k_min = cfg_.downward_k_min,
+                                            .k_max = cfg_.downward_k_max});
+  }
+  return down_gain_;
+}
+
+void Controller::act(double k, const Reference& r, CommandOut& cmd, StatusOut& status) noexcept {
+  j_ = data_.image_j;
   TaskVec xidot(2);
-  xidot << k * e_u + ff_u, k * e_v + ff_v;
+  xidot << k * r.e_u + r.ff_u, k * r.e_v + r.ff_v;
   pinv_report_ = weighted_damped_pinv(j_, weights_, cfg_.pinv, pinv_ws_);
-  null_space_motion(q_, rest_, limits_, weights_, cfg_.null_space, null_);
+  null_space_motion(data_.q, rest_, limits_, weights_, cfg_.null_space, null_);
   resolve(pinv_ws_, weights_, xidot, null_, qdot_);
   const SaturationReport sat = saturate(qdot_, prev_, speed_, accel_, dt_);
-  const double beta = limiter_.scale(ws_, q_, passive, prev_, qdot_, dt_, phase_grip_force());
+  const double beta =
+      limiter_.scale(ws_, data_.q, data_.passive, prev_, qdot_, dt_, phase_grip_force());
   if (beta < 1.0) qdot_ = prev_ + beta * (qdot_ - prev_);
   if (sat.saturated() || beta < 1.0) ++saturated_;
   prev_ = qdot_;
@@ -404,7 +395,6 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   cmd.grip_force = phase_grip_force();
   cmd.close = grasp_.closing();
   fill_status(status);
-  return StepResult::kOk;
 }
 
 }  // namespace tweezers::servo

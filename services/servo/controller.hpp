@@ -17,6 +17,7 @@
 #include "model/kinematics.hpp"
 #include "model/robot_model.hpp"
 #include "services/servo/config.hpp"
+#include "services/servo/cycle_data.hpp"
 #include "services/servo/grip_accel.hpp"
 #include "services/servo/grip_forces.hpp"
 #include "services/servo/intercept.hpp"
@@ -49,6 +50,19 @@ class Controller {
   const JointVec& task_weights() const noexcept { return weights_; }
 
  private:
+  // The parts of step(), in order: the measured state and its one forward-kinematics
+  // pass into data_; the reference of the strategy (tracking, upward's held row, the
+  // downward intercept), the grasp's check and the gain (Eq. 10 for the plane, the
+  // exponential law's for the downward case); then the image law and its limits.
+  bool measure(const FeaturesIn& f, const JointStateIn& js) noexcept;
+  Reference tracking_reference(const FeaturesIn& f) noexcept;
+  void jaw_offset(Strategy strategy) noexcept;
+  CloseCheck close_check(const FeaturesIn& f, Strategy strategy, double err) const noexcept;
+  double plane_gain(const JointStateIn& js) noexcept;
+  void intercept_reference(const FeaturesIn& f, Reference& r) const noexcept;
+  double downward_gain(double err, std::uint64_t image_ns) noexcept;
+  void act(double k, const Reference& r, CommandOut& cmd, StatusOut& status) noexcept;
+
   void hold(CommandOut& command, StatusOut& status) noexcept;
   void fill_status(StatusOut& status) const noexcept;
   double phase_grip_force() const noexcept;
@@ -76,8 +90,6 @@ class Controller {
   JointVec weights_, speed_, accel_, rest_;
   JointLimits limits_;
 
-  Eigen::VectorXd q_;
-  Eigen::Matrix2Xd j2_;
   TaskMat j_;
   PinvWorkspace pinv_ws_;
   JointVec null_, qdot_, prev_;
@@ -87,6 +99,8 @@ class Controller {
   Freshness freshness_;
   ImageRateEstimator rate_;
   InterceptPlanner intercept_;
+  CycleData data_;
+  bool tool_on_tip_chain_;  // the tip's pass gives the tool's pose too
 
   std::uint64_t trial_id_ = 0;
   bool have_ref_passive_ = false;
