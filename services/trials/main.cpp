@@ -19,6 +19,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/idle_poll.hpp"
+#include "common/run_main.hpp"
 #include "common/trace_stamps.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/loop.hpp"
@@ -455,7 +456,7 @@ int main(int argc, char** argv) {
       "options.");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   tweezers::common::Logger log("trials", tweezers::common::LogLevel::kWarn);
-  try {
+  return tweezers::common::run_main(log, [&]() -> int {
     tr::configure_logger(cli, log);
     Options o;
     const std::string scenario = cli.get("scenario");
@@ -726,11 +727,5 @@ int main(int argc, char** argv) {
     }
     if (!all_decided) log.error("some trials produced no outcome within --trial-timeout");
     return all_decided && video_ok && !shutdown.requested() ? 0 : 1;
-  } catch (const tweezers::common::CliError& e) {
-    log.error("%s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log.error("%s", e.what());
-    return 1;
-  }
+  });
 }

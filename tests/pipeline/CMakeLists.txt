@@ -2,6 +2,7 @@
 add_executable(test_pipeline_trials_bin test_trials.cpp)
 target_link_libraries(test_pipeline_trials_bin PRIVATE nlohmann_json::nlohmann_json
                       GTest::gtest_main tweezers_warnings)
+target_include_directories(test_pipeline_trials_bin PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
 set_target_properties(test_pipeline_trials_bin PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/tests)
 
@@ -18,6 +19,13 @@ tweezers_take_domain(domain)
 add_test(NAME test_pipeline_determinism
          COMMAND test_pipeline_trials_bin --gtest_filter=Pipeline.SameSeed*)
 set_tests_properties(test_pipeline_determinism PROPERTIES TIMEOUT 400 LABELS integration
+  RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
+
+# Lockstep outcomes and times for seed 7 against tests/pipeline/data/lockstep_seed7.json.
+tweezers_take_domain(domain)
+add_test(NAME test_pipeline_golden
+         COMMAND test_pipeline_trials_bin --gtest_filter=Pipeline.LockstepSeedSeven*)
+set_tests_properties(test_pipeline_golden PROPERTIES TIMEOUT 400 LABELS integration
   RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ENVIRONMENT "TWEEZERS_TEST_DOMAIN=${domain};${pipeline_env}")
 
 tweezers_add_test(NAME test_pipeline_tracker_pause DDS SOURCES test_tracker_pause.cpp

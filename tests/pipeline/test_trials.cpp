@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -79,4 +80,38 @@ TEST(Pipeline, SameSeedSameOutcomesAndTimesInLockstep) {
     // Lockstep runs on the image clock: the same frames, hence the same time to the frame.
     EXPECT_EQ(a["trials"][i]["time_to_grasp_ms"], b["trials"][i]["time_to_grasp_ms"]) << i;
   }
+}
+
+// Lockstep outcomes and times for a fixed seed, held to a golden file written by the
+// same command: a change that is meant to leave the pipeline's behaviour alone (a
+// refactoring of the servo, the sim or the tracker) must leave every trial's outcome and
+// time to the frame as they were. A change that is meant to alter them rewrites the file
+// (tests/pipeline/data/README.md has the command) and says why in its commit.
+TEST(Pipeline, LockstepSeedSevenMatchesTheGoldenFile) {
+  if (std::getenv("TWEEZERS_TRIAL_SCENARIO") != nullptr)
+    GTEST_SKIP() << "run once, in test_pipeline_golden";
+  std::ifstream in(source_path("tests/pipeline/data/lockstep_seed7.json"));
+  ASSERT_TRUE(in) << "no tests/pipeline/data/lockstep_seed7.json";
+  const nlohmann::json golden = nlohmann::json::parse(in);
+  const auto report =
+      run_trials("all", test_domain(), ::testing::TempDir() + "trials_golden", 3, 7);
+  ASSERT_TRUE(report.contains("trials"));
+  const auto& trials = report["trials"];
+  ASSERT_EQ(trials.size(), golden.size());
+  // Outcomes exactly. Times to the frame, but for one trial that may be one 2 ms frame
+  // off: the lockstep pipeline is not bit-reproducible per seed beyond outcomes
+  // (docs/known-limits.md, Studies), and two runs of one build differ so now and then.
+  int off_by_a_frame = 0;
+  for (std::size_t i = 0; i < golden.size(); ++i) {
+    const std::string which = "trial " + std::to_string(i) + " " + golden[i].dump();
+    for (const char* key : {"scenario", "seed", "outcome"}) {
+      EXPECT_EQ(trials[i][key], golden[i][key]) << which << ": " << key;
+    }
+    const double t = trials[i]["time_to_grasp_ms"].get<double>();
+    const double g = golden[i]["time_to_grasp_ms"].get<double>();
+    if (t == g) continue;
+    ++off_by_a_frame;
+    EXPECT_LE(std::abs(t - g), 2.0 + 1e-9) << which << ": time to grasp " << t;
+  }
+  EXPECT_LE(off_by_a_frame, 1) << "times to grasp moved in more than one trial";
 }

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 #include "mcap_test_files.hpp"
 
 namespace tweezers::test {

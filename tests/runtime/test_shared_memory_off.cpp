@@ -10,7 +10,7 @@
 #include <chrono>
 #include <vector>
 
-#include "../test_env.hpp"
+#include "tests/support/test_env.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
