@@ -9,8 +9,9 @@
 
 namespace tweezers::sim {
 
-// frame_seq numbers the frame; the trial's noise draw is mixed into it, so each trial's
-// frames pick their own rows of the sensor's noise table.
+// frame_seq numbers the frame within its trial (the node's count since the trial
+// started), so a seed's images do not depend on what ran before; the trial's noise draw
+// is mixed into it, so each trial's frames pick their own rows of the noise table.
 sim_render::Scene make_scene(const World& world, std::uint64_t frame_seq);
 
 // The sensor: the camera's size and the trial's noise level. Its noise table has one

@@ -201,6 +201,7 @@ class SimNode {
     trial_id_ = t.trial_id();
     seed_ = t.seed();
     frame_index_ = 0;
+    trial_first_seq_ = frame_seq_;
     servo_failed_ = false;
     gate_.reset();
     hand_.mode = CommandMode::kHold;
@@ -375,7 +376,10 @@ class SimNode {
         }
         t.exposure_ns = last_exposure_ns_;
       }
-      t.scene = make_scene(world_, t.seq);
+      // The sensor noise is picked by the frame's number within its trial, not by its
+      // sequence number: that counts every frame the node has sent, so a trial's images
+      // (and all that follows from them) would depend on the trials run before it.
+      t.scene = make_scene(world_, t.seq - trial_first_seq_);
       if (kind == FrameKind::kIdle) t.scene.disc.enabled = false;
       if (kind == FrameKind::kTrial) fill_truth(t.seq, std::nullopt, t.truth);
     }
@@ -700,6 +704,7 @@ class SimNode {
   std::uint64_t frame_index_ = 0;
   std::uint64_t misses_at_start_ = 0;
   std::uint64_t frame_seq_ = 0;
+  std::uint64_t trial_first_seq_ = 0;  // frame_seq_ when the trial started: its frame 1 is 1
   std::uint64_t state_seq_ = 0;
 };
 

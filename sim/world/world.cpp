@@ -90,6 +90,13 @@ void World::reset(const Scenario& scenario, std::uint64_t seed) {
   held_ = false;
   pressed_ = false;
   tip_acc_felt_.setZero();
+  // The finite-difference state too: the trial's first truth (and the motion blur of its
+  // first frame) would otherwise carry the previous trial's tip and grip velocities.
+  tip_vel_.setZero();
+  tip_vel_prev_.setZero();
+  grip_vel_.setZero();
+  grip_acc_.setZero();
+  hand_rate_ = hand_accel_ = 0.0;
   held_offset_.setZero();
   last_seen_ = -1.0;
   servo_failed_ = false;

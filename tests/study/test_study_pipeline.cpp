@@ -1,5 +1,6 @@
 // tweezers-study on the real pipeline: a small study run whole, then as two shards
-// merged; the merged report must hold the unsharded one's trials, seeds and outcomes.
+// merged, must give the unsharded report exactly; the same study run twice, the same
+// metrics.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -66,10 +67,10 @@ TEST_F(StudyPipeline, TwoShardsMergeIntoTheUnshardedReport) {
   ASSERT_EQ(study("merge " + (dir_ / "s1/report.json").string() + " " +
                   (dir_ / "s0/report.json").string() + " --out " + (dir_ / "merged").string()),
             0);
-  // The merge is exact on the records (test_study: byte for byte); a rerun of the real
-  // pipeline is not: the same seeds have given the same outcomes with metrics a few
-  // parts in 1e4 apart (even one pipeline per trial), so real runs compare trial by
-  // trial on index, seed and outcome.
+  // Lockstep is deterministic per seed and every trial's images depend on its seed
+  // alone (not on the trials a pipeline ran before it), so the shards, which run the
+  // trials in another order, give the same records to the last digit, and their merge
+  // is the unsharded report byte for byte.
   const std::string whole = slurp(dir_ / "whole/report.json");
   const auto j = nlohmann::json::parse(whole);
   const auto m = nlohmann::json::parse(slurp(dir_ / "merged/report.json"));
@@ -77,13 +78,11 @@ TEST_F(StudyPipeline, TwoShardsMergeIntoTheUnshardedReport) {
   for (std::size_t c = 0; c < j["cells"].size(); ++c) {
     ASSERT_EQ(m["cells"][c]["trials"].size(), j["cells"][c]["trials"].size());
     for (std::size_t i = 0; i < j["cells"][c]["trials"].size(); ++i) {
-      const auto& a = m["cells"][c]["trials"][i];
-      const auto& b = j["cells"][c]["trials"][i];
-      EXPECT_EQ(a["index"], b["index"]);
-      EXPECT_EQ(a["seed"], b["seed"]);
-      EXPECT_EQ(a["outcome"], b["outcome"]) << "cell " << c << " trial " << i;
+      EXPECT_EQ(m["cells"][c]["trials"][i].dump(), j["cells"][c]["trials"][i].dump())
+          << "cell " << c << " trial " << i;
     }
   }
+  EXPECT_EQ(slurp(dir_ / "merged/report.json"), whole);
   ASSERT_EQ(j["cells"].size(), 2u);
   for (const auto& c : j["cells"]) {
     ASSERT_EQ(c["trials"].size(), 4u);
@@ -96,6 +95,31 @@ TEST_F(StudyPipeline, TwoShardsMergeIntoTheUnshardedReport) {
     }
   }
   EXPECT_TRUE(j["cells"][1].contains("vs_baseline"));
+}
+
+// The same study and seed run twice, each on a fresh pipeline: the reports, trace
+// metrics included, are identical to the last digit.
+TEST_F(StudyPipeline, SameSeedTwiceGivesIdenticalMetrics) {
+  std::ofstream(study_) << "name: rerun\nscenarios: [plane_slide, upward]\nseed: 99\n"
+                           "variants:\n  - name: shipped\n";
+  const std::string common = "run " + study_ + " --trials 3";
+  ASSERT_EQ(study(common + " --out " + (dir_ / "a").string()), 0);
+  ASSERT_EQ(study(common + " --out " + (dir_ / "b").string()), 0);
+  const auto a = nlohmann::json::parse(slurp(dir_ / "a/report.json"));
+  const auto b = nlohmann::json::parse(slurp(dir_ / "b/report.json"));
+  ASSERT_EQ(a["cells"].size(), 2u);
+  ASSERT_EQ(b["cells"].size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(a["cells"][c]["metrics"].dump(), b["cells"][c]["metrics"].dump()) << "cell " << c;
+    ASSERT_EQ(a["cells"][c]["trials"].size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(a["cells"][c]["trials"][i].dump(), b["cells"][c]["trials"][i].dump())
+          << "cell " << c << " trial " << i;
+    }
+    // Metrics that a trace defines for every trial are there to compare.
+    EXPECT_EQ(a["cells"][c]["metrics"]["slip_events"]["count"].get<int>(), 3);
+  }
+  EXPECT_EQ(slurp(dir_ / "a/report.json"), slurp(dir_ / "b/report.json"));
 }
 
 TEST_F(StudyPipeline, BadOverrideStopsBeforeAnyTrial) {
