@@ -72,6 +72,19 @@ plane:                        # Eq. 10: k -> k + a (b - |dxi/dx|)
   # The grip lightens from the air grip to the plane's (point contact) once the tip,
   # by the kinematics with the measured passive angle, is this low over the table.
   touch_height_m: 0.004
+  # Touchdown (Sec. III-A, Fig. 9: the tips touch the table, then move along it): the
+  # tip point is aimed touch_depth_m into the table and the jaw line below_centre_m under
+  # the grain's centre (its radius, downward.grain_diameter_m / 2, over the table), i.e.
+  # the grain is aimed at the jaws (radius + depth - below) / sin(jaw slope) behind the
+  # tip, at most jaw_reach_m (the sim's 12 mm capture length, less a margin). Off: the
+  # tip point aims at the grain's centre and stays ~5 mm over the table. Off because this
+  # hand reaches the table only at the edge of its workspace: the tips descend by
+  # pitching the tweezers, near the table they are ~70 deg steep, where lowering the tip
+  # is singular, and they stall 0.5-1 mm above it (docs/known-limits.md).
+  touchdown: false
+  touch_depth_m: 0.0002       # the table's give under the 0.3 N touch (grip.touch_force_n)
+  below_centre_m: 0.0015      # half the sim's 3 mm (0.6 radii) holding tolerance
+  jaw_reach_m: 0.011
 
 downward:
   # Planned intercept (services/servo/intercept.hpp): the grain's fall is predicted with

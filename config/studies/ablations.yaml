@@ -32,6 +32,12 @@ variants:
     # throughout (the config has no key for one grip in every phase).
     set:
       servo.plane.touch_height_m: 0
+  - name: plane_touchdown
+    claim: "the tips touch the table before closing and slide on it, the passive joint in point contact (Sec. III-A, Fig. 9)"
+    # Off as shipped (the tips stay ~5 mm over the table): this turns the servo's touchdown
+    # aim on (config/services/servo.yaml plane.touchdown).
+    set:
+      servo.plane.touchdown: true
   - name: grip_moment_limit_full
     claim: "the hand's acceleration is limited to what the grip holds (Sec. III-A)"
     # 1.0 is the whole held moment, the largest the servo accepts: the limit loosened, not removed.

@@ -117,6 +117,10 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   }
   c.rate.min_motion = pl.number("min_motion_m", kPositive);
   c.touch_height_m = pl.number("touch_height_m", kNonNegative);
+  c.plane_touchdown = pl.boolean("touchdown");
+  c.plane_touch_depth_m = pl.number("touch_depth_m", {.min = 0.0, .max = 0.005});
+  c.plane_below_centre_m = pl.number("below_centre_m", {.min = 0.0, .max = 0.05});
+  c.plane_jaw_reach_m = pl.number("jaw_reach_m", {.min = 0.0, .max = 0.1});
   c.rate.smoothing = pl.number("smoothing", kFraction);
 
   const ConfigMap dn = root.map("downward");

@@ -57,6 +57,13 @@ struct ServoConfig {
   double accel_time_s = 0.0;          // time to reach full speed: accel limit = speed / this
   double grip_moment_fraction = 0.0;  // share of the held moment the hand's acceleration may use
   double touch_height_m = 0.0;  // plane: tip height under which the grip lightens to point contact
+  // Plane touchdown (jaw_aim.hpp): the tip point aimed touch_depth_m below the table's
+  // surface and the jaw line below_centre_m under the grain's centre, at most jaw_reach_m
+  // behind the tip point; off, the tip point itself is aimed at the grain's centre.
+  bool plane_touchdown = false;
+  double plane_touch_depth_m = 0.0;
+  double plane_below_centre_m = 0.0;  // the jaw line this far under the grain's centre
+  double plane_jaw_reach_m = 0.0;
 
   FreshnessParams freshness;
   StrategyParams strategy;  // air_row_px is set by the Controller (camera model)

@@ -5,6 +5,7 @@
 
 #include "common/config.hpp"
 #include "model/tool_params.hpp"
+#include "services/servo/jaw_aim.hpp"
 #include "services/servo/saturation.hpp"
 
 namespace tweezers::servo {
@@ -269,6 +270,7 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
 
   double e_u = f.target.u - xi_u;
   double e_v = f.target.v - xi_v;
+  double jaw_u = 0.0, jaw_v = 0.0;  // the jaw point's offset (below)
   double ff_u = cfg_.feedforward ? f.target.du : 0.0;
   double ff_v = cfg_.feedforward ? f.target.dv : 0.0;
   // Upward phase I servoes u only: v's desired value is where the tip already is, held
@@ -282,25 +284,35 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
     ff_v = 0.0;
   }
 
-  const double err = std::hypot(f.target.u - xi_u, f.target.v - xi_v);
   error_u_ = f.target.u - xi_u;
   error_v_ = f.target.v - xi_v;
   double rel_speed = std::hypot(f.target.du - tip_du, f.target.dv - tip_dv);
-  // Downward: the grain is aimed at a point jaw_point_m behind the tip point along the
-  // jaws, not at the tip point, so a grain still overtaking the tips a little when the
-  // arms touch is between them (the capture zone runs from the tip point back).
-  double jaw_u = 0.0, jaw_v = 0.0;
-  if (strategy == Strategy::kDownward && cfg_.downward_jaw_point_m > 0.0) {
-    const Eigen::Isometry3d tool = model::link_pose(robot_, ws_, q_, passive, tool_);
+  // The grain is aimed at a point behind the tip point along the jaws, not at the tip
+  // point. Downward: jaw_point_m back, so a grain still overtaking the tips a little when
+  // the arms touch is between them (the capture zone runs from the tip point back).
+  // Plane: where the jaw line is at the grain's centre with the tip point on the table,
+  // so the tips touch down and slide on it as they close (jaw_aim.hpp).
+  if (strategy == Strategy::kDownward || strategy == Strategy::kPlane) {
+    const Eigen::Vector3d axis = model::link_pose(robot_, ws_, q_, passive, tool_).linear().col(0);
     const Eigen::Vector3d tip = model::link_position(robot_, ws_, q_, passive, tip_);
-    const Eigen::Vector2d a = camera_.project(tip);
-    const Eigen::Vector2d b =
-        camera_.project(Eigen::Vector3d(tip - cfg_.downward_jaw_point_m * tool.linear().col(0)));
-    if (a.allFinite() && b.allFinite()) {
-      jaw_u = a.x() - b.x();
-      jaw_v = a.y() - b.y();
+    ImageOffset o;
+    if (strategy == Strategy::kDownward) {
+      o = jaw_offset(camera_, tip, axis, cfg_.downward_jaw_point_m);
+    } else if (cfg_.plane_touchdown) {
+      const TouchdownAim aim{.grain_radius_m = 0.5 * cfg_.downward_grain_diameter,
+                             .touch_depth_m = cfg_.plane_touch_depth_m,
+                             .below_centre_m = cfg_.plane_below_centre_m,
+                             .max_m = cfg_.plane_jaw_reach_m};
+      o = touchdown_offset(camera_, tip, axis, touchdown_jaw_point(axis, aim), aim.below_centre_m);
+      e_u += o.du;
+      e_v += o.dv;
     }
+    jaw_u = o.du;
+    jaw_v = o.dv;
   }
+  // The downward exponential law and its closing judge the tip point itself.
+  const double err =
+      strategy == Strategy::kPlane ? std::hypot(e_u, e_v) : std::hypot(error_u_, error_v_);
   double close_err = err;
   double close_within = 0.0;  // the grasp's own tolerance
   // Only while approaching: once closing, the held grain no longer falls as fitted.

@@ -4,7 +4,7 @@ tweezers_add_test(NAME test_servo_parts
   DEPS tweezers::servo LABELS unit)
 
 tweezers_add_test(NAME test_servo_loop
-  SOURCES test_config.cpp test_closed_loop.cpp test_grip_accel.cpp
+  SOURCES test_config.cpp test_closed_loop.cpp test_grip_accel.cpp test_jaw_aim.cpp
   DEPS tweezers::servo LABELS unit)
 target_compile_definitions(test_servo_loop PRIVATE
   TWEEZERS_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")

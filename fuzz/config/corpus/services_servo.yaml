@@ -67,6 +67,10 @@ plane:                        # Eq. 10: k -> k + a (b - |dxi/dx|)
   # The grip lightens from the air grip to the plane's (point contact) once the tip,
   # by the kinematics with the measured passive angle, is this low over the table.
   touch_height_m: 0.004
+  touchdown: false
+  touch_depth_m: 0.0002
+  below_centre_m: 0.0015
+  jaw_reach_m: 0.011
 
 downward:
   closing_time_s: 0.03        # kept at the end of the budget for the tips to close
