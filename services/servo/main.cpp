@@ -19,6 +19,7 @@
 #include "services/runtime/options.hpp"
 #include "services/runtime/role.hpp"
 #include "services/runtime/shutdown.hpp"
+#include "services/runtime/trace_history.hpp"
 #include "services/servo/config.hpp"
 #include "services/servo/controller.hpp"
 #include "services/servo/incarnation.hpp"
@@ -97,8 +98,8 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   }
   auto commands = node.make_writer<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                  rt::Role::kCommand, command_qos);
-  auto statuses =
-      node.make_writer<msgs::ServoStatusPubSubType>(rt::topics::kServoStatus, rt::Role::kStatus);
+  auto statuses = node.make_writer<msgs::ServoStatusPubSubType>(
+      rt::topics::kServoStatus, rt::Role::kStatus, {.depth = rt::kTrialHistoryDepth});
   rt::NamedCounter& stale = node.counter("stale_features");
   rt::NamedCounter& missing = node.counter("features_missing");
   rt::NamedCounter& bad = node.counter("bad_input");

@@ -12,6 +12,7 @@
 #include "common/clock.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/trace_history.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/world/lockstep.hpp"
@@ -84,8 +85,8 @@ class SimNode {
         frames_(node_.make_writer<msgs::FramePubSubType>(rt::topics::kFrame, rt::Role::kFrames)),
         states_(node_.make_writer<msgs::JointStatePubSubType>(rt::topics::kJointState,
                                                               rt::Role::kState)),
-        truth_(node_.make_writer<msgs::GroundTruthPubSubType>(rt::topics::kGroundTruth,
-                                                              rt::Role::kStatus)),
+        truth_(node_.make_writer<msgs::GroundTruthPubSubType>(
+            rt::topics::kGroundTruth, rt::Role::kStatus, {.depth = rt::kTrialHistoryDepth})),
         commands_(node_.make_reader<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                   rt::Role::kCommand)),
         trials_(
