@@ -171,6 +171,14 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
     last_input_ns = common::monotonic_ns();
     awaiting_first_features = false;
     if (joints.take_latest(js_msg)) have_joints = true;
+    // Lockstep resends a trial's first frame when no command answered it: the same
+    // answer again, so the controller steps once per frame whatever copy got through.
+    if (image_clock && seq > 0 && f_msg.trace().frame_seq() == cmd_msg.trace().frame_seq() &&
+        ctl.trial_id() == status_msg.trial_id()) {
+      commands.write(cmd_msg);
+      statuses.write(status_msg);
+      return;
+    }
     if (image_clock) {
       // The sim publishes a frame's joint state before the frame, so this rarely waits.
       const std::uint64_t give_up = common::monotonic_ns() + 500'000'000ULL;

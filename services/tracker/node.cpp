@@ -70,6 +70,7 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
   // frame order; system/trial resets it only for frames that do not (a camera's), since
   // it may arrive after the trial's first frame and would make a seed's run differ.
   std::uint64_t frame_trial = 0;
+  std::uint64_t last_seq = 0;  // the trial's last frame measured
   auto take_trials = [&] {
     while (trials.take(trial)) {
       if (trial.command() != msgs::TRIAL_START && trial.command() != msgs::TRIAL_STOP) continue;
@@ -97,12 +98,21 @@ int run_node(const common::Cli& cli, const TrackerConfig& config, common::Logger
           last_frame_ns.store(received, std::memory_order_relaxed);
           if (f.trial_id() != frame_trial) {
             frame_trial = f.trial_id();
+            last_seq = 0;
             if (frame_trial != 0) {
               tracker.reset();
               seen_target_restarts = seen_tip_restarts = 0;
               trial_resets.add();
             }
           }
+          // The simulator resends a trial's first frame when no command answered it (a
+          // link still matching): answered again, not measured again, so the filters
+          // step once per frame whatever copy got through.
+          if (frame_trial != 0 && f.trace().frame_seq() == last_seq) {
+            if (!features.write(msg)) write_failures.add();
+            return;
+          }
+          last_seq = f.trace().frame_seq();
           const FrameGeometry g{f.width(), f.height(),       f.roi_x(),
                                 f.roi_y(), f.sensor_width(), f.sensor_height()};
           if (const char* why = check_frame_geometry(g, f.data().size())) {
