@@ -6,6 +6,7 @@
 #include "common/config.hpp"
 #include "model/tool_params.hpp"
 #include "services/servo/controller_setup.hpp"
+#include "services/servo/jaw_aim.hpp"
 #include "services/servo/saturation.hpp"
 
 namespace tweezers::servo {
@@ -194,10 +195,13 @@ StepResult Controller::step(const FeaturesIn& f, const JointStateIn& js, std::ui
   }
   const Strategy strategy = strategy_.strategy();
   Reference ref = tracking_reference(f);
-  const double err = std::hypot(f.target.u - data_.xi_u, f.target.v - data_.xi_v);
   error_u_ = f.target.u - data_.xi_u;
   error_v_ = f.target.v - data_.xi_v;
-  jaw_offset(strategy);
+  aim_offset(strategy, ref);
+  // The downward exponential law and its closing judge the tip point itself; the plane's
+  // closing judges the aim point (the tip point itself unless touchdown is on).
+  const double err =
+      strategy == Strategy::kPlane ? std::hypot(ref.e_u, ref.e_v) : std::hypot(error_u_, error_v_);
   const CloseCheck close = close_check(f, strategy, err);
   // The grasp's clock is the camera's frame count: the 200 ms count from when the vision
   // sensor saw the grain (Sec. IV-C), and a simulation that runs slower or faster than
@@ -285,20 +289,30 @@ Reference Controller::tracking_reference(const FeaturesIn& f) noexcept {
   return r;
 }
 
-void Controller::jaw_offset(Strategy strategy) noexcept {
-  // Downward: the grain is aimed at a point jaw_point_m behind the tip point along the
-  // jaws, not at the tip point, so a grain still overtaking the tips a little when the
-  // arms touch is between them (the capture zone runs from the tip point back).
+void Controller::aim_offset(Strategy strategy, Reference& ref) noexcept {
+  // The grain is aimed at a point behind the tip point along the jaws, not at the tip
+  // point. Downward: jaw_point_m back, so a grain still overtaking the tips a little when
+  // the arms touch is between them (the capture zone runs from the tip point back).
+  // Plane with touchdown: where the jaw line is at the grain's centre with the tip point
+  // on the table, so the tips touch down and slide on it as they close (jaw_aim.hpp).
   CycleData& d = data_;
   d.jaw_u = d.jaw_v = 0.0;
-  if (strategy != Strategy::kDownward || !(cfg_.downward_jaw_point_m > 0.0)) return;
-  const Eigen::Vector2d a = camera_.project(d.tip_world);
-  const Eigen::Vector2d b = camera_.project(
-      Eigen::Vector3d(d.tip_world - cfg_.downward_jaw_point_m * d.tool_world.linear().col(0)));
-  if (a.allFinite() && b.allFinite()) {
-    d.jaw_u = a.x() - b.x();
-    d.jaw_v = a.y() - b.y();
+  const Eigen::Vector3d axis = d.tool_world.linear().col(0);
+  ImageOffset o;
+  if (strategy == Strategy::kDownward) {
+    o = jaw_offset(camera_, d.tip_world, axis, cfg_.downward_jaw_point_m);
+  } else if (strategy == Strategy::kPlane && cfg_.plane_touchdown) {
+    const TouchdownAim aim{.grain_radius_m = 0.5 * cfg_.downward_grain_diameter,
+                           .touch_depth_m = cfg_.plane_touch_depth_m,
+                           .below_centre_m = cfg_.plane_below_centre_m,
+                           .max_m = cfg_.plane_jaw_reach_m};
+    o = touchdown_offset(camera_, d.tip_world, axis, touchdown_jaw_point(axis, aim),
+                         aim.below_centre_m);
+    ref.e_u += o.du;
+    ref.e_v += o.dv;
   }
+  d.jaw_u = o.du;
+  d.jaw_v = o.dv;
 }
 
 CloseCheck Controller::close_check(const FeaturesIn& f, Strategy strategy,

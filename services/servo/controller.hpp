@@ -56,7 +56,7 @@ class Controller {
   // exponential law's for the downward case); then the image law and its limits.
   bool measure(const FeaturesIn& f, const JointStateIn& js) noexcept;
   Reference tracking_reference(const FeaturesIn& f) noexcept;
-  void jaw_offset(Strategy strategy) noexcept;
+  void aim_offset(Strategy strategy, Reference& ref) noexcept;
   CloseCheck close_check(const FeaturesIn& f, Strategy strategy, double err) const noexcept;
   double plane_gain(const JointStateIn& js) noexcept;
   void intercept_reference(const FeaturesIn& f, Reference& r) const noexcept;

@@ -23,7 +23,8 @@ struct CycleData {
   double xi_u = 0.0, xi_v = 0.0;          // the tip in the image: tracked, else the model's
   double joint_du = 0.0, joint_dv = 0.0;  // its image velocity from the joint speeds
   double tip_du = 0.0, tip_dv = 0.0;      // tracked, else the joint speeds'
-  double jaw_u = 0.0, jaw_v = 0.0;        // downward: the aim point's offset from the tip
+  double jaw_u = 0.0,
+         jaw_v = 0.0;  // the aim point's offset from the tip (downward, plane touchdown)
 };
 
 // The image law's reference: k * e + ff is the desired tip image velocity (Eq. 8).

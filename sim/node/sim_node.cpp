@@ -12,6 +12,7 @@
 #include "common/clock.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "services/runtime/trace_history.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/world/lockstep.hpp"
@@ -84,8 +85,8 @@ class SimNode {
         frames_(node_.make_writer<msgs::FramePubSubType>(rt::topics::kFrame, rt::Role::kFrames)),
         states_(node_.make_writer<msgs::JointStatePubSubType>(rt::topics::kJointState,
                                                               rt::Role::kState)),
-        truth_(node_.make_writer<msgs::GroundTruthPubSubType>(rt::topics::kGroundTruth,
-                                                              rt::Role::kStatus)),
+        truth_(node_.make_writer<msgs::GroundTruthPubSubType>(
+            rt::topics::kGroundTruth, rt::Role::kStatus, {.depth = rt::kTrialHistoryDepth})),
         commands_(node_.make_reader<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                   rt::Role::kCommand)),
         trials_(
@@ -201,6 +202,7 @@ class SimNode {
     trial_id_ = t.trial_id();
     seed_ = t.seed();
     frame_index_ = 0;
+    trial_first_seq_ = frame_seq_;
     servo_failed_ = false;
     gate_.reset();
     hand_.mode = CommandMode::kHold;
@@ -375,7 +377,10 @@ class SimNode {
         }
         t.exposure_ns = last_exposure_ns_;
       }
-      t.scene = make_scene(world_, t.seq);
+      // The sensor noise is picked by the frame's number within its trial, not by its
+      // sequence number: that counts every frame the node has sent, so a trial's images
+      // (and all that follows from them) would depend on the trials run before it.
+      t.scene = make_scene(world_, t.seq - trial_first_seq_);
       if (kind == FrameKind::kIdle) t.scene.disc.enabled = false;
       if (kind == FrameKind::kTrial) fill_truth(t.seq, std::nullopt, t.truth);
     }
@@ -703,6 +708,7 @@ class SimNode {
   std::uint64_t frame_index_ = 0;
   std::uint64_t misses_at_start_ = 0;
   std::uint64_t frame_seq_ = 0;
+  std::uint64_t trial_first_seq_ = 0;  // frame_seq_ when the trial started: its frame 1 is 1
   std::uint64_t state_seq_ = 0;
 };
 
