@@ -97,6 +97,11 @@ void to_json(common::JsonWriter& j, const msgs::JointCommand& m) {
   doubles(j, "q_d", m.q_d(), m.count());
   j.key("grip_force").value(m.grip_force());
   j.key("close").value(m.close());
+  // Printed although always 0: echo shows every IDL field, so a reader can check the
+  // padding that keeps the type's wire size its size in memory.
+  j.key("tail_pad").begin_array();
+  for (const std::uint8_t b : m.tail_pad()) j.value(unsigned{b});
+  j.end_array();
   j.end_object();
 }
 

@@ -56,7 +56,7 @@ function perFrame(k, t) {
     ["hand/joint_command", {
       trace: tr, incarnation: 0x1234567890abcdefn, seq: BigInt(k + 1), model_hash: 0xdeadbeef - k,
       count, mode: k % 3, qdot_d: doubles(16, (i) => 0.02 * (i - k)), q_d: doubles(16, (i) => -i / 9),
-      grip_force: 0.25 * k, close: k > 30,
+      grip_force: 0.25 * k, close: k > 30, tail_pad: new Uint8Array(7),
     }],
     ["servo/status", {
       trace: tr, trial_id: 42n, stamp_ns: t + 456000n, strategy: k % 4, phase: 1 + (k % 2),
