@@ -268,13 +268,17 @@ TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
       << "the restarted servo never moved the motor; log: " << launch.path();
   ASSERT_GT(launch.pid_of("servo", 1s, 1), 0);
   // The new servo's first commands are holds until its joint-state reader matches the
-  // bridge's writer (it has no joint state to act on): the bridge follows it from the first
-  // (sends it on), and moves the motor within 50 ms of its first command that asks to move.
+  // bridge's writer (it has no joint state to act on). The bridge follows the new
+  // incarnation once its own reader has matched the new writer: that match is discovery
+  // (the bridge talks by UDP only, the test's reader by shared memory too, so the test can
+  // see commands the bridge never got), hence the loose bound on the first one sent on.
+  // What the cell needs is the tight one: motion within 50 ms of the first command that
+  // asks to move.
   ASSERT_NE(w.first_applied_ns, 0U) << "the bridge never sent on the new servo's commands";
   const double first_cmd_sent_ms = ms(w.first_cmd_ns, w.first_applied_ns);
   const double first_cmd_to_motion_ms = ms(w.first_cmd_ns, w.last_state_ns);
   const double motion_cmd_to_motion_ms = ms(w.first_motion_cmd_ns, w.last_state_ns);
-  EXPECT_LE(first_cmd_sent_ms, 50.0) << "the new servo's first command was not followed";
+  EXPECT_LE(first_cmd_sent_ms, 500.0) << "the new servo's commands were not followed";
   EXPECT_LE(motion_cmd_to_motion_ms, 50.0)
       << "first velocity command of the new servo at " << w.first_motion_cmd_ns;
 

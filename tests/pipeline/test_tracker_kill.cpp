@@ -127,8 +127,11 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
       } else if (c.mode() == msgs::COMMAND_VELOCITY) {
         if (t_features != 0) {
           if (t_velocity == 0) t_velocity = monotonic_ns();
-        } else if (monotonic_ns() - t_kill > 20'000'000ULL) {
-          ++velocity_while_dead;  // older frames' commands may still arrive at first
+        } else if (c.trace().command_pub_ns() > t_kill + 20'000'000ULL) {
+          // By the command's own write stamp (the servo's clock is this process's time
+          // base), not by when this test took it: a starved test takes commands written
+          // before the kill late, and older frames' commands may still be in flight.
+          ++velocity_while_dead;
         }
       }
     }
