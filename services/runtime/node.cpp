@@ -2,10 +2,14 @@
 
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <type_traits>
 
 #include "common/clock.hpp"
@@ -20,6 +24,19 @@ using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
+
+// Fast DDS's own log goes to stdout by default: a security handshake's error printed
+// there broke `tweezers-trials --json`, whose stdout is the report. Every level goes to
+// stderr, where the node's own log is. Fast DDS's log is one per process, so once.
+void fastdds_log_to_stderr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    auto consumer = std::make_unique<StdoutErrConsumer>();
+    consumer->stderr_threshold(Log::Kind::Info);
+    Log::ClearConsumers();
+    Log::RegisterConsumer(std::move(consumer));
+  });
+}
 
 eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds ns) {
   const auto secs = std::chrono::duration_cast<std::chrono::seconds>(ns);
@@ -89,6 +106,7 @@ struct Node::Diag {
 
 Node::Node(NodeOptions options, common::Logger& log)
     : options_(std::move(options)), log_(log), participant_log_(log) {
+  fastdds_log_to_stderr();
   const std::string qos_file = resolve_qos_file(options_.qos_file);
   auto* factory = DomainParticipantFactory::get_instance();
   // Loading the same file twice (several nodes in one process) is harmless; a broken
