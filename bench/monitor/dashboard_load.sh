@@ -110,8 +110,11 @@ for _ in $(seq 100); do  # the monitor's first report written
 done
 echo "real-time sim pipeline on domain $domain, dashboard at http://127.0.0.1:$port/, $seconds s per phase"
 phase "0-clients"
+# The browsers share this machine's cores with the pipeline; on a cell they run elsewhere.
+# CLIENT_NICE (default 0) lowers them to stand in for that: what is left is the monitor's
+# own cost of serving them.
 for i in 1 2; do
-  chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-extensions \
+  nice -n "${CLIENT_NICE:-0}" chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-extensions \
     --mute-audio --disable-background-networking --disable-background-timer-throttling \
     --disable-renderer-backgrounding --user-data-dir="$work/profile$i" \
     --remote-debugging-port=0 "http://127.0.0.1:$port/" > "$work/chromium$i.log" 2>&1 &
