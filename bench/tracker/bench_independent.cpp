@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/tracker/rms.hpp"
 #include "services/tracker/tracker.hpp"
 #include "tests/tracker/independent_frames.hpp"
 
@@ -23,15 +24,7 @@ namespace {
 using namespace tweezers;
 namespace testing_frames = tweezers::tracker::testing;
 
-struct Rms {
-  double sq = 0;
-  int n = 0;
-  void add(double du, double dv) {
-    sq += du * du + dv * dv;
-    ++n;
-  }
-  double value() const { return n > 0 ? std::sqrt(sq / n) : std::nan(""); }
-};
+using tweezers::bench::Rms;
 
 // The independent frames (tests/tracker/independent_frames.hpp: not the sim's renderer):
 // a sphere of radius 11 px on a parabola (0.1 px/frame^2) at the argument's speed in

@@ -14,6 +14,7 @@
 #include "sim/render/renderer.hpp"
 
 #include "bench/provenance_main.hpp"
+#include "bench/tracker/rms.hpp"
 #ifdef TWEEZERS_HAVE_VISP
 #include "bench/tracker/visp_dot2.hpp"
 #endif
@@ -70,15 +71,7 @@ std::size_t ping_pong(std::size_t i, std::size_t n) {
   return p < n ? p : 2 * n - 2 - p;
 }
 
-struct Rms {
-  double sq = 0;
-  int n = 0;
-  void add(double du, double dv) {
-    sq += du * du + dv * dv;
-    ++n;
-  }
-  double value() const { return n > 0 ? std::sqrt(sq / n) : std::nan(""); }
-};
+using tweezers::bench::Rms;
 
 // Whole-frame acquisition of both features plus their sub-pixel refinement.
 void run_acquisition(benchmark::State& state, const tracker::TrackerConfig& config) {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/test_env.hpp"
 #include "mcap_test_files.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace tweezers::test {
 

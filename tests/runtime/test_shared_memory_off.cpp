@@ -10,12 +10,12 @@
 #include <chrono>
 #include <vector>
 
-#include "tests/support/test_env.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/runtime/node.hpp"
 #include "services/runtime/options.hpp"
+#include "tests/support/test_env.hpp"
 
 namespace rt = tweezers::runtime;
 namespace msgs = tweezers::msgs;
