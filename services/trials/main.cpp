@@ -156,13 +156,25 @@ class Runner {
   void wait_ready(PipelineProcess* pipeline) {
     const std::uint64_t end = monotonic_ns() + static_cast<std::uint64_t>(o_.ready_timeout_s * 1e9);
     std::string missing;
+    // Once the links are up, one more diagnostics period (1 s) with them up: an observer
+    // already on the domain (a recorder, a second monitor) reports in it, and is then
+    // waited for too, so it gets a trial's first frame.
+    constexpr std::uint64_t kSettleNs = 1'100'000'000ULL;
+    std::uint64_t up_since = 0;
     while (monotonic_ns() < end && !shutdown_.requested()) {
       if (pipeline && !pipeline->running()) {
         throw std::runtime_error("the pipeline exited before it was ready; its log ends with:\n" +
                                  pipeline->log_tail());
       }
       missing = unready_links(endpoints(), {"sim", "tracker", "servo"});
-      if (missing.empty()) return;
+      const std::uint64_t now = monotonic_ns();
+      if (!missing.empty()) {
+        up_since = 0;
+      } else if (up_since == 0) {
+        up_since = now;
+      } else if (now >= up_since + kSettleNs) {
+        return;
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     throw NotReady("the pipeline did not come up within " + std::to_string(o_.ready_timeout_s) +
