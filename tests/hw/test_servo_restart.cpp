@@ -218,6 +218,7 @@ TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
   ASSERT_TRUE(launch.started());
   const pid_t first_servo = launch.pid_of("servo", 20s);
   ASSERT_GT(first_servo, 0) << "no servo in " << launch.path();
+  const auto first_servo_seen = std::chrono::steady_clock::now();
 
   tweezers::common::Logger log("test_servo_restart", tweezers::common::LogLevel::kWarn);
   tr::Node node({.name = "servo-restart-test",
@@ -251,7 +252,9 @@ TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
   const std::uint64_t old_incarnation = w.incarnation;
   ASSERT_NE(old_incarnation, 0U) << "the servo's commands carry no incarnation";
 
-  // The launcher takes a death within startup_s (0.2 s) for a failed start.
+  // The launcher takes a death within startup_s (0.2 s) for a failed start and stops the
+  // cell; the servo can be moving the motor well within that, so the kill waits it out.
+  std::this_thread::sleep_until(first_servo_seen + 400ms);
   ASSERT_EQ(kill(first_servo, SIGKILL), 0);
   ASSERT_TRUE(w.until([](const msgs::JointState& s) { return !moving(s); }, 2s))
       << "the bridge did not hold after the servo died";
