@@ -254,7 +254,10 @@ TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
 
   // The launcher takes a death within startup_s (0.2 s) for a failed start and stops the
   // cell; the servo can be moving the motor well within that, so the kill waits it out.
-  std::this_thread::sleep_until(first_servo_seen + 400ms);
+  // Watched meanwhile, so the figures below start from the last command before the kill.
+  const auto killable = first_servo_seen + 400ms;
+  w.until([&](const msgs::JointState&) { return std::chrono::steady_clock::now() >= killable; },
+          2s);
   ASSERT_EQ(kill(first_servo, SIGKILL), 0);
   ASSERT_TRUE(w.until([](const msgs::JointState& s) { return !moving(s); }, 2s))
       << "the bridge did not hold after the servo died";
