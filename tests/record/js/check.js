@@ -20,17 +20,7 @@ function check(ok, what) {
   else failures.push(what);
 }
 
-const TOPIC_TYPES = {
-  "camera/frame": "Frame",
-  "vision/features": "Features",
-  "hand/joint_state": "JointState",
-  "hand/joint_command": "JointCommand",
-  "servo/status": "ServoStatus",
-  "sim/ground_truth": "GroundTruth",
-  "system/diagnostics": "Diagnostics",
-  "system/trial": "TrialControl",
-  "hand/estop": "EStop",
-};
+const { TOPIC_TYPES } = require("./topics");
 
 function checkSchemasAndChannels(reader, idl) {
   check(reader.schemasById.size > 0, "the file has schemas");

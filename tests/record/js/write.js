@@ -21,17 +21,7 @@ const zstd = require("@foxglove/wasm-zstd");
 const lz4 = require("lz4js");
 const { samples } = require("./samples");
 
-const TYPES = {
-  "camera/frame": "Frame",
-  "vision/features": "Features",
-  "hand/joint_state": "JointState",
-  "hand/joint_command": "JointCommand",
-  "servo/status": "ServoStatus",
-  "sim/ground_truth": "GroundTruth",
-  "system/diagnostics": "Diagnostics",
-  "system/trial": "TrialControl",
-  "hand/estop": "EStop",
-};
+const { TOPIC_TYPES: TYPES } = require("./topics");
 
 // The files, as the options McapWriter takes. cut: the fraction of the way into the chunk
 // after the last one kept, where the file is cut.
