@@ -154,20 +154,32 @@ class Runner {
   // side of each topic (readiness.hpp). With DDS Security a one-sided match is common at
   // start-up: a trial started then loses its first frames or waits for its trial message.
   void wait_ready(PipelineProcess* pipeline) {
-    const std::uint64_t end = monotonic_ns() + static_cast<std::uint64_t>(o_.ready_timeout_s * 1e9);
-    std::string missing;
+    const std::uint64_t start = monotonic_ns();
+    const std::uint64_t end = start + static_cast<std::uint64_t>(o_.ready_timeout_s * 1e9);
     // Once the links are up, one more diagnostics period (1 s) with them up: an observer
     // already on the domain (a recorder, a second monitor) reports in it, and is then
     // waited for too, so it gets a trial's first frame.
     constexpr std::uint64_t kSettleNs = 1'100'000'000ULL;
+    // An observer's link (the monitor's, a recorder's) is waited for this long at most: a
+    // stalled DDS Security handshake with it must not hold the cell's own links.
+    constexpr std::uint64_t kObserverGraceNs = 10'000'000'000ULL;
     std::uint64_t up_since = 0;
+    std::string missing;
+    bool warned = false;
     while (monotonic_ns() < end && !shutdown_.requested()) {
       if (pipeline && !pipeline->running()) {
         throw std::runtime_error("the pipeline exited before it was ready; its log ends with:\n" +
                                  pipeline->log_tail());
       }
-      missing = unready_links(endpoints(), {"sim", "tracker", "servo"});
+      const std::vector<Endpoint> all = endpoints();
+      missing = unready_links(all, kCellNodes);
       const std::uint64_t now = monotonic_ns();
+      if (!missing.empty() && now >= start + kObserverGraceNs &&
+          unready_links(cell_endpoints(all), kCellNodes).empty()) {
+        if (!warned) node_.log().warn("starting without an observer's links: %s", missing.c_str());
+        warned = true;
+        missing.clear();
+      }
       if (!missing.empty()) {
         up_since = 0;
       } else if (up_since == 0) {
@@ -380,6 +392,20 @@ class Runner {
   }
 
   // The nodes' endpoints as their latest diagnostics report them, and the runner's own.
+  // The nodes whose links the cell runs on; the rest (monitor, recorder) observe.
+  inline static const std::vector<std::string> kCellNodes{"sim", "tracker", "servo"};
+
+  static std::vector<Endpoint> cell_endpoints(const std::vector<Endpoint>& all) {
+    std::vector<Endpoint> out;
+    for (const Endpoint& e : all) {
+      if (e.node == "trials" ||
+          std::find(kCellNodes.begin(), kCellNodes.end(), e.node) != kCellNodes.end()) {
+        out.push_back(e);
+      }
+    }
+    return out;
+  }
+
   std::vector<Endpoint> endpoints() {
     pump_side_topics();
     std::vector<Endpoint> out = endpoints_from_counters(counters_);
