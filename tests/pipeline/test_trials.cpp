@@ -98,20 +98,11 @@ TEST(Pipeline, LockstepSeedSevenMatchesTheGoldenFile) {
   ASSERT_TRUE(report.contains("trials"));
   const auto& trials = report["trials"];
   ASSERT_EQ(trials.size(), golden.size());
-  // Outcomes exactly. Times to the frame, but for one trial that may be one 2 ms frame
-  // off: the lockstep pipeline is not bit-reproducible per seed beyond outcomes
-  // (docs/known-limits.md, Studies), and two runs of one build differ so now and then.
-  int off_by_a_frame = 0;
+  // Outcomes and times exactly: lockstep runs repeat per seed, bit for bit.
   for (std::size_t i = 0; i < golden.size(); ++i) {
     const std::string which = "trial " + std::to_string(i) + " " + golden[i].dump();
-    for (const char* key : {"scenario", "seed", "outcome"}) {
+    for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
       EXPECT_EQ(trials[i][key], golden[i][key]) << which << ": " << key;
     }
-    const double t = trials[i]["time_to_grasp_ms"].get<double>();
-    const double g = golden[i]["time_to_grasp_ms"].get<double>();
-    if (t == g) continue;
-    ++off_by_a_frame;
-    EXPECT_LE(std::abs(t - g), 2.0 + 1e-9) << which << ": time to grasp " << t;
   }
-  EXPECT_LE(off_by_a_frame, 1) << "times to grasp moved in more than one trial";
 }
