@@ -2,7 +2,7 @@
 # scripts/slurm/study.sbatch on a single-node Slurm cluster started here (munged,
 # slurmctld, slurmd from Debian's munge and slurm-wlm, all in a temporary folder, on
 # ports of their own): a 4-shard study through the script must merge into the trials,
-# seeds and outcomes of one unsharded run. Exit 77 (ctest: skipped) with the reason
+# every field, of one unsharded run. Exit 77 (ctest: skipped) with the reason
 # when the cluster cannot start; every daemon it started is stopped by its PID. Uses
 # the domains TWEEZERS_TEST_DOMAIN .. +3 (one per shard).
 set -uo pipefail
@@ -113,12 +113,12 @@ done
 if /usr/bin/python3 - "$dir/out/merged/report.json" "$dir/whole/report.json" <<'PY'
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:3])
-key = lambda r: [(c["variant"], c["scenario"], t["index"], t["seed"], t["outcome"])
-                 for c in r["cells"] for t in c["trials"]]
+# Every field of every trial (outcome, times, trace metrics): lockstep repeats per seed.
+key = lambda r: [(c["variant"], c["scenario"], t) for c in r["cells"] for t in c["trials"]]
 sys.exit(0 if key(a) == key(b) and a["trials"] == b["trials"] else 1)
 PY
 then
-  echo "PASS: 4 Slurm shards merged == the unsharded run, trial by trial (index, seed, outcome)"
+  echo "PASS: 4 Slurm shards merged == the unsharded run, trial by trial, every field"
   exit 0
 fi
 echo "FAIL: the merged report's trials differ from the unsharded run's" >&2
