@@ -56,7 +56,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 2.1 REQUIRED CONFIG)  # common/cli.cpp
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # common/provenance.cpp: config SHA-256
-find_package(tinyxml2 REQUIRED)  # services/runtime/security_check.cpp: the signed documents
+find_package(tinyxml2 REQUIRED)  # runtime/security_check.cpp: the signed documents
 find_package(nlohmann_json 3 REQUIRED)  # common/json.hpp; the tests read the tools' --json output
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
@@ -71,6 +71,7 @@ endif()
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(model)
+add_subdirectory(runtime)
 add_subdirectory(services)
 add_subdirectory(hw)
 add_subdirectory(sim)

@@ -3,7 +3,7 @@
 # permissions CA in one), an ECDSA P-256 certificate and key for every identity that
 # config/security/permissions.xml grants, and the governance and permissions documents
 # signed (S/MIME) by the CA. The nodes load it with --security DIR or
-# $TWEEZERS_SECURITY_DIR (services/runtime/security.hpp). See config/security/README.md.
+# $TWEEZERS_SECURITY_DIR (runtime/security.hpp). See config/security/README.md.
 #
 #   scripts/make_security.sh OUT_DIR [--days N] [--ca-name NAME]
 #                            [--governance FILE] [--permissions FILE]

@@ -19,10 +19,10 @@
 #include "common/provenance.hpp"
 #include "common/stats.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/loop.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/loop.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   Fast DDS 2.9 QoS profiles of tweezers: one participant profile and one writer and one
-  reader profile per topic role (services/runtime/role.hpp maps topics to roles).
+  reader profile per topic role (runtime/role.hpp maps topics to roles).
   Loaded through FASTRTPS_DEFAULT_PROFILES_FILE or a node's qos option.
   Deadline periods are not set here: each node derives them from the configured
   camera rate and sets them on the entity at creation.

@@ -14,5 +14,5 @@ roi:                     # crop (source pixels); width/height 0 = to the image's
 rate_hz: 1000            # publication rate; 0 = as fast as the source delivers
 exposure_us: 0           # reported in Frame.exposure_us (0 = unknown)
 stop_at_end: true        # exit when a video or a sequence without loop ends
-# The camera/frame deadline comes from every node's --camera-rate (services/runtime),
+# The camera/frame deadline comes from every node's --camera-rate (runtime),
 # not from here: give the grabber and the tracker the same --camera-rate as rate_hz.

@@ -53,5 +53,5 @@ filter:
   tip_min_sd_px: 0.12
 
 # The camera/frame deadline is not set here: every node derives it from --camera-rate
-# (services/runtime/deadlines.hpp), so the tracker requests what the sim or the frame
+# (runtime/deadlines.hpp), so the tracker requests what the sim or the frame
 # grabber offers.

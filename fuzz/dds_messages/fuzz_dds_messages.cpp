@@ -2,7 +2,7 @@
 // is its serialized payload (encapsulation + CDR), as a peer could put on the wire. The
 // generated deserializer (fastddsgen, on Fast CDR) must refuse it (false or a Fast CDR
 // exception, which every take catches) or give a sample; a sample that passes the
-// runtime's bound check (services/runtime/validate.hpp) must serialize again into the
+// runtime's bound check (runtime/validate.hpp) must serialize again into the
 // type's maximum size and reach the servo's copy into plain data without a crash, leak or
 // undefined behaviour. (Frame needs 1.3 MB of payload to decode: its seeds only reach the
 // refusal of short payloads.)
@@ -15,7 +15,7 @@
 #include <memory>
 
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/validate.hpp"
+#include "runtime/validate.hpp"
 #include "services/servo/messages.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 
 #include "hw/link/controller_link.hpp"
 #include "hw/safety/supervisor.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::hw::bridge {
 

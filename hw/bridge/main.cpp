@@ -14,10 +14,10 @@
 #include "hw/bridge/messages.hpp"
 #include "hw/link/controller_link.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/loop.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/loop.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace {
 
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
                   "(hw/PROTOCOL.md) with command safety, and publishes hand/joint_state.");
   // No shared memory by default: the bridge is the last safety layer, and a peer SIGKILLed
   // inside one of Fast DDS's shared-memory locks would otherwise stall its control loop
-  // 1 s per write or abort it (services/runtime/shared_memory.hpp).
+  // 1 s per write or abort it (runtime/shared_memory.hpp).
   runtime::add_node_options(cli, "hw_bridge", "config/services/hw_bridge.yaml",
                             /*shared_memory=*/false);
   cli.option("controller-port", "N", "override: the controller's UDP port");

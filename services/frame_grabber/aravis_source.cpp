@@ -22,7 +22,7 @@ std::uint64_t realtime_ns() noexcept {
          static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
-// One deadline: camera/frame's is three frame periods (services/runtime/deadlines.hpp).
+// One deadline: camera/frame's is three frame periods (runtime/deadlines.hpp).
 std::uint64_t timeout_for(const SourceConfig& c) {
   if (c.aravis.timeout_ms > 0.0) return static_cast<std::uint64_t>(c.aravis.timeout_ms * 1e6);
   if (c.rate_hz > 0.0) return static_cast<std::uint64_t>(3e9 / c.rate_hz);

@@ -21,10 +21,10 @@
 #include "services/frame_grabber/grab_stats.hpp"
 #include "services/frame_grabber/publisher.hpp"
 #include "services/frame_grabber/source_health.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/role.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/role.hpp"
+#include "runtime/shutdown.hpp"
 
 using namespace tweezers;
 

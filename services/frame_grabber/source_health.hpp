@@ -3,7 +3,7 @@
 // and the moments its fault goes up or down, which the node publishes at once rather
 // than at the next 1 Hz diagnostics sample.
 #include "services/frame_grabber/frame_source.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::frame_grabber {
 

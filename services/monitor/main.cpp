@@ -24,10 +24,10 @@
 #include "services/monitor/report.hpp"
 #include "services/monitor/timer_floor.hpp"
 #include "services/monitor/topics.hpp"
-#include "services/runtime/deadlines.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/deadlines.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace monitor = tweezers::monitor;
 namespace runtime = tweezers::runtime;

@@ -1,5 +1,5 @@
 #include "services/monitor/topics.hpp"
-#include "services/runtime/observer.hpp"
+#include "runtime/observer.hpp"
 
 #include <time.h>
 

@@ -16,7 +16,7 @@
 #include "services/monitor/report.hpp"
 #include "services/monitor/stages.hpp"
 #include "services/monitor/taps.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::monitor {
 

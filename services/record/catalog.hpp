@@ -9,7 +9,7 @@
 #include <type_traits>
 
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/role.hpp"
+#include "runtime/role.hpp"
 
 namespace tweezers::record {
 

@@ -25,9 +25,9 @@
 #include "services/record/record_queue.hpp"
 #include "services/record/record_sink.hpp"
 #include "services/record/tap.hpp"
-#include "services/runtime/loop.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/loop.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace {
 

@@ -21,8 +21,8 @@
 #include "services/record/mcap_reader.hpp"
 #include "services/record/record_options.hpp"
 #include "services/record/replay_out.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace {
 

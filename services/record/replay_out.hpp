@@ -6,7 +6,7 @@
 
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::record {
 

@@ -12,8 +12,8 @@
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
 #include "services/record/record_queue.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/observer.hpp"
+#include "runtime/node.hpp"
+#include "runtime/observer.hpp"
 
 namespace tweezers::record {
 

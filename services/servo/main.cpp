@@ -16,11 +16,11 @@
 #include "model/robot_model.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/role.hpp"
-#include "services/runtime/shutdown.hpp"
-#include "services/runtime/trace_history.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/role.hpp"
+#include "runtime/shutdown.hpp"
+#include "runtime/trace_history.hpp"
 #include "services/servo/config.hpp"
 #include "services/servo/controller.hpp"
 #include "services/servo/incarnation.hpp"
@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
                   "(vision/features + hand/joint_state -> hand/joint_command, servo/status).");
   // No shared memory by default: the launch files restart the servo on failure, and a
   // servo SIGKILLed inside one of Fast DDS's shared-memory locks would otherwise stall or
-  // abort its peers, the bridge included (services/runtime/shared_memory.hpp).
+  // abort its peers, the bridge included (runtime/shared_memory.hpp).
   rt::add_node_options(cli, "servo", "config/services/servo.yaml", /*shared_memory=*/false);
   cli.flag("check",
            "load the configuration and the model, print the derived grip forces "

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::topic {
 

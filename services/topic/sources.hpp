@@ -11,9 +11,9 @@
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
 #include "services/record/mcap_reader.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/observer.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/node.hpp"
+#include "runtime/observer.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace tweezers::topic {
 

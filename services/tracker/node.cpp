@@ -8,9 +8,9 @@
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/role.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/role.hpp"
 #include "services/tracker/frame_check.hpp"
 #include "services/tracker/tracker.hpp"
 

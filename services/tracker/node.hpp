@@ -3,7 +3,7 @@
 // vision/features out with the frame's trace and features_pub_ns.
 #include "common/cli.hpp"
 #include "common/log.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/shutdown.hpp"
 #include "services/tracker/config.hpp"
 
 namespace tweezers::tracker {

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "common/clock.hpp"
-#include "services/runtime/observer.hpp"
+#include "runtime/observer.hpp"
 #include "services/trials/outcome_stats.hpp"
 
 namespace tweezers::trials {

@@ -11,7 +11,7 @@
 #include "common/cli.hpp"
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 #include "services/trials/frame_queue.hpp"
 #include "services/trials/video_sink.hpp"
 

@@ -12,7 +12,7 @@
 #include "common/clock.hpp"
 #include "model/tool_params.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/trace_history.hpp"
+#include "runtime/trace_history.hpp"
 #include "sim/node/frame_scene.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/world/lockstep.hpp"

@@ -4,8 +4,8 @@
 // hand/joint_command, system/trial and servo/status. Lockstep (frame k+1 waits for the
 // command derived from frame k, or a timeout that counts a miss) or real time.
 #include "common/log.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/node.hpp"
+#include "runtime/shutdown.hpp"
 #include "sim/node/sim_config.hpp"
 
 namespace tweezers::sim {

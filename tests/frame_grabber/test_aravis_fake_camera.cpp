@@ -30,9 +30,9 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "services/frame_grabber/aravis_factory.hpp"
 #include "services/frame_grabber/config.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/observer.hpp"
-#include "services/runtime/role.hpp"
+#include "runtime/node.hpp"
+#include "runtime/observer.hpp"
+#include "runtime/role.hpp"
 #include "tests/support/test_env.hpp"
 
 namespace tweezers::frame_grabber {

@@ -17,7 +17,7 @@
 #include "common/log.hpp"
 #include "model/robot_model.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 #include "tests/hw/emulator_process.hpp"
 #include "tests/support/test_env.hpp"
 

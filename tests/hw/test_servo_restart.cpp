@@ -23,7 +23,7 @@
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 #include "tests/pipeline/launch_log.hpp"
 #include "tests/pipeline/pipeline_probe.hpp"
 

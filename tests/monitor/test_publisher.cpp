@@ -10,10 +10,10 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/loop.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/loop.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace runtime = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 class DiagnosticsProbe {
  public:

@@ -1,6 +1,6 @@
 // Real-time pipeline under packet loss: the tracker and the servo send through Fast DDS's
 // fault-injecting UDP transport, which drops 10% of their DATA messages
-// ($TWEEZERS_FAULT_DROP_PERCENT, services/runtime/fault_transport.hpp): lost features
+// ($TWEEZERS_FAULT_DROP_PERCENT, runtime/fault_transport.hpp): lost features
 // (best effort) and lost commands (reliable, repaired late or superseded). Trials must
 // all complete with an outcome, no process may crash, the losses must be counted, and no
 // stale command may be applied (checked here from the applied trace each joint state
@@ -17,7 +17,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "pipeline_probe.hpp"
 #include "run_tool.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -17,7 +17,7 @@
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "run_tool.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace fs = std::filesystem;
 namespace tr = tweezers::runtime;

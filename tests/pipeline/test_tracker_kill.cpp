@@ -16,7 +16,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "pipeline_probe.hpp"
 #include "run_tool.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -12,7 +12,7 @@
 #include "launch_log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "run_tool.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -14,7 +14,7 @@
 #include "common/clock.hpp"
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace msgs = tweezers::msgs;
 namespace rt = tweezers::runtime;

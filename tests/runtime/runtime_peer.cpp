@@ -15,8 +15,8 @@
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/node.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

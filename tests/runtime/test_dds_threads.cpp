@@ -12,8 +12,8 @@
 
 #include "common/cli.hpp"
 #include "common/log.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
 #include "tests/support/test_env.hpp"
 
 namespace rt = tweezers::runtime;

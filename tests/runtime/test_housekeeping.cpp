@@ -4,7 +4,7 @@
 
 #include <thread>
 
-#include "services/runtime/housekeeping.hpp"
+#include "runtime/housekeeping.hpp"
 
 namespace tr = tweezers::runtime;
 

@@ -2,7 +2,7 @@
 
 #include <thread>
 
-#include "services/runtime/loop.hpp"
+#include "runtime/loop.hpp"
 
 using namespace std::chrono_literals;
 namespace tr = tweezers::runtime;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "services/runtime/observer.hpp"
+#include "runtime/observer.hpp"
 
 namespace rt = tweezers::runtime;
 namespace topics = tweezers::runtime::topics;

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
-#include "services/runtime/shutdown.hpp"
+#include "runtime/shutdown.hpp"
 
 using namespace std::chrono_literals;
 

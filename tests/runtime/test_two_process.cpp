@@ -11,7 +11,7 @@
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "peer_process.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 #include "tests/support/test_env.hpp"
 
 namespace tr = tweezers::runtime;

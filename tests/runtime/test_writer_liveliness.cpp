@@ -8,7 +8,7 @@
 
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 #include "tests/support/test_env.hpp"
 
 namespace rt = tweezers::runtime;

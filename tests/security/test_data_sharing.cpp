@@ -18,7 +18,7 @@
 
 #include "msgs/tweezersPubSubTypes.h"
 #include "security_dirs.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

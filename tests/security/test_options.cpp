@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "security_dirs.hpp"
-#include "services/runtime/node.hpp"
-#include "services/runtime/security.hpp"
-#include "services/runtime/security_check.hpp"
+#include "runtime/node.hpp"
+#include "runtime/security.hpp"
+#include "runtime/security_check.hpp"
 
 namespace tr = tweezers::runtime;
 namespace fs = std::filesystem;

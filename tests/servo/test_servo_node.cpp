@@ -16,8 +16,8 @@
 #include "common/log.hpp"
 #include "model/robot_model.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
-#include "services/runtime/role.hpp"
+#include "runtime/node.hpp"
+#include "runtime/role.hpp"
 #include "tests/support/test_env.hpp"
 
 extern char** environ;

@@ -13,8 +13,8 @@
 
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
-#include "services/runtime/role.hpp"
+#include "runtime/node.hpp"
+#include "runtime/role.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/test_env.hpp"
 

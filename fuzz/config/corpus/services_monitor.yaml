@@ -1,5 +1,5 @@
 # tweezers-monitor (services/monitor/README.md).
-# Deadlines derive from the nominal rates as in every node (services/runtime/deadlines.hpp):
+# Deadlines derive from the nominal rates as in every node (runtime/deadlines.hpp):
 # deadline = deadline_factor / rate on camera/frame, vision/features, hand/joint_command
 # (camera rate) and hand/joint_state (state rate). DDS matches a writer only if it offers
 # a deadline no longer than the monitor requests, so these must be the deployment's:

@@ -41,5 +41,5 @@ filter:
   gate_px: 20            # a larger jump restarts the filter
 
 # The camera/frame deadline is not set here: every node derives it from --camera-rate
-# (services/runtime/deadlines.hpp), so the tracker requests what the sim or the frame
+# (runtime/deadlines.hpp), so the tracker requests what the sim or the frame
 # grabber offers.

@@ -1,4 +1,4 @@
-#include "services/runtime/observer.hpp"
+#include "runtime/observer.hpp"
 
 namespace tweezers::runtime {
 

@@ -1,4 +1,4 @@
-#include "services/runtime/health.hpp"
+#include "runtime/health.hpp"
 
 #include <thread>
 

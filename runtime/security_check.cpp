@@ -1,4 +1,4 @@
-#include "services/runtime/security_check.hpp"
+#include "runtime/security_check.hpp"
 
 #include <openssl/bio.h>
 #include <openssl/err.h>
@@ -13,7 +13,7 @@
 #include <memory>
 #include <sstream>
 
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::runtime {
 

@@ -1,4 +1,4 @@
-#include "services/runtime/participant_log.hpp"
+#include "runtime/participant_log.hpp"
 
 #include <sstream>
 #include <string>

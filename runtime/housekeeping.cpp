@@ -1,4 +1,4 @@
-#include "services/runtime/housekeeping.hpp"
+#include "runtime/housekeeping.hpp"
 
 #include <pthread.h>
 

@@ -19,9 +19,9 @@
 #include "common/run_main.hpp"
 #include "common/stats.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/node.hpp"
-#include "services/runtime/options.hpp"
-#include "services/runtime/shutdown.hpp"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

@@ -1,4 +1,4 @@
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -14,9 +14,9 @@
 
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/runtime/housekeeping.hpp"
-#include "services/runtime/loop.hpp"
-#include "services/runtime/shared_memory.hpp"
+#include "runtime/housekeeping.hpp"
+#include "runtime/loop.hpp"
+#include "runtime/shared_memory.hpp"
 
 namespace tweezers::runtime {
 

@@ -18,9 +18,9 @@
 #include <thread>
 #include <utility>
 
-#include "services/runtime/health.hpp"
-#include "services/runtime/listeners.hpp"
-#include "services/runtime/validate.hpp"
+#include "runtime/health.hpp"
+#include "runtime/listeners.hpp"
+#include "runtime/validate.hpp"
 
 namespace tweezers::runtime {
 

@@ -1,4 +1,4 @@
-#include "services/runtime/security.hpp"
+#include "runtime/security.hpp"
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "services/runtime/node.hpp"
-#include "services/runtime/security_check.hpp"
+#include "runtime/node.hpp"
+#include "runtime/security_check.hpp"
 
 namespace tweezers::runtime {
 

@@ -3,8 +3,8 @@
 // without loading it or being put at risk by it.
 #include <string>
 
-#include "services/runtime/node.hpp"
-#include "services/runtime/role.hpp"
+#include "runtime/node.hpp"
+#include "runtime/role.hpp"
 
 namespace tweezers::runtime {
 

@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "common/clock.hpp"
-#include "services/runtime/health.hpp"
-#include "services/runtime/listeners.hpp"
+#include "runtime/health.hpp"
+#include "runtime/listeners.hpp"
 
 namespace tweezers::runtime {
 

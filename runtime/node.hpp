@@ -29,14 +29,14 @@
 #include <thread>
 
 #include "common/log.hpp"
-#include "services/runtime/deadlines.hpp"
-#include "services/runtime/fault_transport.hpp"
-#include "services/runtime/health.hpp"
-#include "services/runtime/participant_log.hpp"
-#include "services/runtime/reader.hpp"
-#include "services/runtime/role.hpp"
-#include "services/runtime/security.hpp"
-#include "services/runtime/writer.hpp"
+#include "runtime/deadlines.hpp"
+#include "runtime/fault_transport.hpp"
+#include "runtime/health.hpp"
+#include "runtime/participant_log.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/role.hpp"
+#include "runtime/security.hpp"
+#include "runtime/writer.hpp"
 
 namespace tweezers::runtime {
 

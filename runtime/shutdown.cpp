@@ -1,4 +1,4 @@
-#include "services/runtime/shutdown.hpp"
+#include "runtime/shutdown.hpp"
 
 #include <pthread.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "services/runtime/fault_transport.hpp"
+#include "runtime/fault_transport.hpp"
 
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 

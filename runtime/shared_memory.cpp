@@ -1,4 +1,4 @@
-#include "services/runtime/shared_memory.hpp"
+#include "runtime/shared_memory.hpp"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>

@@ -1,4 +1,4 @@
-#include "services/runtime/listeners.hpp"
+#include "runtime/listeners.hpp"
 
 namespace tweezers::runtime {
 

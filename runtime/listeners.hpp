@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "common/log.hpp"
-#include "services/runtime/health.hpp"
+#include "runtime/health.hpp"
 
 namespace tweezers::runtime {
 

@@ -1,4 +1,4 @@
-#include "services/runtime/options.hpp"
+#include "runtime/options.hpp"
 
 #include <cstdlib>
 

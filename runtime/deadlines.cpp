@@ -1,6 +1,6 @@
-#include "services/runtime/deadlines.hpp"
+#include "runtime/deadlines.hpp"
 
-#include "services/runtime/role.hpp"
+#include "runtime/role.hpp"
 
 namespace tweezers::runtime {
 

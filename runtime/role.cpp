@@ -1,4 +1,4 @@
-#include "services/runtime/role.hpp"
+#include "runtime/role.hpp"
 
 namespace tweezers::runtime {
 

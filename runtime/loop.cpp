@@ -1,4 +1,4 @@
-#include "services/runtime/loop.hpp"
+#include "runtime/loop.hpp"
 
 #include <pthread.h>
 #include <sched.h>

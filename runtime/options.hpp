@@ -5,7 +5,7 @@
 
 #include "common/cli.hpp"
 #include "common/log.hpp"
-#include "services/runtime/node.hpp"
+#include "runtime/node.hpp"
 
 namespace tweezers::runtime {
 

@@ -5,7 +5,7 @@
 // the file and what is wrong with it.
 #include <string>
 
-#include "services/runtime/security.hpp"
+#include "runtime/security.hpp"
 
 namespace tweezers::runtime {
 
