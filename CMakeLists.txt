@@ -75,6 +75,8 @@ add_subdirectory(runtime)
 add_subdirectory(services)
 add_subdirectory(hw)
 add_subdirectory(sim)
+# Above services, hw and sim: the composed process links the nodes it can run.
+add_subdirectory(compose)
 if(TWEEZERS_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(fuzz)

@@ -11,6 +11,6 @@ add_custom_target(tweezers_build_info
 
 tweezers_add_library(NAME common
   SOURCES build_info.cpp ${build_info_cpp} child_process.cpp cli.cpp clock.cpp config.cpp json.cpp
-    idle_poll.cpp launch_spec.cpp log.cpp provenance.cpp run_main.cpp yaml_keys.cpp
+    idle_poll.cpp component_argv.cpp launch_compose.cpp launch_spec.cpp log.cpp provenance.cpp run_main.cpp yaml_keys.cpp
   PUBLIC_DEPS yaml-cpp Threads::Threads PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json OpenSSL::Crypto)
 add_dependencies(tweezers_common tweezers_build_info)

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/cli.hpp"
+#include "common/launch_compose.hpp"
 
 namespace tweezers::launch {
 
@@ -138,6 +139,7 @@ LaunchSpec parse_launch(const common::ConfigMap& root) {
     }
     spec.processes.push_back(std::move(p));
   }
+  spec.composed = parse_composed(root, list, spec.processes);
   root.finish();
   return spec;
 }

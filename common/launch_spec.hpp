@@ -36,6 +36,14 @@ struct ProcessSpec {
   std::string config_where;  // where its config was set
 };
 
+// Nodes of the file run in one process (common/launch_compose.hpp). `process` is that
+// process: its name, executable (the container) and start/restart settings; its args are
+// made from the nodes' own entries by compose().
+struct ComposedSpec {
+  ProcessSpec process;
+  std::vector<std::string> nodes;  // names of processes in the file
+};
+
 struct LaunchSpec {
   std::string file;
   int domain = 0;
@@ -45,6 +53,7 @@ struct LaunchSpec {
   double startup_s = 1.0;        // a process failing sooner than this failed to start
   double max_backoff_s = 10.0;
   std::vector<ProcessSpec> processes;
+  std::vector<ComposedSpec> composed;  // empty: every process on its own
 };
 
 // Throws common::ConfigError ("FILE:LINE: key 'processes[1].restart': ...").

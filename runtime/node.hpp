@@ -64,6 +64,13 @@ struct NodeOptions {
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
   bool shared_memory = true;
+  // --composed (tweezers-container sets it): the node shares its process with others, so
+  // a sample to a reader there is delivered by Fast DDS's intra-process path, in the
+  // writing thread. Its command writer then publishes asynchronously: the command closes
+  // the loop sim -> tracker -> servo -> sim, and written in the writer's thread it would
+  // run the sim's command callback inside the sim's own frame write, under the sim's lock
+  // (docs/design/composition.md).
+  bool composed = false;
 };
 
 // Per-entity changes on top of the role's XML profile.

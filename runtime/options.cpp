@@ -31,6 +31,9 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
              "stall or abort this node",
              shared_memory ? "yes" : "no");
+  cli.flag("composed",
+           "set by tweezers-container: the node shares its process with other nodes "
+           "(its command writer publishes asynchronously; docs/design/composition.md)");
   cli.environment("TWEEZERS_DOMAIN", "DDS domain id when --domain is not given")
       .environment("FASTRTPS_DEFAULT_PROFILES_FILE",
                    "Fast DDS XML profiles when --qos is not given")
@@ -72,6 +75,7 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--camera-rate must be 0 (no deadlines) or a rate up to 100000 Hz");
   }
   o.fault = fault_options_from_env();
+  o.composed = cli.has("composed");
   return o;
 }
 

@@ -7,6 +7,15 @@
   camera rate and sets them on the entity at creation.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <!-- Nodes composed in one process (tweezers-container, docs/design/composition.md):
+       user data between their participants goes by intra-process delivery, in the
+       writing thread, with no copy and no wake-up. Discovery and liveliness keep the
+       transports: Fast DDS 2.9.1's intra-process builtin liveliness (WLP) between two
+       participants of one process deadlocks, each writer's lock held while taking the
+       other's reader's. Process-wide; it changes nothing for a node alone. -->
+  <library_settings>
+    <intraprocess_delivery>USER_DATA_ONLY</intraprocess_delivery>
+  </library_settings>
   <profiles>
     <transport_descriptors>
       <!-- A 1280x1024 mono8 frame (1.31 MB) is larger than the default 512 KiB

@@ -18,6 +18,7 @@
 #include "common/cli.hpp"
 #include "common/idle_poll.hpp"
 #include "common/json.hpp"
+#include "common/launch_compose.hpp"
 #include "common/launch_spec.hpp"
 #include "common/log.hpp"
 #include "services/launch/shm_zombies.hpp"
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
 
   launch::LaunchSpec spec;
   std::vector<std::string> executables;
+  bool missing_config = false;
   try {
     if (cli.has("log-level")) {
       const auto level = common::parse_log_level(cli.get("log-level"));
@@ -167,6 +169,11 @@ int main(int argc, char** argv) {
       }
     }
     for (const auto& s : cli.get_all("set")) launch::apply_override(spec, s);
+    for (const auto& problem : launch::missing_files(spec)) {
+      log.error("%s", problem.c_str());
+      missing_config = true;
+    }
+    spec = launch::compose(spec);
   } catch (const std::exception& e) {
     log.error("%s", e.what());
     return 2;
@@ -174,7 +181,7 @@ int main(int argc, char** argv) {
 
   const std::string bin_dir = own_bin_dir();
   const char* path_env = std::getenv("PATH");
-  bool missing = false;
+  bool missing = missing_config;
   for (const auto& p : spec.processes) {
     std::string exe;
     if (p.enabled) {
@@ -186,10 +193,6 @@ int main(int argc, char** argv) {
       }
     }
     executables.push_back(exe);
-  }
-  for (const auto& problem : launch::missing_files(spec)) {
-    log.error("%s", problem.c_str());
-    missing = true;
   }
   if (missing) return 1;
   if (cli.has("check")) {

@@ -10,6 +10,10 @@ tweezers_add_library(NAME servo_messages
   SOURCES messages.cpp
   PUBLIC_DEPS tweezers::servo tweezers::msgs)
 
-tweezers_add_executable(NAME tweezers-servo
+# The node and its command line as a component (component.hpp; main.cpp defines it):
+# tweezers-servo runs it alone, tweezers-container beside others in one process.
+tweezers_add_library(NAME servo_component
   SOURCES main.cpp
-  DEPS tweezers::servo_messages tweezers::runtime)
+  PUBLIC_DEPS tweezers::servo_messages tweezers::runtime)
+
+tweezers_add_executable(NAME tweezers-servo SOURCES servo_main.cpp DEPS tweezers::servo_component)

@@ -1,6 +1,8 @@
 // tweezers-servo: binds the servo's control step to its topics. Per features message:
 // one hand/joint_command (the features' trace, command_pub_ns filled) and one
 // servo/status. No features within the freshness age: a hold command, counted.
+#include "services/servo/component.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -258,8 +260,8 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  rt::ShutdownSignal shutdown;
+// tweezers-servo's main() (servo_main.cpp) and tweezers-container run this.
+int servo::servo_component(int argc, char** argv, rt::ShutdownSignal& shutdown) {
   common::Cli cli("tweezers-servo",
                   "Resolved-rate visual servoing of the tweezers tip onto the grain "
                   "(vision/features + hand/joint_state -> hand/joint_command, servo/status).");

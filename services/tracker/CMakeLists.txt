@@ -10,6 +10,10 @@ tweezers_add_library(NAME tracker_offline
   PUBLIC_DEPS tweezers::tracker
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
-tweezers_add_executable(NAME tweezers-tracker
-  SOURCES main.cpp node.cpp
-  DEPS tweezers::tracker tweezers::tracker_offline tweezers::runtime)
+# The node and its command line as a component (component.hpp): tweezers-tracker runs it
+# alone, tweezers-container beside others in one process.
+tweezers_add_library(NAME tracker_component
+  SOURCES node.cpp component.cpp
+  PUBLIC_DEPS tweezers::tracker tweezers::tracker_offline tweezers::runtime)
+
+tweezers_add_executable(NAME tweezers-tracker SOURCES main.cpp DEPS tweezers::tracker_component)

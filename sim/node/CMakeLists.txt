@@ -4,6 +4,10 @@ tweezers_add_library(NAME sim_frame
   SOURCES frame_scene.cpp sim_config.cpp
   PUBLIC_DEPS tweezers::sim_world tweezers::sim_render_camera)
 
-tweezers_add_executable(NAME tweezers-sim
-  SOURCES render_main.cpp sim_node.cpp
-  DEPS tweezers::sim_frame tweezers::sim_render tweezers::runtime)
+# The node and its command line as a component (component.hpp): tweezers-sim runs it
+# alone, tweezers-container beside others in one process.
+tweezers_add_library(NAME sim_component
+  SOURCES sim_node.cpp component.cpp
+  PUBLIC_DEPS tweezers::sim_frame tweezers::sim_render tweezers::runtime)
+
+tweezers_add_executable(NAME tweezers-sim SOURCES render_main.cpp DEPS tweezers::sim_component)
