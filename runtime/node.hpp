@@ -66,10 +66,12 @@ struct NodeOptions {
   bool shared_memory = true;
   // --composed (tweezers-container sets it): the node shares its process with others, so
   // a sample to a reader there is delivered by Fast DDS's intra-process path, in the
-  // writing thread. Its command writer then publishes asynchronously: the command closes
-  // the loop sim -> tracker -> servo -> sim, and written in the writer's thread it would
-  // run the sim's command callback inside the sim's own frame write, under the sim's lock
-  // (docs/design/composition.md).
+  // writing thread: in real time a frame's features, command and its application all run
+  // inside the sim's frame write, with no wake-up. In lockstep (camera rate 0) each
+  // command makes the sim write the next frame from its command callback, so the loop
+  // sim -> tracker -> servo -> sim would re-enter the frame writer inside its own write
+  // (under the sim's lock, and one stack frame deeper per frame): there the frame writer
+  // publishes asynchronously, one wake-up per frame (docs/design/composition.md).
   bool composed = false;
 };
 
