@@ -66,3 +66,11 @@ tweezers_add_test(NAME test_pipeline_trials_video DDS SOURCES test_trials_video.
 add_dependencies(test_pipeline_trials_video tweezers-trials tweezers-launch tweezers-sim
   tweezers-tracker tweezers-servo tweezers-monitor)
 set_tests_properties(test_pipeline_trials_video PROPERTIES RUN_SERIAL TRUE)
+
+# config/launch/sim-composed.yaml: sim, tracker and servo in one process, lockstep outcomes
+# against the golden file, real-time trials, the monitor apart seeing every topic.
+tweezers_add_test(NAME test_pipeline_composed DDS SOURCES test_composed.cpp
+  DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 300)
+add_dependencies(test_pipeline_composed tweezers-trials tweezers-launch tweezers-container
+  tweezers-monitor)
+set_tests_properties(test_pipeline_composed PROPERTIES RUN_SERIAL TRUE)
