@@ -3,6 +3,6 @@
 tweezers_add_library(NAME compose
   SOURCES registry.cpp container.cpp
   PUBLIC_DEPS tweezers::common tweezers::runtime
-  PRIVATE_DEPS tweezers::sim_component tweezers::tracker_component tweezers::servo_component)
+  PRIVATE_DEPS tweezers::frame_grabber_component tweezers::sim_component tweezers::tracker_component tweezers::servo_component)
 
 tweezers_add_executable(NAME tweezers-container SOURCES main.cpp DEPS tweezers::compose)

@@ -1,5 +1,6 @@
 #include "compose/registry.hpp"
 
+#include "services/frame_grabber/component.hpp"
 #include "services/servo/component.hpp"
 #include "services/tracker/component.hpp"
 #include "sim/node/component.hpp"
@@ -7,9 +8,11 @@
 namespace tweezers::compose {
 
 const std::vector<Component>& components() {
-  static const std::vector<Component> all{{"tweezers-servo", &servo::servo_component},
-                                          {"tweezers-sim", &sim::sim_component},
-                                          {"tweezers-tracker", &tracker::tracker_component}};
+  static const std::vector<Component> all{
+      {"tweezers-frame-grabber", &frame_grabber::frame_grabber_component},
+      {"tweezers-servo", &servo::servo_component},
+      {"tweezers-sim", &sim::sim_component},
+      {"tweezers-tracker", &tracker::tracker_component}};
   return all;
 }
 

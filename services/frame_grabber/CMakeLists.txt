@@ -25,6 +25,11 @@ endif()
 # For links that name libraries themselves (fuzz/config: clang++ against archives).
 set_property(GLOBAL PROPERTY TWEEZERS_FRAME_GRABBER_SYSTEM_LIBS "${ARAVIS_LINK_LIBRARIES}")
 
-tweezers_add_executable(NAME tweezers-frame-grabber
-  SOURCES main.cpp
-  DEPS tweezers::frame_grabber tweezers::runtime)
+# The node and its command line as a component (component.hpp): tweezers-frame-grabber
+# runs it alone, tweezers-container beside others in one process.
+tweezers_add_library(NAME frame_grabber_component
+  SOURCES component.cpp
+  PUBLIC_DEPS tweezers::frame_grabber tweezers::runtime)
+
+tweezers_add_executable(NAME tweezers-frame-grabber SOURCES main.cpp
+  DEPS tweezers::frame_grabber_component)

@@ -1,0 +1,12 @@
+#pragma once
+// The frame grabber as a component: its command line and run, given the process's one
+// ShutdownSignal. tweezers-frame-grabber's main() is this call; tweezers-container runs
+// it in a thread beside other components (compose/README.md).
+#include "runtime/shutdown.hpp"
+
+namespace tweezers::frame_grabber {
+
+// argv as a main() gets it (argv[0] the program name). Returns the exit code.
+int frame_grabber_component(int argc, char** argv, runtime::ShutdownSignal& shutdown);
+
+}  // namespace tweezers::frame_grabber
