@@ -215,7 +215,7 @@ int frame_grabber::frame_grabber_component(int argc, char** argv,
   common::Logger log("frame_grabber");
   return common::run_main(log, [&]() -> int {
     runtime::configure_logger(cli, log);
-    if (cli.has("list")) return list_cameras();
+    if (cli.has("list")) return ::list_cameras();  // this file's, not frame_grabber::list_cameras
     const frame_grabber::FrameGrabberConfig config = load_config(cli);
     const long long count = cli.get_int("count");
     if (count < 0) throw common::CliError("--count must not be negative");
