@@ -1,10 +1,7 @@
 #include "services/launch/supervisor.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
-#include <sched.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,11 +9,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <map>
 
 #include "common/clock.hpp"
-
-extern char** environ;
+#include "services/launch/spawn.hpp"
 
 namespace tweezers::launch {
 
@@ -40,44 +35,6 @@ void write_all(int fd, const std::string& text) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-}
-
-// The child's environment: ours, with the launcher's additions replacing any same name.
-std::vector<std::string> make_environment(
-    const std::vector<std::pair<std::string, std::string>>& additions) {
-  std::map<std::string, std::string> env;
-  for (char** e = environ; e != nullptr && *e != nullptr; ++e) {
-    const std::string entry = *e;
-    const auto eq = entry.find('=');
-    if (eq != std::string::npos) env[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
-  for (const auto& [k, v] : additions) env[k] = v;
-  std::vector<std::string> out;
-  for (const auto& [k, v] : env) out.push_back(k + "=" + v);
-  return out;
-}
-
-// What a child writes to the launcher between fork and exec (the pipe closes at exec).
-struct ChildReport {
-  enum What : int { kExec, kScheduler, kAffinity };
-  What what;
-  int error;
-};
-
-std::string cpu_list(const std::vector<int>& cpus) {
-  std::string out;
-  for (const int c : cpus) {
-    if (!out.empty()) out += ',';
-    out += std::to_string(c);
-  }
-  return out;
-}
-
-std::vector<char*> pointers(std::vector<std::string>& strings) {
-  std::vector<char*> out;
-  for (auto& s : strings) out.push_back(s.data());
-  out.push_back(nullptr);
-  return out;
 }
 
 }  // namespace
@@ -116,120 +73,36 @@ Supervisor::~Supervisor() {
 
 bool Supervisor::spawn(Instance& inst) {
   const ProcessSpec& p = *inst.spec;
-  auto argv_strings = command_line(spec_, p, inst.executable);
-  auto env_strings = make_environment(child_environment(spec_, p));
-  auto argv = pointers(argv_strings);
-  auto envp = pointers(env_strings);
-
-  int out[2] = {-1, -1}, err[2] = {-1, -1}, exec_err[2] = {-1, -1};
-  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0 || pipe2(exec_err, O_CLOEXEC) != 0) {
-    request_stop("cannot create pipes for '" + p.name + "': " + std::strerror(errno), 1);
-    for (int fd : {out[0], out[1], err[0], err[1], exec_err[0], exec_err[1]}) {
-      if (fd >= 0) ::close(fd);
-    }
+  SpawnRequest request{command_line(spec_, p, inst.executable),
+                       make_environment(child_environment(spec_, p)), p.rt_priority, p.cpus};
+  const SpawnResult r = spawn_child(request);
+  for (const auto& w : r.warnings) log_.warn("%s: %s", p.name.c_str(), w.c_str());
+  if (!r.error.empty()) {
+    request_stop(r.error + " for '" + p.name + "': " + std::strerror(r.error_code), 1);
     return false;
   }
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    request_stop("cannot fork for '" + p.name + "': " + std::strerror(errno), 1);
-    for (int fd : {out[0], out[1], err[0], err[1], exec_err[0], exec_err[1]}) ::close(fd);
-    return false;
-  }
-  if (pid == 0) {
-    // Child: only async-signal-safe calls from here to exec. It dies with the launcher
-    // (PDEATHSIG), leads its own process group (so a stop reaches its children too) and
-    // starts with default signal handling (blocked and ignored signals survive exec).
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);
-    setpgid(0, 0);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) dup2(devnull, 0);
-    dup2(out[1], 1);
-    dup2(err[1], 2);
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    signal(SIGPIPE, SIG_DFL);
-    // Scheduling before exec, so every thread the process starts inherits it. Refused
-    // (no CAP_SYS_NICE, RT throttled cgroup): the parent is told and warns; it still runs.
-    if (!p.cpus.empty()) {
-      cpu_set_t set;
-      CPU_ZERO(&set);
-      for (const int c : p.cpus) CPU_SET(c, &set);
-      if (sched_setaffinity(0, sizeof set, &set) != 0) {
-        const ChildReport r{ChildReport::kAffinity, errno};
-        [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &r, sizeof r);
-      }
-    }
-    if (p.rt_priority > 0) {
-      sched_param param{};
-      param.sched_priority = p.rt_priority;
-      if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-        const ChildReport r{ChildReport::kScheduler, errno};
-        [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &r, sizeof r);
-      }
-    }
-    execve(argv[0], argv.data(), envp.data());
-    const ChildReport r{ChildReport::kExec, errno};
-    [[maybe_unused]] const ssize_t n = ::write(exec_err[1], &r, sizeof r);
-    _exit(127);
-  }
-  setpgid(pid, pid);  // also from here, so the group exists before we ever signal it
-  ::close(out[1]);
-  ::close(err[1]);
-  ::close(exec_err[1]);
-  // Reports until exec closes the pipe (CLOEXEC): warnings, or the exec failure.
-  int child_errno = 0;
-  bool exec_failed = false;
-  for (;;) {
-    ChildReport r{};
-    ssize_t n = 0;
-    do {
-      n = ::read(exec_err[0], &r, sizeof r);
-    } while (n < 0 && errno == EINTR);
-    if (n != static_cast<ssize_t>(sizeof r)) break;
-    if (r.what == ChildReport::kExec) {
-      exec_failed = true;
-      child_errno = r.error;
-    } else if (r.what == ChildReport::kScheduler) {
-      log_.warn("%s: SCHED_FIFO priority %d refused (%s); it runs with normal scheduling",
-                p.name.c_str(), p.rt_priority, std::strerror(r.error));
-    } else {
-      log_.warn("%s: CPU affinity %s refused (%s); it runs on any CPU", p.name.c_str(),
-                cpu_list(p.cpus).c_str(), std::strerror(r.error));
-    }
-  }
-  ::close(exec_err[0]);
-  if (exec_failed) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ::close(out[0]);
-    ::close(err[0]);
+  if (r.exec_errno != 0) {
     inst.state = State::kDone;
     inst.failed = true;
-    inst.last_status = std::string("cannot execute: ") + std::strerror(child_errno);
+    inst.last_status = std::string("cannot execute: ") + std::strerror(r.exec_errno);
     request_stop("process '" + p.name + "' failed to start: cannot execute '" + inst.executable +
-                     "': " + std::strerror(child_errno),
+                     "': " + std::strerror(r.exec_errno),
                  1);
     return false;
   }
-  for (int fd : {out[0], err[0]}) {
-    fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
-  }
   const std::size_t index = static_cast<std::size_t>(&inst - instances_.data());
-  streams_.push_back(Stream{out[0], index, false, LineBuffer()});
-  streams_.push_back(Stream{err[0], index, true, LineBuffer()});
-  inst.pid = pid;
+  streams_.push_back(Stream{r.out_fd, index, false, LineBuffer()});
+  streams_.push_back(Stream{r.err_fd, index, true, LineBuffer()});
+  inst.pid = r.pid;
   inst.started_ns = monotonic_ns();
   inst.state = State::kRunning;
   inst.ready = p.ready_pattern.empty();
   inst.last_status = "running";
   ++inst.starts;
   std::string cmd;
-  for (const auto& a : argv_strings) cmd += (cmd.empty() ? "" : " ") + a;
+  for (const auto& a : request.argv) cmd += (cmd.empty() ? "" : " ") + a;
   // t= is CLOCK_MONOTONIC, which a trial runner on this host compares with its own.
-  log_.info("started %s (pid %d) at t=%.6f s: %s", p.name.c_str(), static_cast<int>(pid),
+  log_.info("started %s (pid %d) at t=%.6f s: %s", p.name.c_str(), static_cast<int>(r.pid),
             static_cast<double>(inst.started_ns) / 1e9, cmd.c_str());
   return true;
 }
