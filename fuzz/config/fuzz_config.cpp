@@ -47,6 +47,7 @@ const std::vector<Loader>& loaders() {
       {"config/services/monitor.yaml",
        [](const ConfigMap& m) { tw::monitor::MonitorConfig::parse(m); }},
       {"config/launch/sim.yaml", [](const ConfigMap& m) { tw::launch::parse_launch(m); }},
+      {"config/launch/sim-composed.yaml", [](const ConfigMap& m) { tw::launch::parse_launch(m); }},
       {"config/scenarios/upward.yaml",
        [](const ConfigMap& m) { tw::sim::load_scenario(m, "upward"); }},
       {"config/camera/camera.yaml", [](const ConfigMap& m) { tw::model::Camera::from_config(m); }},
