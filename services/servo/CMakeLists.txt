@@ -11,5 +11,5 @@ tweezers_add_library(NAME servo_messages
   PUBLIC_DEPS tweezers::servo tweezers::msgs)
 
 tweezers_add_executable(NAME tweezers-servo
-  SOURCES main.cpp
+  SOURCES main.cpp node.cpp
   DEPS tweezers::servo_messages tweezers::runtime)
