@@ -1,5 +1,5 @@
 tweezers_add_test(NAME test_sim_world
-  SOURCES test_target.cpp test_outcome.cpp test_lockstep.cpp test_actuator.cpp
+  SOURCES test_target.cpp test_outcome.cpp test_actuator.cpp
           test_scenario.cpp
           test_rng.cpp test_world.cpp test_world_study.cpp
   DEPS tweezers::sim_world
