@@ -17,3 +17,9 @@ tweezers_add_test(NAME test_runtime_node_qos DDS SOURCES test_dds_threads.cpp te
   test_shared_memory_off.cpp
   test_writer_liveliness.cpp
   DEPS tweezers::runtime LABELS integration)
+
+# The lockstep protocol with plain numbers; the lifecycle host with a real Node.
+tweezers_add_test(NAME test_runtime_lockstep_clock SOURCES test_lockstep_clock.cpp
+  DEPS tweezers::runtime LABELS unit)
+tweezers_add_test(NAME test_runtime_lifecycle DDS SOURCES test_lifecycle.cpp
+  DEPS tweezers::runtime LABELS integration TIMEOUT 120)
