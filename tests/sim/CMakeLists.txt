@@ -16,3 +16,7 @@ tweezers_add_test(NAME test_sim_node_parts
           test_realtime_driver.cpp
   DEPS tweezers::sim_node
   LABELS unit)
+tweezers_add_test(NAME test_sim_node DDS
+  SOURCES test_sim_node.cpp
+  DEPS tweezers::sim_node
+  LABELS integration TIMEOUT 120)
