@@ -64,11 +64,14 @@ void print_check(const Controller& ctl, const model::RobotModel& robot, bool jso
 // --camera-rate 0 is lockstep simulation: time is the image clock (the frames' own
 // stamps), so freshness is judged against the frame being answered, the joint state is
 // the one published with that frame, and a slow frame is the simulator's lockstep timeout
-// to count, not a reason to hold. The same seed then gives the same commands. There the
-// joint states are answered too (the sim publishes a frame's state before the frame, so
-// it is nearly always in first); features whose state is not in yet wait, without a
-// thread waiting, until it comes or LockstepClock::kStateWaitNs has passed.
+// to count, not a reason to hold. The same seed then gives the same commands. The sim
+// publishes a frame's state before the frame, so it is nearly always in first; features
+// whose state is not in yet are kept, not waited for in the delivery thread, and the
+// host's thread answers them once it is in (it looks every kStatePollNs), or with the
+// newest state there is after LockstepClock::kStateWaitNs.
 class ServoNode final : public rt::LifecycleNode {
+  static constexpr std::uint64_t kStatePollNs = 1'000'000;
+
  public:
   ServoNode(const ServoConfig& config, const rt::NodeOptions& options,
             const model::RobotModel& robot, Controller& ctl, common::Logger& log)
@@ -87,13 +90,13 @@ class ServoNode final : public rt::LifecycleNode {
 
  private:
   void on_features(const msgs::Features& f);
-  void on_joint_state(const msgs::JointState& js);
+  void answer_waiting(std::uint64_t now_ns);
   void answer(const msgs::Features& f);
   void write_status(const msgs::Trace& trace, std::uint64_t now_ns);
   // Real time: the newest joint state, taken here (no delivery callback on the reader
   // then). Lockstep: they come by on_joint_state, and this reader is not called into.
   void take_joints() {
-    if (!image_clock_ && joints_->take_latest(js_msg_)) have_joints_ = true;
+    if (joints_->take_latest(js_msg_)) have_joints_ = true;
   }
   bool state_in(const msgs::Features& f) const {
     return have_joints_ &&
@@ -168,10 +171,6 @@ void ServoNode::activate(rt::LifecycleHost& host) {
   log_.info("servo incarnation %016llx", static_cast<unsigned long long>(cmd_msg_.incarnation()));
   last_input_ns_ = common::monotonic_ns();
   host.answer<rt::Take::kLatest>(*features_, [this](const msgs::Features& f) { on_features(f); });
-  if (image_clock_) {
-    host.answer<rt::Take::kLatest>(*joints_,
-                                   [this](const msgs::JointState& js) { on_joint_state(js); });
-  }
 }
 
 // Both a delivery and the host's thread take trial messages before anything else, so a
@@ -223,15 +222,6 @@ void ServoNode::on_features(const msgs::Features& f) {
   answer(f);
 }
 
-void ServoNode::on_joint_state(const msgs::JointState& js) {
-  js_msg_ = js;
-  have_joints_ = true;
-  if (waiting_ && state_in(*waiting_)) {
-    answer(*waiting_);
-    waiting_.reset();
-  }
-}
-
 void ServoNode::answer(const msgs::Features& f) {
   const std::uint64_t now = image_clock_ ? f.trace().exposure_ns() : common::monotonic_ns();
   StepResult r = StepResult::kStaleJointState;
@@ -263,14 +253,19 @@ void ServoNode::write_status(const msgs::Trace& trace, std::uint64_t now_ns) {
   statuses_->write(status_msg_);
 }
 
+// Lockstep: features kept for their joint state are answered once it is in, or with the
+// newest state there is once LockstepClock::kStateWaitNs has passed.
+void ServoNode::answer_waiting(std::uint64_t now_ns) {
+  if (!waiting_ || (!state_in(*waiting_) && now_ns < waiting_until_ns_)) return;
+  answer(*waiting_);
+  waiting_.reset();
+}
+
 std::uint64_t ServoNode::tick(std::unique_lock<std::mutex>&, std::uint64_t now) {
   take_joints();
-  if (waiting_ && now >= waiting_until_ns_) {
-    // The frame's joint state never came: answered with the newest there is.
-    answer(*waiting_);
-    waiting_.reset();
-  }
-  const std::uint64_t waiting_left = waiting_ ? waiting_until_ns_ - now : wait_ns_;
+  answer_waiting(now);
+  // While features wait for their state, the host's thread looks again every millisecond.
+  const std::uint64_t waiting_left = waiting_ ? kStatePollNs : wait_ns_;
   if (now < last_input_ns_ + wait_ns_) {
     return std::min(last_input_ns_ + wait_ns_ - now, waiting_left);
   }
