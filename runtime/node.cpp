@@ -5,6 +5,8 @@
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "msgs/tweezersPubSubTypes.h"
 #include "runtime/housekeeping.hpp"
 #include "runtime/loop.hpp"
+#include "runtime/receive_threads.hpp"
 #include "runtime/shared_memory.hpp"
 
 namespace tweezers::runtime {
@@ -129,11 +132,13 @@ Node::Node(NodeOptions options, common::Logger& log)
   if (!options_.shared_memory) drop_shared_memory_transport(pqos);
   apply_fault_transport(options_.fault, options_.name, pqos, log_);
   apply_security(pqos, options_.security, options_.name, log_);
+  const std::vector<pid_t> threads_before = thread_ids();
+  bool dropped = false;
   {
     // The participant's own threads (timers, transport receive) at normal scheduling:
     // housekeeping.hpp says why.
     std::optional<NormalSchedulingScope> normal;
-    if (!options_.realtime_dds_threads) normal.emplace();
+    if (!options_.realtime_dds_threads) dropped = normal.emplace().dropped();
     // No status goes to the participant's listener: only discovery and authentication.
     participant_ = factory->create_participant(options_.domain_id, pqos, &participant_log_,
                                                StatusMask::none());
@@ -142,6 +147,7 @@ Node::Node(NodeOptions options, common::Logger& log)
     throw RuntimeError("cannot create a DDS participant on domain " +
                        std::to_string(options_.domain_id));
   }
+  if (dropped && options_.realtime_receive_threads) raise_receive_threads(threads_before);
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -151,6 +157,29 @@ Node::Node(NodeOptions options, common::Logger& log)
   if (options_.lock_memory) apply_realtime({.lock_memory = true}, log_);
   log_.debug("participant '%s' on domain %d with profiles %s", options_.name.c_str(),
              options_.domain_id, qos_file.c_str());
+}
+
+void Node::raise_receive_threads(const std::vector<pid_t>& before) {
+  std::vector<pid_t> fresh;
+  for (const pid_t t : thread_ids()) {
+    if (!std::binary_search(before.begin(), before.end(), t)) fresh.push_back(t);
+  }
+  int policy = SCHED_OTHER;
+  sched_param param{};
+  pthread_getschedparam(pthread_self(), &policy, &param);
+  const ReceiveThreadsResult r =
+      promote_receive_threads(fresh, policy, param, std::chrono::milliseconds(500));
+  if (!r.error.empty() || r.promoted == 0 || r.unsettled > 0) {
+    log_.warn(
+        "participant '%s': %d transport receive threads at priority %d, %d threads left "
+        "normal, %d not settled in 500 ms%s%s; input by UDP or the SHM transport may wait "
+        "behind normal work",
+        options_.name.c_str(), r.promoted, param.sched_priority, r.others, r.unsettled,
+        r.error.empty() ? "" : ": ", r.error.c_str());
+    return;
+  }
+  log_.debug("participant '%s': %d transport receive threads at priority %d, %d threads normal",
+             options_.name.c_str(), r.promoted, param.sched_priority, r.others);
 }
 
 Node::~Node() {

@@ -9,6 +9,8 @@
 //                                                         {.deadline = 2ms});
 //   auto features = node.make_writer<msgs::FeaturesPubSubType>(topics::kFeatures, Role::kFeatures);
 //   node.start_diagnostics(&loop.stats());
+#include <sys/types.h>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -27,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "common/log.hpp"
 #include "runtime/deadlines.hpp"
@@ -55,11 +58,16 @@ struct NodeOptions {
   DeadlinePolicy deadlines;
   SecurityOptions security;  // DDS Security (security.hpp); off unless a directory is given
   bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
-  // --dds-threads: false (normal, the default) creates the participant with the thread at
-  // normal scheduling, so Fast DDS's timer and transport receive threads run normally
-  // (housekeeping.hpp); true leaves them the process's real-time policy, for a node whose
-  // hot-path input comes by a transport (UDP from another host), not data-sharing.
+  // --dds-threads: false creates the participant with the thread at normal scheduling, so
+  // Fast DDS's timer thread runs normally (housekeeping.hpp); true leaves every thread of
+  // the participant the process's real-time policy.
   bool realtime_dds_threads = false;
+  // --dds-threads receive (the default): with realtime_dds_threads false, the transports'
+  // receive threads (UDP, shared-memory transport) get the creating thread's real-time
+  // policy back once the participant exists (receive_threads.hpp), so input that comes by
+  // a transport (a `--shared-memory no` node, another host) is not queued behind normal
+  // work; the timer thread stays normal. No effect in a thread at normal scheduling.
+  bool realtime_receive_threads = true;
   FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
@@ -161,6 +169,9 @@ class Node {
   eprosima::fastdds::dds::DataWriterQos writer_qos(Role role, const EntityOverrides& o);
   eprosima::fastdds::dds::DataReaderQos reader_qos(Role role, const EntityOverrides& o);
   void diagnostics_thread(std::chrono::milliseconds period);
+  // The receive threads among those the participant started (not in before, sorted) at
+  // the calling thread's policy (NodeOptions::realtime_receive_threads).
+  void raise_receive_threads(const std::vector<pid_t>& before);
 
   NodeOptions options_;
   common::Logger& log_;

@@ -22,10 +22,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
   add_security_options(cli);
   cli.flag("mlock", "lock all memory (mlockall) so no page fault stalls the control path");
   cli.option("dds-threads", "KIND",
-             "scheduling of Fast DDS's own timer and transport receive threads in a real-time "
-             "process: normal (default; the readers' data-sharing threads keep the process's "
-             "policy) or realtime (for a node whose input comes over UDP from another host)",
-             "normal");
+             "scheduling of Fast DDS's own threads in a real-time process: receive (default: "
+             "the transport receive threads keep the process's policy, the timer thread runs "
+             "normally), normal (both normal; the readers' data-sharing threads keep the policy "
+             "either way) or realtime (every thread keeps the policy)",
+             "receive");
   cli.option("shared-memory", "yes|no",
              "yes: same-host peers by data-sharing and the SHM transport; no: by loopback UDP "
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
@@ -53,10 +54,12 @@ NodeOptions node_options(const common::Cli& cli) {
   o.security = security_options(cli);
   o.lock_memory = cli.has("mlock");
   const std::string dds_threads = cli.get("dds-threads");
-  if (dds_threads != "normal" && dds_threads != "realtime") {
-    throw common::CliError("--dds-threads '" + dds_threads + "' is not normal or realtime");
+  if (dds_threads != "normal" && dds_threads != "receive" && dds_threads != "realtime") {
+    throw common::CliError("--dds-threads '" + dds_threads +
+                           "' is not receive, normal or realtime");
   }
   o.realtime_dds_threads = dds_threads == "realtime";
+  o.realtime_receive_threads = dds_threads != "normal";
   const std::string shm = cli.get("shared-memory");
   if (shm != "yes" && shm != "no") {
     throw common::CliError("--shared-memory '" + shm + "' is not yes or no");
