@@ -1,6 +1,6 @@
 tweezers_add_library(NAME runtime
   SOURCES role.cpp deadlines.cpp health.cpp housekeeping.cpp listeners.cpp node.cpp loop.cpp
-    receive_threads.cpp
+    receive_threads.cpp polled_reader.cpp
     observer.cpp
     shutdown.cpp options.cpp
     fault_transport.cpp security.cpp security_check.cpp shared_memory.cpp

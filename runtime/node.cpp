@@ -225,7 +225,33 @@ DataReaderQos Node::reader_qos(Role role, const EntityOverrides& o) {
   return qos;
 }
 
+void Node::warn_polled(const std::string& topic, int cpu) {
+  log_.warn(
+      "reader on '%s' is polled on CPU %d: a thread spins there at 100%% of the core whether "
+      "samples come or not; give that core to this hop alone (isolcpus, the other processes' "
+      "cpus:), or everything else scheduled on it waits behind the spinner",
+      topic.c_str(), cpu);
+}
+
+void Node::check_poll_readers() const {
+  std::string reads;
+  for (const auto& t : health_.topics()) {
+    if (t.is_writer) continue;
+    reads += (reads.empty() ? "" : ", ") + t.topic;
+  }
+  for (const auto& [topic, cpu] : options_.poll_readers) {
+    bool found = false;
+    for (const auto& t : health_.topics()) found = found || (!t.is_writer && t.topic == topic);
+    if (!found) {
+      throw RuntimeError("node '" + options_.name + "': --poll-reader '" + topic + "@" +
+                         std::to_string(cpu) + "': the node reads no topic '" + topic +
+                         "' (it reads: " + (reads.empty() ? "none" : reads) + ")");
+    }
+  }
+}
+
 void Node::start_diagnostics(const LoopStats* loop, std::chrono::milliseconds period) {
+  check_poll_readers();
   if (diag_) return;
   diag_ = std::make_unique<Diag>();
   diag_->loop = loop;

@@ -72,6 +72,10 @@ struct NodeOptions {
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
   bool shared_memory = true;
+  // --poll-reader TOPIC@CPU / $TWEEZERS_POLL_READERS: these topics' readers deliver by a
+  // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
+  // reads, checked when it starts its diagnostics (check_poll_readers).
+  std::map<std::string, int> poll_readers;
 };
 
 // Per-entity changes on top of the role's XML profile.
@@ -131,8 +135,18 @@ class Node {
       throw RuntimeError("node '" + options_.name + "': cannot create reader on '" + topic +
                          "' with profile " + reader_profile(role));
     }
-    return Reader<PubSubType>(subscriber_, r, std::move(listener), health);
+    Reader<PubSubType> reader(subscriber_, r, std::move(listener), health);
+    if (auto it = options_.poll_readers.find(topic); it != options_.poll_readers.end()) {
+      reader.poll_on_cpu(it->second);
+      warn_polled(topic, it->second);
+    }
+    return reader;
   }
+
+  // Throws RuntimeError when a --poll-reader topic is not one this node has a reader on:
+  // a typo or a topic the node writes would otherwise poll nothing, silently.
+  // start_diagnostics calls it, since every node starts them once its entities exist.
+  void check_poll_readers() const;
 
   // Publishes system/diagnostics every period from a background thread: per-topic
   // health, named counters and (if given) the main loop's timing.
@@ -169,6 +183,7 @@ class Node {
   eprosima::fastdds::dds::DataWriterQos writer_qos(Role role, const EntityOverrides& o);
   eprosima::fastdds::dds::DataReaderQos reader_qos(Role role, const EntityOverrides& o);
   void diagnostics_thread(std::chrono::milliseconds period);
+  void warn_polled(const std::string& topic, int cpu);
   // The receive threads among those the participant started (not in before, sorted) at
   // the calling thread's policy (NodeOptions::realtime_receive_threads).
   void raise_receive_threads(const std::vector<pid_t>& before);

@@ -1,6 +1,13 @@
 #include "runtime/options.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "runtime/polled_reader.hpp"
 
 namespace tweezers::runtime {
 
@@ -32,12 +39,43 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
              "stall or abort this node",
              shared_memory ? "yes" : "no");
+  cli.multi("poll-reader", "TOPIC@CPU",
+            "deliver TOPIC's samples by a thread spinning on CPU instead of the delivery "
+            "thread's callback, for a cell that gives that core to the hop: costs the whole "
+            "core at 100% (repeatable; default: $TWEEZERS_POLL_READERS, else none)");
   cli.environment("TWEEZERS_DOMAIN", "DDS domain id when --domain is not given")
       .environment("FASTRTPS_DEFAULT_PROFILES_FILE",
                    "Fast DDS XML profiles when --qos is not given")
       .environment("TWEEZERS_LOG_LEVEL", "log level when --log-level is not given")
-      .environment("TWEEZERS_CAMERA_RATE_HZ", "camera rate when --camera-rate is not given");
+      .environment("TWEEZERS_CAMERA_RATE_HZ", "camera rate when --camera-rate is not given")
+      .environment("TWEEZERS_POLL_READERS",
+                   "TOPIC@CPU[,TOPIC@CPU...] when no --poll-reader is given");
 }
+
+namespace {
+
+std::map<std::string, int> poll_readers_option(const common::Cli& cli) {
+  std::vector<std::string> items = cli.get_all("poll-reader");
+  std::string where = "--poll-reader";
+  if (items.empty()) {
+    if (const char* env = std::getenv("TWEEZERS_POLL_READERS"); env && *env) {
+      where = "$TWEEZERS_POLL_READERS";
+      std::string all = env;
+      for (std::size_t start = 0; start <= all.size();) {
+        const std::size_t comma = std::min(all.find(',', start), all.size());
+        items.push_back(all.substr(start, comma - start));
+        start = comma + 1;
+      }
+    }
+  }
+  try {
+    return parse_poll_readers(items, where);
+  } catch (const std::invalid_argument& e) {
+    throw common::CliError(e.what());
+  }
+}
+
+}  // namespace
 
 NodeOptions node_options(const common::Cli& cli) {
   NodeOptions o;
@@ -74,6 +112,7 @@ NodeOptions node_options(const common::Cli& cli) {
   if (o.deadlines.camera_rate_hz < 0.0 || o.deadlines.camera_rate_hz > 100000.0) {
     throw common::CliError("--camera-rate must be 0 (no deadlines) or a rate up to 100000 Hz");
   }
+  o.poll_readers = poll_readers_option(cli);
   o.fault = fault_options_from_env();
   return o;
 }

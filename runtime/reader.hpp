@@ -15,11 +15,14 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
 #include "runtime/health.hpp"
 #include "runtime/listeners.hpp"
+#include "runtime/polled_reader.hpp"
 #include "runtime/validate.hpp"
 
 namespace tweezers::runtime {
@@ -71,6 +74,7 @@ class Reader {
     listener_ = std::move(other.listener_);
     health_ = other.health_;
     waitset_ = std::move(other.waitset_);
+    poll_cpu_ = other.poll_cpu_;
     other.reader_ = nullptr;
     return *this;
   }
@@ -170,13 +174,30 @@ class Reader {
   // for a call in progress: declare it after the state fn uses, so it goes first. It
   // holds the DDS reader and its listener, not this object, so the Reader may move, but
   // it must not outlive the Reader.
+  //
+  // A polled reader (poll_on_cpu, from --poll-reader) calls fn from a thread spinning on
+  // its CPU instead (polled_reader.hpp); the listener then never delivers data_available.
   [[nodiscard]] DataCallback on_data(std::function<void()> fn) {
+    if (poll_cpu_ >= 0) {
+      auto polled = std::make_shared<PolledDelivery>(*reader_, poll_cpu_, std::move(fn));
+      if (!polled->setup_error().empty()) {
+        throw std::runtime_error("polled reader on '" +
+                                 reader_->get_topicdescription()->get_name() +
+                                 "': " + polled->setup_error());
+      }
+      return DataCallback([polled]() mutable { polled.reset(); });
+    }
     std::function<void()> first = fn;
     set_callback(*listener_, *reader_, std::move(fn));
     if (reader_->get_unread_count() > 0) first();
     return DataCallback(
         [listener = listener_.get(), reader = reader_] { set_callback(*listener, *reader, {}); });
   }
+
+  // Makes on_data spin on cpu instead of using the listener (Node::make_reader does this
+  // for the topics of NodeOptions::poll_readers). Before on_data; -1 turns it off.
+  void poll_on_cpu(int cpu) noexcept { poll_cpu_ = cpu; }
+  int poll_cpu() const noexcept { return poll_cpu_; }
 
   int matched() const noexcept { return health_->matched.load(); }
   bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
@@ -208,6 +229,7 @@ class Reader {
   std::unique_ptr<ReaderHealthListener> listener_;
   TopicHealth* health_ = nullptr;
   std::unique_ptr<eprosima::fastdds::dds::WaitSet> waitset_;
+  int poll_cpu_ = -1;
 };
 
 }  // namespace tweezers::runtime

@@ -7,7 +7,7 @@ add_executable(runtime_peer runtime_peer.cpp)
 target_link_libraries(runtime_peer PRIVATE tweezers::runtime tweezers_warnings)
 set_target_properties(runtime_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
-tweezers_add_test(NAME test_runtime_two_process DDS SOURCES test_two_process.cpp
+tweezers_add_test(NAME test_runtime_two_process DDS SOURCES test_two_process.cpp test_polled_reader.cpp
   DEPS tweezers::runtime LABELS integration TIMEOUT 120)
 target_compile_definitions(test_runtime_two_process PRIVATE
   RUNTIME_PEER="$<TARGET_FILE:runtime_peer>")

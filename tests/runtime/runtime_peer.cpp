@@ -3,6 +3,8 @@
 //                                           writes it back on echo/camera/frame by loan
 //   runtime_peer features DOMAIN N RATE_HZ  writes N features at RATE_HZ, then stays
 //                                           alive (silent) until SIGTERM
+//   runtime_peer sequence DOMAIN N RATE_HZ  writes N features (frame_seq 0..N-1) reliably on
+//                                           test/sequence at RATE_HZ, then stays alive
 #include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -73,6 +75,25 @@ int main(int argc, char** argv) {
     }
     std::printf("done\n");
     std::fflush(stdout);
+    while (!shutdown.wait_for(std::chrono::milliseconds(100))) {
+    }
+    return 0;
+  }
+  if (mode == "sequence" && argc >= 5) {
+    // Every sample counts: reliable, 64 deep, no deadline (the status role's profile).
+    const int n = std::atoi(argv[3]);
+    const double rate = std::atof(argv[4]);
+    auto out = node.make_writer<msgs::FeaturesPubSubType>(
+        "test/sequence", tr::Role::kStatus, {.deadline = std::chrono::nanoseconds(0)});
+    out.wait_for_matched(1, std::chrono::seconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the reader's side matches too
+    const auto period = std::chrono::nanoseconds(static_cast<long long>(1e9 / rate));
+    msgs::Features f;
+    for (int i = 0; i < n && !shutdown.requested(); ++i) {
+      f.trace().frame_seq(static_cast<unsigned long long>(i));
+      out.write(f);
+      std::this_thread::sleep_for(period);
+    }
     while (!shutdown.wait_for(std::chrono::milliseconds(100))) {
     }
     return 0;
