@@ -76,6 +76,15 @@ struct NodeOptions {
   // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
   // reads, checked when it starts its diagnostics (check_poll_readers).
   std::map<std::string, int> poll_readers;
+  // --sample-timers / $TWEEZERS_SAMPLE_TIMERS: true (dds, the default) leaves deadlines and
+  // liveliness to Fast DDS, whose timers restart on every sample written and taken and wake
+  // the participant's timer thread ~3.6 times a sample (docs/design/cpu-cost.md); false
+  // (off) sets no DDS deadline on any writer or reader, counts each reader's deadline
+  // misses from its samples' reception gaps instead (Reader::count_gaps), and has readers
+  // track liveliness only when they ask (EntityOverrides::track_liveliness, the monitor).
+  // Every process of a cell must agree: a reader asking a deadline of a writer offering
+  // none is refused (incompatible_qos).
+  bool sample_timers = true;
 };
 
 // Per-entity changes on top of the role's XML profile.
@@ -107,6 +116,7 @@ class Node {
   Writer<PubSubType> make_writer(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
+    if (!options_.sample_timers) o.deadline = std::chrono::nanoseconds(0);
     auto qos = writer_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, true);
     auto listener = std::make_unique<WriterHealthListener>(health, log_);
@@ -124,6 +134,13 @@ class Node {
   Reader<PubSubType> make_reader(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
+    const std::chrono::nanoseconds gap_deadline =
+        options_.sample_timers ? std::chrono::nanoseconds(0)
+                               : o.deadline.value_or(std::chrono::nanoseconds(0));
+    if (!options_.sample_timers) {
+      o.deadline = std::chrono::nanoseconds(0);
+      if (!o.track_liveliness) o.track_liveliness = false;
+    }
     auto qos = reader_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, false);
     auto listener = std::make_unique<ReaderHealthListener>(health, log_);
@@ -136,6 +153,7 @@ class Node {
                          "' with profile " + reader_profile(role));
     }
     Reader<PubSubType> reader(subscriber_, r, std::move(listener), health);
+    reader.count_gaps(gap_deadline);
     if (auto it = options_.poll_readers.find(topic); it != options_.poll_readers.end()) {
       reader.poll_on_cpu(it->second);
       warn_polled(topic, it->second);

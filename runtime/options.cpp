@@ -39,6 +39,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
              "stall or abort this node",
              shared_memory ? "yes" : "no");
+  cli.option("sample-timers", "dds|off",
+             "dds: deadlines and liveliness by Fast DDS's timers, restarted on every sample; "
+             "off: no DDS deadline, deadline misses counted from reception gaps, readers track "
+             "liveliness only where the node asks (every process of a cell the same; default: "
+             "$TWEEZERS_SAMPLE_TIMERS, else dds)");
   cli.multi("poll-reader", "TOPIC@CPU",
             "deliver TOPIC's samples by a thread spinning on CPU instead of the delivery "
             "thread's callback, for a cell that gives that core to the hop: costs the whole "
@@ -48,6 +53,7 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
                    "Fast DDS XML profiles when --qos is not given")
       .environment("TWEEZERS_LOG_LEVEL", "log level when --log-level is not given")
       .environment("TWEEZERS_CAMERA_RATE_HZ", "camera rate when --camera-rate is not given")
+      .environment("TWEEZERS_SAMPLE_TIMERS", "dds or off when --sample-timers is not given")
       .environment("TWEEZERS_POLL_READERS",
                    "TOPIC@CPU[,TOPIC@CPU...] when no --poll-reader is given");
 }
@@ -113,6 +119,15 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--camera-rate must be 0 (no deadlines) or a rate up to 100000 Hz");
   }
   o.poll_readers = poll_readers_option(cli);
+  std::string timers = cli.get_or("sample-timers", "");
+  const char* timers_env = std::getenv("TWEEZERS_SAMPLE_TIMERS");
+  const bool from_env = timers.empty() && timers_env != nullptr && *timers_env;
+  if (from_env) timers = timers_env;
+  if (!timers.empty() && timers != "dds" && timers != "off") {
+    throw common::CliError(std::string(from_env ? "$TWEEZERS_SAMPLE_TIMERS" : "--sample-timers") +
+                           " '" + timers + "' is not dds or off");
+  }
+  o.sample_timers = timers != "off";
   o.fault = fault_options_from_env();
   return o;
 }

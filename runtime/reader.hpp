@@ -11,7 +11,9 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -75,6 +77,8 @@ class Reader {
     health_ = other.health_;
     waitset_ = std::move(other.waitset_);
     poll_cpu_ = other.poll_cpu_;
+    gap_deadline_ns_ = other.gap_deadline_ns_;
+    last_reception_ns_ = std::move(other.last_reception_ns_);
     other.reader_ = nullptr;
     return *this;
   }
@@ -104,6 +108,7 @@ class Reader {
         continue;
       }
       health_->samples.fetch_add(1, std::memory_order_relaxed);
+      count_gap(info);
       if (info_out != nullptr) *info_out = info;
       return true;
     }
@@ -132,6 +137,7 @@ class Reader {
         continue;
       }
       health_->samples.fetch_add(1, std::memory_order_relaxed);
+      count_gap(infos[i]);
       ++seen;
       fn(static_cast<const Sample&>(data[i]),
          static_cast<const eprosima::fastdds::dds::SampleInfo&>(infos[i]));
@@ -194,6 +200,13 @@ class Reader {
         [listener = listener_.get(), reader = reader_] { set_callback(*listener, *reader, {}); });
   }
 
+  // Counts deadline misses from the samples' reception times instead of Fast DDS's
+  // deadline timer (NodeOptions::sample_timers off): a gap of g between two samples taken
+  // is floor(g / deadline) misses, in health().deadline_missed. 0 turns it off.
+  void count_gaps(std::chrono::nanoseconds deadline) noexcept {
+    gap_deadline_ns_ = deadline.count();
+  }
+
   // Makes on_data spin on cpu instead of using the listener (Node::make_reader does this
   // for the topics of NodeOptions::poll_readers). Before on_data; -1 turns it off.
   void poll_on_cpu(int cpu) noexcept { poll_cpu_ = cpu; }
@@ -215,6 +228,15 @@ class Reader {
     if (!set) mask = mask >> eprosima::fastdds::dds::StatusMask::data_available();
     reader.set_listener(&listener, mask);
   }
+  void count_gap(const eprosima::fastdds::dds::SampleInfo& info) noexcept {
+    if (gap_deadline_ns_ <= 0) return;
+    const std::int64_t t = info.reception_timestamp.to_ns();
+    const std::int64_t prev = last_reception_ns_->exchange(t, std::memory_order_relaxed);
+    if (prev > 0 && t - prev > gap_deadline_ns_) {
+      health_->deadline_missed.fetch_add(static_cast<std::uint64_t>((t - prev) / gap_deadline_ns_),
+                                         std::memory_order_relaxed);
+    }
+  }
   void reset() noexcept {
     if (reader_ != nullptr) {
       if (waitset_) waitset_->detach_condition(reader_->get_statuscondition());
@@ -230,6 +252,10 @@ class Reader {
   TopicHealth* health_ = nullptr;
   std::unique_ptr<eprosima::fastdds::dds::WaitSet> waitset_;
   int poll_cpu_ = -1;
+  std::int64_t gap_deadline_ns_ = 0;
+  // Shared by the threads that take (a node's and the delivery thread), and movable.
+  std::unique_ptr<std::atomic<std::int64_t>> last_reception_ns_ =
+      std::make_unique<std::atomic<std::int64_t>>(0);
 };
 
 }  // namespace tweezers::runtime

@@ -1,0 +1,109 @@
+// --sample-timers off: no DDS deadline on writers or readers and no liveliness tracking
+// unless asked, so Fast DDS restarts no timer per sample; a reader still counts deadline
+// misses, from the gaps between its samples' reception times.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <thread>
+
+#include "common/cli.hpp"
+#include "msgs/tweezersPubSubTypes.h"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "tests/support/test_env.hpp"
+
+namespace tr = tweezers::runtime;
+namespace msgs = tweezers::msgs;
+using namespace std::chrono_literals;
+
+namespace {
+
+bool infinite(const eprosima::fastrtps::Duration_t& d) {
+  return d == eprosima::fastrtps::c_TimeInfinite;
+}
+
+}  // namespace
+
+TEST(SampleTimers, OffSetsNoDdsTimerAndCountsMissesFromReceptionGaps) {
+  tweezers::common::Logger log("test");
+  const int domain = tweezers::test::test_domain() + 5;
+  const tr::DeadlinePolicy rate{.camera_rate_hz = 500.0};
+  tr::Node writer_node(
+      {.name = "timers-w", .domain_id = domain, .deadlines = rate, .sample_timers = false}, log);
+  tr::Node reader_node(
+      {.name = "timers-r", .domain_id = domain, .deadlines = rate, .sample_timers = false}, log);
+  auto out = writer_node.make_writer<msgs::JointStatePubSubType>(tr::topics::kJointState,
+                                                                 tr::Role::kState);
+  auto in = reader_node.make_reader<msgs::JointStatePubSubType>(tr::topics::kJointState,
+                                                                tr::Role::kState);
+  auto watched = reader_node.make_reader<msgs::JointStatePubSubType>(
+      tr::topics::kJointState, tr::Role::kState, {.track_liveliness = true});
+  EXPECT_TRUE(infinite(out.native()->get_qos().deadline().period));
+  EXPECT_TRUE(infinite(in.native()->get_qos().deadline().period));
+  EXPECT_TRUE(infinite(in.native()->get_qos().liveliness().lease_duration));
+  EXPECT_FALSE(infinite(watched.native()->get_qos().liveliness().lease_duration))
+      << "a reader that asks keeps the profile's lease";
+  // Both sides matched (the reader's side can come after the writer's).
+  ASSERT_TRUE(out.wait_for_matched(2, 10s));
+  ASSERT_TRUE(in.wait_for_matched(1, 10s));
+  msgs::JointState js;
+  const auto write_for = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      out.write(js);
+      std::this_thread::sleep_for(500us);
+      while (in.take(js)) {
+      }
+    }
+  };
+  write_for(50);
+  const auto before = in.health().deadline_missed.load();
+  const auto samples_before = in.health().samples.load();
+  ASSERT_GT(samples_before, 0u) << "nothing reached the reader before the gap";
+  std::this_thread::sleep_for(25ms);  // 8 deadlines of 3 ms
+  write_for(5);
+  const auto missed = in.health().deadline_missed.load() - before;
+  ASSERT_GT(in.health().samples.load(), samples_before) << "nothing reached it after the gap";
+  EXPECT_GE(missed, 8u) << "a 25 ms gap is at least 8 misses of 3 ms";
+  EXPECT_LT(missed, 40u);
+}
+
+TEST(SampleTimers, DdsKeepsTheDeadlineOnBothSides) {
+  tweezers::common::Logger log("test");
+  tr::Node node({.name = "timers-dds",
+                 .domain_id = tweezers::test::test_domain() + 6,
+                 .deadlines = {.camera_rate_hz = 500.0}},
+                log);
+  auto out =
+      node.make_writer<msgs::JointStatePubSubType>(tr::topics::kJointState, tr::Role::kState);
+  auto in = node.make_reader<msgs::JointStatePubSubType>(tr::topics::kJointState, tr::Role::kState);
+  EXPECT_FALSE(infinite(out.native()->get_qos().deadline().period));
+  EXPECT_FALSE(infinite(in.native()->get_qos().deadline().period));
+  EXPECT_FALSE(infinite(in.native()->get_qos().liveliness().lease_duration));
+}
+
+TEST(SampleTimers, OptionAndEnvironment) {
+  auto parse = [](std::vector<const char*> argv) {
+    tweezers::common::Cli cli("t", "t");
+    tr::add_node_options(cli, "t", "");
+    cli.parse_or_throw(static_cast<int>(argv.size()), argv.data());
+    return tr::node_options(cli);
+  };
+  EXPECT_TRUE(parse({"t"}).sample_timers);
+  EXPECT_FALSE(parse({"t", "--sample-timers", "off"}).sample_timers);
+  EXPECT_TRUE(parse({"t", "--sample-timers", "dds"}).sample_timers);
+  EXPECT_THROW(parse({"t", "--sample-timers", "no"}), tweezers::common::CliError);
+  setenv("TWEEZERS_SAMPLE_TIMERS", "off", 1);
+  EXPECT_FALSE(parse({"t"}).sample_timers);
+  EXPECT_TRUE(parse({"t", "--sample-timers", "dds"}).sample_timers) << "the option wins";
+  setenv("TWEEZERS_SAMPLE_TIMERS", "none", 1);
+  try {
+    parse({"t"});
+    ADD_FAILURE() << "a bad value in the environment was accepted";
+  } catch (const tweezers::common::CliError& e) {
+    EXPECT_NE(std::string(e.what()).find("$TWEEZERS_SAMPLE_TIMERS 'none' is not dds or off"),
+              std::string::npos)
+        << e.what();
+  }
+  unsetenv("TWEEZERS_SAMPLE_TIMERS");
+}
