@@ -10,7 +10,8 @@
 // other core (docs/design/real-time-scheduling.md). Fast DDS 2.9 has no thread-settings
 // QoS (2.12 does), so the creating thread drops to normal scheduling while the participant
 // is made; the readers' data-sharing threads, where the nodes' work runs (Reader::on_data),
-// are created later and keep the real-time policy.
+// are created later and keep the real-time policy, and the transport receive threads get
+// it back once the participant exists (receive_threads.hpp, --dds-threads receive).
 #include <sched.h>
 
 namespace tweezers::runtime {

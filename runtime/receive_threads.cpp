@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -67,7 +68,9 @@ ThreadWait thread_wait(pid_t tid) {
   if (nr != SYS_futex) return ThreadWait::kOther;
   std::string arg;
   if (!(f >> arg)) return ThreadWait::kOther;
-  const std::uintptr_t word = std::stoull(arg, nullptr, 16);
+  char* end = nullptr;
+  const std::uintptr_t word = std::strtoull(arg.c_str(), &end, 16);
+  if (end == arg.c_str()) return ThreadWait::kOther;
   return in_transport_segment(word) ? ThreadWait::kSharedFutex : ThreadWait::kPrivateFutex;
 }
 

@@ -27,7 +27,7 @@ out=$(mktemp -d /tmp/cpu_per_frame.XXXXXX)
 stacks=()
 extra_s=0
 [[ ${STACKS:-0} == 1 ]] && { stacks=(--stacks --after "$settle"); extra_s=$((60 + settle)); }
-duration=$((settle + window + extra_s + 10))
+duration=$((settle + window + extra_s + 20))
 "$bin/tweezers-trials" --realtime --camera-rate "$fps" --duration "$duration" --domain "$domain" \
   --scenario plane_slide --out "$out" "${extra[@]}" > "$out/trials.log" 2>&1 &
 runner=$!

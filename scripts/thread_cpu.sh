@@ -78,7 +78,7 @@ stack_roles() {
 syscall_role() {
   local pid=$1 tid=$2 sc nr addr
   [[ $tid == "$pid" ]] && { echo main; return; }
-  sc=$(cat "/proc/$pid/task/$tid/syscall" 2>/dev/null || echo gone)
+  { read -r sc < "/proc/$pid/task/$tid/syscall"; } 2>/dev/null || sc=gone
   read -r nr addr _ <<<"$sc"
   case "$nr" in
     45|47|299) echo udp-receive ;;   # recvfrom, recvmsg, recvmmsg (x86_64)
@@ -101,21 +101,26 @@ syscall_role() {
   esac
 }
 
-# "TID RUN_NS SWITCHES POLICY/PRIO COMM" for every thread of $1.
+# "TID RUN_NS SWITCHES POLICY/PRIO COMM" for every thread of $1. Builtins only: forking
+# per thread takes seconds on a loaded machine, longer than a thread lives.
 snapshot() {
-  local pid=$1 t tid run sw stat pol prio
+  local pid=$1 t tid run sw stat pol prio key value comm
   [[ -d /proc/$pid/task ]] || return 0
   for t in /proc/"$pid"/task/*; do
     tid=${t##*/}
-    read -r run _ < "$t/schedstat" 2>/dev/null || continue
-    sw=$(awk '/ctxt_switches/ {s += $2} END {print s + 0}' "$t/status" 2>/dev/null || echo 0)
-    stat=$(cat "$t/stat" 2>/dev/null) || continue
+    { read -r run _ < "$t/schedstat"; } 2>/dev/null || continue
+    sw=0
+    while read -r key value _; do
+      [[ $key == *ctxt_switches: ]] && sw=$((sw + value))
+    done < "$t/status" 2>/dev/null || true
+    { read -r stat < "$t/stat"; } 2>/dev/null || continue
+    { read -r comm < "$t/comm"; } 2>/dev/null || comm=gone
     stat=${stat##*) }   # fields from 3 on (the name may hold spaces)
     # shellcheck disable=SC2086
     set -- $stat
     prio=${38}; pol=${39}
     case "$pol" in 0) pol=other ;; 1) pol=fifo ;; 2) pol=rr ;; 3) pol=batch ;; 5) pol=idle ;; esac
-    echo "$tid $run $sw $pol/$prio $(tr ' ' '_' < "$t/comm")"
+    echo "$tid $run $sw $pol/$prio ${comm// /_}"
   done
 }
 
@@ -136,7 +141,7 @@ echo "window ${seconds} s, ${fps} fps: ${frames} frames; CPU per frame in us, % 
 for p in "${pids[@]}"; do
   [[ -d /proc/$p ]] || { echo "process $p ended during the window"; continue; }
   after=$(snapshot "$p")
-  name=$(tr -d '\0' < "/proc/$p/comm")
+  { read -r name < "/proc/$p/comm"; } 2>/dev/null || name=gone
   roles=""
   while read -r tid _; do
     r=${role_of[$p.$tid]:-}

@@ -4,7 +4,7 @@
 // rate, with the reader's and writer's deadline on or off and the reader tracking the
 // writer's liveliness or not. Prints, per case, the context switches and the CPU time of
 // every thread but the writing one (Fast DDS's timer threads, mostly) per sample.
-//   tweezers-bench-timer-wakes --domain 86 --rate 1000 --seconds 3
+//   tweezers-bench-timer-wakes --domain 86 --rate 1000 --seconds 3 [--role state|features|command]
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -53,7 +53,8 @@ struct Case {
   bool liveliness;
 };
 
-void run_case(Case c, int domain, double rate, double seconds, tweezers::common::Logger& log) {
+void run_case(Case c, tr::Role role, int domain, double rate, double seconds,
+              tweezers::common::Logger& log) {
   const pid_t self = static_cast<pid_t>(gettid());
   tr::NodeOptions wo{.name = "timer-wakes-w", .domain_id = domain};
   tr::NodeOptions ro{.name = "timer-wakes-r", .domain_id = domain};
@@ -61,11 +62,10 @@ void run_case(Case c, int domain, double rate, double seconds, tweezers::common:
   tr::Node reader_node(ro, log);
   const auto deadline = c.deadline ? std::chrono::nanoseconds(std::chrono::milliseconds(3))
                                    : std::chrono::nanoseconds(0);
-  auto writer = writer_node.make_writer<msgs::JointStatePubSubType>(
-      "bench/timer_wakes", tr::Role::kState, {.deadline = deadline});
+  auto writer = writer_node.make_writer<msgs::JointStatePubSubType>("bench/timer_wakes", role,
+                                                                    {.deadline = deadline});
   auto reader = reader_node.make_reader<msgs::JointStatePubSubType>(
-      "bench/timer_wakes", tr::Role::kState,
-      {.deadline = deadline, .track_liveliness = c.liveliness});
+      "bench/timer_wakes", role, {.deadline = deadline, .track_liveliness = c.liveliness});
   if (!writer.wait_for_matched(1, std::chrono::seconds(10))) {
     std::fprintf(stderr, "no match in 10 s\n");
     return;
@@ -100,14 +100,28 @@ int main(int argc, char** argv) {
   cli.option("domain", "ID", "DDS domain id", "86");
   cli.option("rate", "HZ", "samples per second", "1000");
   cli.option("seconds", "S", "per case", "3");
+  cli.option("role", "ROLE",
+             "the topic role's profile: state (best effort, automatic liveliness), features "
+             "(best effort, liveliness asserted by each write) or command (reliable)",
+             "state");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   tweezers::common::Logger log("timer-wakes");
   log.set_level(tweezers::common::LogLevel::kWarn);
   std::printf("%-8s %-10s %8s %8s %14s %14s\n", "deadline", "liveliness", "written", "taken",
               "switches/smp", "cpu_us/smp");
+  const std::string role_name = cli.get("role");
+  tr::Role role = tr::Role::kState;
+  if (role_name == "features") {
+    role = tr::Role::kFeatures;
+  } else if (role_name == "command") {
+    role = tr::Role::kCommand;
+  } else if (role_name != "state") {
+    std::fprintf(stderr, "--role '%s' is not state, features or command\n", role_name.c_str());
+    return 2;
+  }
   for (const Case c :
        {Case{true, true}, Case{true, false}, Case{false, true}, Case{false, false}}) {
-    run_case(c, static_cast<int>(cli.get_int("domain")), cli.get_double("rate"),
+    run_case(c, role, static_cast<int>(cli.get_int("domain")), cli.get_double("rate"),
              cli.get_double("seconds"), log);
   }
   return 0;
