@@ -9,6 +9,8 @@
 //                                                         {.deadline = 2ms});
 //   auto features = node.make_writer<msgs::FeaturesPubSubType>(topics::kFeatures, Role::kFeatures);
 //   node.start_diagnostics(&loop.stats());
+#include <sys/types.h>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -27,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "common/log.hpp"
 #include "runtime/deadlines.hpp"
@@ -55,11 +58,16 @@ struct NodeOptions {
   DeadlinePolicy deadlines;
   SecurityOptions security;  // DDS Security (security.hpp); off unless a directory is given
   bool lock_memory = false;  // --mlock: mlockall once the participant exists (systemd units)
-  // --dds-threads: false (normal, the default) creates the participant with the thread at
-  // normal scheduling, so Fast DDS's timer and transport receive threads run normally
-  // (housekeeping.hpp); true leaves them the process's real-time policy, for a node whose
-  // hot-path input comes by a transport (UDP from another host), not data-sharing.
+  // --dds-threads: false creates the participant with the thread at normal scheduling, so
+  // Fast DDS's timer thread runs normally (housekeeping.hpp); true leaves every thread of
+  // the participant the process's real-time policy.
   bool realtime_dds_threads = false;
+  // --dds-threads receive (the default): with realtime_dds_threads false, the transports'
+  // receive threads (UDP, shared-memory transport) get the creating thread's real-time
+  // policy back once the participant exists (receive_threads.hpp), so input that comes by
+  // a transport (a `--shared-memory no` node, another host) is not queued behind normal
+  // work; the timer thread stays normal. No effect in a thread at normal scheduling.
+  bool realtime_receive_threads = true;
   FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
@@ -73,6 +81,19 @@ struct NodeOptions {
   // (under the sim's lock, and one stack frame deeper per frame): there the frame writer
   // publishes asynchronously, one wake-up per frame (docs/design/composition.md).
   bool composed = false;
+  // --poll-reader TOPIC@CPU / $TWEEZERS_POLL_READERS: these topics' readers deliver by a
+  // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
+  // reads, checked when it starts its diagnostics (check_poll_readers).
+  std::map<std::string, int> poll_readers;
+  // --sample-timers / $TWEEZERS_SAMPLE_TIMERS: true (dds, the default) leaves deadlines and
+  // liveliness to Fast DDS, whose timers restart on every sample written and taken and wake
+  // the participant's timer thread ~3.6 times a sample (docs/design/cpu-cost.md); false
+  // (off) sets no DDS deadline on any writer or reader, counts each reader's deadline
+  // misses from its samples' reception gaps instead (Reader::count_gaps), and has readers
+  // track liveliness only when they ask (EntityOverrides::track_liveliness, the monitor).
+  // Every process of a cell must agree: a reader asking a deadline of a writer offering
+  // none is refused (incompatible_qos).
+  bool sample_timers = true;
 };
 
 // Per-entity changes on top of the role's XML profile.
@@ -104,6 +125,7 @@ class Node {
   Writer<PubSubType> make_writer(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
+    if (!options_.sample_timers) o.deadline = std::chrono::nanoseconds(0);
     auto qos = writer_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, true);
     auto listener = std::make_unique<WriterHealthListener>(health, log_);
@@ -121,6 +143,13 @@ class Node {
   Reader<PubSubType> make_reader(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
+    const std::chrono::nanoseconds gap_deadline =
+        options_.sample_timers ? std::chrono::nanoseconds(0)
+                               : o.deadline.value_or(std::chrono::nanoseconds(0));
+    if (!options_.sample_timers) {
+      o.deadline = std::chrono::nanoseconds(0);
+      if (!o.track_liveliness) o.track_liveliness = false;
+    }
     auto qos = reader_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, false);
     auto listener = std::make_unique<ReaderHealthListener>(health, log_);
@@ -132,8 +161,19 @@ class Node {
       throw RuntimeError("node '" + options_.name + "': cannot create reader on '" + topic +
                          "' with profile " + reader_profile(role));
     }
-    return Reader<PubSubType>(subscriber_, r, std::move(listener), health);
+    Reader<PubSubType> reader(subscriber_, r, std::move(listener), health);
+    reader.count_gaps(gap_deadline);
+    if (auto it = options_.poll_readers.find(topic); it != options_.poll_readers.end()) {
+      reader.poll_on_cpu(it->second);
+      warn_polled(topic, it->second);
+    }
+    return reader;
   }
+
+  // Throws RuntimeError when a --poll-reader topic is not one this node has a reader on:
+  // a typo or a topic the node writes would otherwise poll nothing, silently.
+  // start_diagnostics calls it, since every node starts them once its entities exist.
+  void check_poll_readers() const;
 
   // Publishes system/diagnostics every period from a background thread: per-topic
   // health, named counters and (if given) the main loop's timing.
@@ -170,6 +210,10 @@ class Node {
   eprosima::fastdds::dds::DataWriterQos writer_qos(Role role, const EntityOverrides& o);
   eprosima::fastdds::dds::DataReaderQos reader_qos(Role role, const EntityOverrides& o);
   void diagnostics_thread(std::chrono::milliseconds period);
+  void warn_polled(const std::string& topic, int cpu);
+  // The receive threads among those the participant started (not in before, sorted) at
+  // the calling thread's policy (NodeOptions::realtime_receive_threads).
+  void raise_receive_threads(const std::vector<pid_t>& before);
 
   NodeOptions options_;
   common::Logger& log_;

@@ -1,6 +1,13 @@
 #include "runtime/options.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "runtime/polled_reader.hpp"
 
 namespace tweezers::runtime {
 
@@ -22,10 +29,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
   add_security_options(cli);
   cli.flag("mlock", "lock all memory (mlockall) so no page fault stalls the control path");
   cli.option("dds-threads", "KIND",
-             "scheduling of Fast DDS's own timer and transport receive threads in a real-time "
-             "process: normal (default; the readers' data-sharing threads keep the process's "
-             "policy) or realtime (for a node whose input comes over UDP from another host)",
-             "normal");
+             "scheduling of Fast DDS's own threads in a real-time process: receive (default: "
+             "the transport receive threads keep the process's policy, the timer thread runs "
+             "normally), normal (both normal; the readers' data-sharing threads keep the policy "
+             "either way) or realtime (every thread keeps the policy)",
+             "receive");
   cli.option("shared-memory", "yes|no",
              "yes: same-host peers by data-sharing and the SHM transport; no: by loopback UDP "
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
@@ -34,12 +42,49 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
   cli.flag("composed",
            "set by tweezers-container: the node shares its process with other nodes "
            "(its command writer publishes asynchronously; docs/design/composition.md)");
+  cli.option("sample-timers", "dds|off",
+             "dds: deadlines and liveliness by Fast DDS's timers, restarted on every sample; "
+             "off: no DDS deadline, deadline misses counted from reception gaps, readers track "
+             "liveliness only where the node asks (every process of a cell the same; default: "
+             "$TWEEZERS_SAMPLE_TIMERS, else dds)");
+  cli.multi("poll-reader", "TOPIC@CPU",
+            "deliver TOPIC's samples by a thread spinning on CPU instead of the delivery "
+            "thread's callback, for a cell that gives that core to the hop: costs the whole "
+            "core at 100% (repeatable; default: $TWEEZERS_POLL_READERS, else none)");
   cli.environment("TWEEZERS_DOMAIN", "DDS domain id when --domain is not given")
       .environment("FASTRTPS_DEFAULT_PROFILES_FILE",
                    "Fast DDS XML profiles when --qos is not given")
       .environment("TWEEZERS_LOG_LEVEL", "log level when --log-level is not given")
-      .environment("TWEEZERS_CAMERA_RATE_HZ", "camera rate when --camera-rate is not given");
+      .environment("TWEEZERS_CAMERA_RATE_HZ", "camera rate when --camera-rate is not given")
+      .environment("TWEEZERS_SAMPLE_TIMERS", "dds or off when --sample-timers is not given")
+      .environment("TWEEZERS_POLL_READERS",
+                   "TOPIC@CPU[,TOPIC@CPU...] when no --poll-reader is given");
 }
+
+namespace {
+
+std::map<std::string, int> poll_readers_option(const common::Cli& cli) {
+  std::vector<std::string> items = cli.get_all("poll-reader");
+  std::string where = "--poll-reader";
+  if (items.empty()) {
+    if (const char* env = std::getenv("TWEEZERS_POLL_READERS"); env && *env) {
+      where = "$TWEEZERS_POLL_READERS";
+      std::string all = env;
+      for (std::size_t start = 0; start <= all.size();) {
+        const std::size_t comma = std::min(all.find(',', start), all.size());
+        items.push_back(all.substr(start, comma - start));
+        start = comma + 1;
+      }
+    }
+  }
+  try {
+    return parse_poll_readers(items, where);
+  } catch (const std::invalid_argument& e) {
+    throw common::CliError(e.what());
+  }
+}
+
+}  // namespace
 
 NodeOptions node_options(const common::Cli& cli) {
   NodeOptions o;
@@ -56,10 +101,12 @@ NodeOptions node_options(const common::Cli& cli) {
   o.security = security_options(cli);
   o.lock_memory = cli.has("mlock");
   const std::string dds_threads = cli.get("dds-threads");
-  if (dds_threads != "normal" && dds_threads != "realtime") {
-    throw common::CliError("--dds-threads '" + dds_threads + "' is not normal or realtime");
+  if (dds_threads != "normal" && dds_threads != "receive" && dds_threads != "realtime") {
+    throw common::CliError("--dds-threads '" + dds_threads +
+                           "' is not receive, normal or realtime");
   }
   o.realtime_dds_threads = dds_threads == "realtime";
+  o.realtime_receive_threads = dds_threads != "normal";
   const std::string shm = cli.get("shared-memory");
   if (shm != "yes" && shm != "no") {
     throw common::CliError("--shared-memory '" + shm + "' is not yes or no");
@@ -74,6 +121,16 @@ NodeOptions node_options(const common::Cli& cli) {
   if (o.deadlines.camera_rate_hz < 0.0 || o.deadlines.camera_rate_hz > 100000.0) {
     throw common::CliError("--camera-rate must be 0 (no deadlines) or a rate up to 100000 Hz");
   }
+  o.poll_readers = poll_readers_option(cli);
+  std::string timers = cli.get_or("sample-timers", "");
+  const char* timers_env = std::getenv("TWEEZERS_SAMPLE_TIMERS");
+  const bool from_env = timers.empty() && timers_env != nullptr && *timers_env;
+  if (from_env) timers = timers_env;
+  if (!timers.empty() && timers != "dds" && timers != "off") {
+    throw common::CliError(std::string(from_env ? "$TWEEZERS_SAMPLE_TIMERS" : "--sample-timers") +
+                           " '" + timers + "' is not dds or off");
+  }
+  o.sample_timers = timers != "off";
   o.fault = fault_options_from_env();
   o.composed = cli.has("composed");
   return o;

@@ -11,15 +11,20 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
 #include "runtime/health.hpp"
 #include "runtime/listeners.hpp"
+#include "runtime/polled_reader.hpp"
 #include "runtime/validate.hpp"
 
 namespace tweezers::runtime {
@@ -71,6 +76,9 @@ class Reader {
     listener_ = std::move(other.listener_);
     health_ = other.health_;
     waitset_ = std::move(other.waitset_);
+    poll_cpu_ = other.poll_cpu_;
+    gap_deadline_ns_ = other.gap_deadline_ns_;
+    last_reception_ns_ = std::move(other.last_reception_ns_);
     other.reader_ = nullptr;
     return *this;
   }
@@ -100,6 +108,7 @@ class Reader {
         continue;
       }
       health_->samples.fetch_add(1, std::memory_order_relaxed);
+      count_gap(info);
       if (info_out != nullptr) *info_out = info;
       return true;
     }
@@ -128,6 +137,7 @@ class Reader {
         continue;
       }
       health_->samples.fetch_add(1, std::memory_order_relaxed);
+      count_gap(infos[i]);
       ++seen;
       fn(static_cast<const Sample&>(data[i]),
          static_cast<const eprosima::fastdds::dds::SampleInfo&>(infos[i]));
@@ -170,13 +180,37 @@ class Reader {
   // for a call in progress: declare it after the state fn uses, so it goes first. It
   // holds the DDS reader and its listener, not this object, so the Reader may move, but
   // it must not outlive the Reader.
+  //
+  // A polled reader (poll_on_cpu, from --poll-reader) calls fn from a thread spinning on
+  // its CPU instead (polled_reader.hpp); the listener then never delivers data_available.
   [[nodiscard]] DataCallback on_data(std::function<void()> fn) {
+    if (poll_cpu_ >= 0) {
+      auto polled = std::make_shared<PolledDelivery>(*reader_, poll_cpu_, std::move(fn));
+      if (!polled->setup_error().empty()) {
+        throw std::runtime_error("polled reader on '" +
+                                 reader_->get_topicdescription()->get_name() +
+                                 "': " + polled->setup_error());
+      }
+      return DataCallback([polled]() mutable { polled.reset(); });
+    }
     std::function<void()> first = fn;
     set_callback(*listener_, *reader_, std::move(fn));
     if (reader_->get_unread_count() > 0) first();
     return DataCallback(
         [listener = listener_.get(), reader = reader_] { set_callback(*listener, *reader, {}); });
   }
+
+  // Counts deadline misses from the samples' reception times instead of Fast DDS's
+  // deadline timer (NodeOptions::sample_timers off): a gap of g between two samples taken
+  // is floor(g / deadline) misses, in health().deadline_missed. 0 turns it off.
+  void count_gaps(std::chrono::nanoseconds deadline) noexcept {
+    gap_deadline_ns_ = deadline.count();
+  }
+
+  // Makes on_data spin on cpu instead of using the listener (Node::make_reader does this
+  // for the topics of NodeOptions::poll_readers). Before on_data; -1 turns it off.
+  void poll_on_cpu(int cpu) noexcept { poll_cpu_ = cpu; }
+  int poll_cpu() const noexcept { return poll_cpu_; }
 
   int matched() const noexcept { return health_->matched.load(); }
   bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
@@ -194,6 +228,15 @@ class Reader {
     if (!set) mask = mask >> eprosima::fastdds::dds::StatusMask::data_available();
     reader.set_listener(&listener, mask);
   }
+  void count_gap(const eprosima::fastdds::dds::SampleInfo& info) noexcept {
+    if (gap_deadline_ns_ <= 0) return;
+    const std::int64_t t = info.reception_timestamp.to_ns();
+    const std::int64_t prev = last_reception_ns_->exchange(t, std::memory_order_relaxed);
+    if (prev > 0 && t - prev > gap_deadline_ns_) {
+      health_->deadline_missed.fetch_add(static_cast<std::uint64_t>((t - prev) / gap_deadline_ns_),
+                                         std::memory_order_relaxed);
+    }
+  }
   void reset() noexcept {
     if (reader_ != nullptr) {
       if (waitset_) waitset_->detach_condition(reader_->get_statuscondition());
@@ -208,6 +251,11 @@ class Reader {
   std::unique_ptr<ReaderHealthListener> listener_;
   TopicHealth* health_ = nullptr;
   std::unique_ptr<eprosima::fastdds::dds::WaitSet> waitset_;
+  int poll_cpu_ = -1;
+  std::int64_t gap_deadline_ns_ = 0;
+  // Shared by the threads that take (a node's and the delivery thread), and movable.
+  std::unique_ptr<std::atomic<std::int64_t>> last_reception_ns_ =
+      std::make_unique<std::atomic<std::int64_t>>(0);
 };
 
 }  // namespace tweezers::runtime

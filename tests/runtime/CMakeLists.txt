@@ -7,13 +7,14 @@ add_executable(runtime_peer runtime_peer.cpp)
 target_link_libraries(runtime_peer PRIVATE tweezers::runtime tweezers_warnings)
 set_target_properties(runtime_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
-tweezers_add_test(NAME test_runtime_two_process DDS SOURCES test_two_process.cpp
+tweezers_add_test(NAME test_runtime_two_process DDS SOURCES test_two_process.cpp test_polled_reader.cpp
   DEPS tweezers::runtime LABELS integration TIMEOUT 120)
 target_compile_definitions(test_runtime_two_process PRIVATE
   RUNTIME_PEER="$<TARGET_FILE:runtime_peer>")
 add_dependencies(test_runtime_two_process runtime_peer)
 
 tweezers_add_test(NAME test_runtime_node_qos DDS SOURCES test_dds_threads.cpp test_entity_overrides.cpp
+  test_sample_timers.cpp
   test_shared_memory_off.cpp
   test_writer_liveliness.cpp
   DEPS tweezers::runtime LABELS integration)
