@@ -6,9 +6,14 @@
 // data-sharing take per frame on top.
 //
 //   bench_record --out /dev/shm/bench.mcap --fps 500 --seconds 5 [--compression lz4]
-//                [--content sim|noise] [--queue-frames 64] [--json]
+//                [--content sim|noise] [--queue-frames 64] [--crc]
+//                [--writer-priority auto|idle|nice:N|normal] [--json]
+//
+// CPU is also split by thread: the offering thread (its copy into the slot stands for
+// the delivery thread's) and the writer thread (chunks, writev, the kernel's copy).
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -22,6 +27,7 @@
 #include "services/record/mcap_writer.hpp"
 #include "services/record/record_queue.hpp"
 #include "services/record/record_sink.hpp"
+#include "services/record/thread_priority.hpp"
 
 namespace rec = tweezers::record;
 using tweezers::common::monotonic_ns;
@@ -46,9 +52,9 @@ std::vector<std::uint8_t> make_frame(const std::string& content) {
   return f;
 }
 
-double cpu_seconds() {
+double cpu_seconds(int who = RUSAGE_SELF) {
   rusage u{};
-  getrusage(RUSAGE_SELF, &u);
+  getrusage(who, &u);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
 }
@@ -63,6 +69,8 @@ int main(int argc, char** argv) {
       .option("compression", "C", "lz4, zstd or none", "lz4")
       .option("content", "KIND", "sim (compressible) or noise", "sim")
       .option("queue-frames", "N", "queue slots for frames", "64")
+      .option("writer-priority", "P", "the writer thread's: auto, idle, nice:N or normal", "auto")
+      .flag("crc", "compute the chunk and data section CRCs")
       .flag("keep", "keep the file")
       .flag("json", "print JSON");
   if (auto rc = cli.parse(argc, argv)) return *rc;
@@ -74,16 +82,21 @@ int main(int argc, char** argv) {
   const std::vector<std::uint8_t> frame = make_frame(cli.get("content"));
   rec::WriterOptions wo;
   wo.compression = rec::parse_compression(cli.get("compression"));
+  wo.crc = cli.has("crc");
+  const auto queue_frames = static_cast<std::size_t>(cli.get_int("queue-frames"));
+  wo.max_borrowed = std::max<std::size_t>(1, queue_frames / 2);
   rec::McapWriter writer(cli.get("out"), wo);
   const auto schema = writer.add_schema("tweezers::msgs::Frame", "omgidl", "struct Frame {};");
   const auto channel = writer.add_channel(schema, "camera/frame", "cdr");
-  rec::RecordQueue queue(static_cast<std::size_t>(cli.get_int("queue-frames")), kFrameCdr, 4, 64);
-  rec::RecordSink sink(writer, queue, std::chrono::milliseconds(500));
+  rec::RecordQueue queue(queue_frames, kFrameCdr, 4, 64);
+  rec::RecordSink sink(writer, queue, std::chrono::milliseconds(500),
+                       rec::parse_thread_priority(cli.get("writer-priority")));
   sink.start();
 
   const auto frames = static_cast<std::uint64_t>(fps * seconds);
   const auto period = static_cast<std::uint64_t>(1e9 / fps);
   const double cpu0 = cpu_seconds();
+  const double offer_cpu0 = cpu_seconds(RUSAGE_THREAD);
   const std::uint64_t t0 = monotonic_ns();
   std::uint64_t dropped = 0;
   for (std::uint64_t i = 0; i < frames; ++i) {
@@ -101,6 +114,7 @@ int main(int argc, char** argv) {
     queue.commit(s);
   }
   const std::uint64_t offered_ns = monotonic_ns() - t0;
+  const double offer_cpu = cpu_seconds(RUSAGE_THREAD) - offer_cpu0;
   sink.stop();
   writer.close();
   const double wall = static_cast<double>(monotonic_ns() - t0) * 1e-9;
@@ -114,7 +128,15 @@ int main(int argc, char** argv) {
   j.key("write_error").value(sink.error());
   j.key("mb_per_s").value(mb / wall).key("frames_per_s").value(static_cast<double>(written) / wall);
   j.key("file_mb").value(static_cast<double>(writer.stats().bytes) / 1e6);
-  j.key("cpu_us_per_frame").value(written ? cpu / static_cast<double>(written) * 1e6 : 0.0);
+  const auto per_frame = [&](double s) {
+    return written ? s / static_cast<double>(written) * 1e6 : 0.0;
+  };
+  j.key("cpu_us_per_frame").value(per_frame(cpu));
+  j.key("offer_cpu_us_per_frame").value(per_frame(offer_cpu));
+  j.key("writer_cpu_us_per_frame").value(per_frame(cpu - offer_cpu));
+  j.key("crc").value(wo.crc).key("writer_priority").value(cli.get("writer-priority"));
+  j.key("priority_error").value(sink.priority_error());
+  j.key("priority_raises").value(sink.priority_raises());
   j.key("offer_s").value(static_cast<double>(offered_ns) * 1e-9).key("wall_s").value(wall);
   j.key("queue_peak").value(static_cast<std::uint64_t>(queue.stats().max_in_use_large));
   j.end_object();
@@ -123,11 +145,10 @@ int main(int argc, char** argv) {
   } else {
     std::printf(
         "%.0f fps offered: %llu written, %llu dropped, %.1f MB/s, %.1f frames/s, "
-        "%.0f us CPU/frame, file %.1f MB\n",
+        "%.0f us CPU/frame (offer %.0f, writer %.0f), file %.1f MB\n",
         fps, static_cast<unsigned long long>(written), static_cast<unsigned long long>(dropped),
-        mb / wall, static_cast<double>(written) / wall,
-        written ? cpu / static_cast<double>(written) * 1e6 : 0.0,
-        static_cast<double>(writer.stats().bytes) / 1e6);
+        mb / wall, static_cast<double>(written) / wall, per_frame(cpu), per_frame(offer_cpu),
+        per_frame(cpu - offer_cpu), static_cast<double>(writer.stats().bytes) / 1e6);
   }
   if (!cli.has("keep")) std::remove(cli.get("out").c_str());
   return sink.error().empty() ? 0 : 1;

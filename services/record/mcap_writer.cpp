@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <utility>
 
@@ -19,7 +20,7 @@ McapWriter::McapWriter(const std::string& path, WriterOptions options)
       compressor_(options_.compression, options_.zstd_level) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw McapError("cannot create " + path + ": " + std::strerror(errno));
-  chunk_.reserve(options_.chunk_size + (2u << 20));
+  chunk_.reserve(options_.chunk_size + (2u << 20), options_.max_borrowed + 1);
   std::vector<std::uint8_t> rec;
   ByteWriter w(rec);
   w.bytes(kMagic, sizeof kMagic);
@@ -42,7 +43,7 @@ McapWriter::~McapWriter() {
 
 void McapWriter::write_out(const void* data, std::size_t n) {
   const auto* p = static_cast<const std::uint8_t*>(data);
-  data_crc_ = crc32_update(data_crc_, p, n);
+  if (options_.crc) data_crc_ = crc32_update(data_crc_, p, n);
   while (n > 0) {
     const ssize_t r = ::write(fd_, p, n);
     if (r < 0 && errno == EINTR) continue;
@@ -100,21 +101,18 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
   return id;
 }
 
-void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
-                       std::uint64_t publish_time, const std::uint8_t* data, std::size_t size) {
+void McapWriter::check_channel(std::uint16_t channel_id) const {
   if (channel_id == 0 || channel_id > channels_.size()) {
     throw McapError("message on unknown channel id " + std::to_string(channel_id));
   }
+}
+
+void McapWriter::make_room(std::size_t size) {
   if (chunk_messages_ > 0 && chunk_.size() + size > options_.chunk_size) flush_chunk();
-  index_[channel_id].emplace_back(log_time, chunk_.size());
-  ByteWriter w(chunk_);
-  w.u8(static_cast<std::uint8_t>(Op::kMessage));
-  w.u64(2 + 4 + 8 + 8 + size);
-  w.u16(channel_id);
-  w.u32(sequence);
-  w.u64(log_time);
-  w.u64(publish_time);
-  w.bytes(data, size);
+}
+
+void McapWriter::account(std::uint16_t channel_id, std::uint64_t log_time, std::size_t offset) {
+  index_[channel_id].emplace_back(log_time, offset);
   if (chunk_messages_ == 0 || log_time < chunk_start_) chunk_start_ = log_time;
   if (chunk_messages_ == 0 || log_time > chunk_end_) chunk_end_ = log_time;
   if (stats_.messages == 0 || log_time < start_time_) start_time_ = log_time;
@@ -122,32 +120,60 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
   ++chunk_messages_;
   ++stats_.messages;
   ++channel_counts_[channel_id];
+}
+
+void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
+                       std::uint64_t publish_time, const std::uint8_t* data, std::size_t size) {
+  check_channel(channel_id);
+  make_room(size);
+  const std::size_t at = chunk_.append({channel_id, sequence, log_time, publish_time}, data, size);
+  account(channel_id, log_time, at);
   if (chunk_.size() >= options_.chunk_size) flush_chunk();
 }
 
-void McapWriter::write_chunk_out(const std::uint8_t* head, std::size_t head_n,
-                                 const std::uint8_t* body, std::size_t body_n,
-                                 const std::uint8_t* tail, std::size_t tail_n) {
-  data_crc_ = crc32_update(data_crc_, head, head_n);
-  // An uncompressed chunk's body is the records whose CRC the chunk already carries:
-  // combine it rather than read 1.3 MB per frame again.
-  data_crc_ = body_crc_known_ ? crc32_combine(data_crc_, body_crc_, body_n)
-                              : crc32_update(data_crc_, body, body_n);
-  data_crc_ = crc32_update(data_crc_, tail, tail_n);
-  iovec iov[3] = {{const_cast<std::uint8_t*>(head), head_n},
-                  {const_cast<std::uint8_t*>(body), body_n},
-                  {const_cast<std::uint8_t*>(tail), tail_n}};
-  int first = 0;
-  std::size_t left = head_n + body_n + tail_n;
-  while (left > 0) {
-    const ssize_t r = ::writev(fd_, iov + first, 3 - first);
+void McapWriter::write_borrowed(std::uint16_t channel_id, std::uint32_t sequence,
+                                std::uint64_t log_time, std::uint64_t publish_time,
+                                const std::uint8_t* data, std::size_t size, const void* pin) {
+  const auto release_this = [&] {
+    if (release_ != nullptr) release_(release_context_, pin);
+  };
+  if (compressor_.kind() != Compression::kNone) {
+    try {
+      write(channel_id, sequence, log_time, publish_time, data, size);
+    } catch (...) {
+      release_this();
+      throw;
+    }
+    release_this();
+    return;
+  }
+  try {
+    check_channel(channel_id);
+    make_room(size);
+  } catch (...) {
+    release_this();
+    throw;
+  }
+  const std::size_t at =
+      chunk_.append_borrowed({channel_id, sequence, log_time, publish_time}, data, size, pin);
+  account(channel_id, log_time, at);
+  // From here the pin is the chunk's: flush_chunk releases it, written or not.
+  if (chunk_.size() >= options_.chunk_size || chunk_.borrowed() >= options_.max_borrowed) {
+    flush_chunk();
+  }
+}
+
+void McapWriter::writev_all(iovec* iov, std::size_t count) {
+  std::size_t first = 0;
+  while (first < count) {
+    const auto n = static_cast<int>(std::min<std::size_t>(count - first, IOV_MAX));
+    const ssize_t r = ::writev(fd_, iov + first, n);
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) throw McapError("cannot write " + path_ + ": " + std::strerror(errno));
     auto done = static_cast<std::size_t>(r);
-    left -= done;
     pos_ += done;
-    while (first < 3 && done >= iov[first].iov_len) done -= iov[first++].iov_len;
-    if (first < 3) {
+    while (first < count && done >= iov[first].iov_len) done -= iov[first++].iov_len;
+    if (first < count) {
       iov[first].iov_base = static_cast<std::uint8_t*>(iov[first].iov_base) + done;
       iov[first].iov_len -= done;
     }
@@ -155,23 +181,44 @@ void McapWriter::write_chunk_out(const std::uint8_t* head, std::size_t head_n,
   stats_.bytes = pos_;
 }
 
+void McapWriter::release_pins() noexcept {
+  if (release_ != nullptr) {
+    chunk_.for_each_pin([&](const void* pin) { release_(release_context_, pin); });
+  }
+}
+
 void McapWriter::flush_chunk() {
   if (chunk_messages_ == 0) return;
-  const std::uint32_t crc = crc32_update(0, chunk_.data(), chunk_.size());
-  std::size_t body_n = 0;
-  const std::uint8_t* body = compressor_.compress(chunk_.data(), chunk_.size(), body_n);
-  const char* compression = compression_name(compressor_.kind());
-  body_crc_known_ = body == chunk_.data();
-  body_crc_ = crc;
+  struct Done {  // the chunk's pins go back and the chunk is emptied, written or not
+    McapWriter& w;
+    ~Done() {
+      w.release_pins();
+      w.chunk_.clear();
+      w.chunk_messages_ = 0;
+      for (auto& entries : w.index_) entries.clear();
+    }
+  } done{*this};
+  const std::uint32_t crc = options_.crc ? chunk_.crc() : 0;
+  std::size_t compressed_n = 0;
+  const std::uint8_t* compressed = nullptr;
+  if (compressor_.kind() != Compression::kNone) {
+    compressed = compressor_.compress(chunk_.contiguous(), chunk_.size(), compressed_n);
+  }
+  write_chunk(compressed, compressed_n, crc);
+}
 
+void McapWriter::write_chunk(const std::uint8_t* compressed, std::size_t compressed_n,
+                             std::uint32_t crc) {
+  const char* compression = compression_name(compressor_.kind());
+  const std::size_t records_n = chunk_.size();
+  const std::size_t body_n = compressed != nullptr ? compressed_n : records_n;
   head_.clear();
   ByteWriter h(head_);
   h.u8(static_cast<std::uint8_t>(Op::kChunk));
-  const std::size_t content = 8 + 8 + 8 + 4 + 4 + std::strlen(compression) + 8 + body_n;
-  h.u64(content);
+  h.u64(8 + 8 + 8 + 4 + 4 + std::strlen(compression) + 8 + body_n);
   h.u64(chunk_start_);
   h.u64(chunk_end_);
-  h.u64(chunk_.size());
+  h.u64(records_n);
   h.u32(crc);
   h.str(compression);
   h.u64(body_n);
@@ -180,13 +227,13 @@ void McapWriter::flush_chunk() {
 
   // One MessageIndex per channel with messages in this chunk, in channel order.
   tail_.clear();
+  index_offsets_.clear();
   ByteWriter t(tail_);
-  std::vector<std::pair<std::uint16_t, std::uint64_t>> offsets;  // few channels: small
   for (std::size_t ch = 1; ch < index_.size(); ++ch) {
     auto& entries = index_[ch];
     if (entries.empty()) continue;
-    offsets.emplace_back(static_cast<std::uint16_t>(ch),
-                         chunk_offset + chunk_length + tail_.size());
+    index_offsets_.emplace_back(static_cast<std::uint16_t>(ch),
+                                chunk_offset + chunk_length + tail_.size());
     const std::size_t at = t.begin_record(Op::kMessageIndex);
     t.u16(static_cast<std::uint16_t>(ch));
     const std::size_t arr = t.begin_u32_block();
@@ -198,8 +245,30 @@ void McapWriter::flush_chunk() {
     t.end_record(at);
     entries.clear();
   }
-  write_chunk_out(head_.data(), head_.size(), body, body_n, tail_.data(), tail_.size());
+  if (options_.crc) {
+    // An uncompressed body is the records whose CRC the chunk already carries: combine it
+    // rather than read every byte again.
+    data_crc_ = crc32_update(data_crc_, head_.data(), head_.size());
+    data_crc_ = compressed != nullptr ? crc32_update(data_crc_, compressed, compressed_n)
+                                      : crc32_combine(data_crc_, crc, records_n);
+    data_crc_ = crc32_update(data_crc_, tail_.data(), tail_.size());
+  }
+  iov_.clear();
+  iov_.push_back({head_.data(), head_.size()});
+  if (compressed != nullptr) {
+    iov_.push_back({const_cast<std::uint8_t*>(compressed), compressed_n});
+  } else {
+    chunk_.gather(iov_);
+  }
+  iov_.push_back({tail_.data(), tail_.size()});
+  writev_all(iov_.data(), iov_.size());
+  add_chunk_index(chunk_offset, chunk_length, body_n, compression);
+  stats_.uncompressed_bytes += records_n;
+  ++stats_.chunks;
+}
 
+void McapWriter::add_chunk_index(std::uint64_t chunk_offset, std::uint64_t chunk_length,
+                                 std::uint64_t body_n, const char* compression) {
   ByteWriter ci(chunk_index_);
   const std::size_t at = ci.begin_record(Op::kChunkIndex);
   ci.u64(chunk_start_);
@@ -207,7 +276,7 @@ void McapWriter::flush_chunk() {
   ci.u64(chunk_offset);
   ci.u64(chunk_length);
   const std::size_t map_at = ci.begin_u32_block();
-  for (const auto& [ch, off] : offsets) {
+  for (const auto& [ch, off] : index_offsets_) {
     ci.u16(ch);
     ci.u64(off);
   }
@@ -217,11 +286,6 @@ void McapWriter::flush_chunk() {
   ci.u64(body_n);
   ci.u64(chunk_.size());
   ci.end_record(at);
-
-  stats_.uncompressed_bytes += chunk_.size();
-  ++stats_.chunks;
-  chunk_.clear();
-  chunk_messages_ = 0;
 }
 
 void McapWriter::write_summary() {

@@ -12,12 +12,16 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/json.hpp"
 #include "common/log.hpp"
 #include "common/run_main.hpp"
+#include "runtime/loop.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
 #include "services/record/mcap_writer.hpp"
@@ -25,9 +29,7 @@
 #include "services/record/record_queue.hpp"
 #include "services/record/record_sink.hpp"
 #include "services/record/tap.hpp"
-#include "runtime/loop.hpp"
-#include "runtime/options.hpp"
-#include "runtime/shutdown.hpp"
+#include "services/record/thread_priority.hpp"
 
 namespace {
 
@@ -67,6 +69,13 @@ record::RecordOptions read_options(const common::Cli& cli) {
   const long long prio = cli.get_int("rt-priority");
   if (prio < 0 || prio > 99) throw common::CliError("--rt-priority must be 0..99");
   o.rt_priority = static_cast<int>(prio);
+  o.crc = cli.has("crc");
+  o.writer_priority = cli.get("writer-priority");
+  try {
+    record::parse_thread_priority(o.writer_priority);
+  } catch (const std::invalid_argument& e) {
+    throw common::CliError(std::string("--writer-priority: ") + e.what());
+  }
   return o;
 }
 
@@ -124,6 +133,10 @@ void print_report(const record::RecordOptions& o, const Recording& r, const reco
   j.key("queue_peak_frames").value(static_cast<std::uint64_t>(qs.max_in_use_large));
   j.key("queue_peak_small").value(static_cast<std::uint64_t>(qs.max_in_use_small));
   j.key("write_error").value(sink.error());
+  j.key("crc").value(o.crc);
+  j.key("writer_priority").value(o.writer_priority);
+  j.key("priority_error").value(sink.priority_error());
+  j.key("priority_raises").value(sink.priority_raises());
   j.key("topics").begin_object();
   for (const auto& t : r.taps) {
     j.key(t->info->topic).begin_object();
@@ -146,6 +159,9 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   record::WriterOptions wo;
   wo.compression = o.compression;
   wo.chunk_size = o.chunk_bytes;
+  wo.crc = o.crc;
+  // A chunk lends at most half the frame slots, so the takers always find free ones.
+  wo.max_borrowed = std::max<std::size_t>(1, o.queue_frames / 2);
   record::McapWriter writer(o.out, wo);
   std::map<std::string, std::uint16_t> schema_ids;
   std::map<std::string, std::uint16_t> channel_ids;
@@ -159,7 +175,8 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   }
   const std::size_t frame_bytes = record::max_cdr_size<msgs::FramePubSubType>();
   record::RecordQueue queue(o.queue_frames, frame_bytes, o.queue_small, max_small_size());
-  record::RecordSink sink(writer, queue, std::chrono::milliseconds(500));
+  record::RecordSink sink(writer, queue, std::chrono::milliseconds(500),
+                          record::parse_thread_priority(o.writer_priority));
   sink.start();
 
   // --rt-priority: the readers' delivery threads (created below, after the writer thread)
@@ -187,6 +204,10 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   while (!shutdown.requested()) {
     if (o.duration_s > 0 && common::monotonic_ns() >= deadline) break;
     shutdown.wait_for(std::chrono::milliseconds(50));
+  }
+  if (!sink.priority_error().empty()) {
+    log.warn("writer thread stays at normal priority (--writer-priority %s): %s",
+             o.writer_priority.c_str(), sink.priority_error().c_str());
   }
   for (auto& t : r.taps) t->stop();
   r.stopped_ns = common::monotonic_ns();
@@ -217,6 +238,11 @@ int main(int argc, char** argv) {
       .option("queue-frames", "N", "frames the queue to the writer thread holds", "64")
       .option("rt-priority", "P",
               "SCHED_FIFO priority of the readers' delivery threads (0: normal)", "0")
+      .option("writer-priority", "P",
+              "the writer thread's scheduling: auto (SCHED_IDLE, normal while the queue backs "
+              "up), idle (SCHED_IDLE), nice:N or normal",
+              "auto")
+      .flag("crc", "compute the chunk and data section CRC-32s (default: 0, not computed)")
       .option("ready-file", "FILE", "created once every reader exists (for scripts)")
       .flag("json", "print the report as JSON")
       .epilog(

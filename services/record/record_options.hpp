@@ -19,6 +19,8 @@ struct RecordOptions {
   std::size_t queue_frames = 64;
   std::size_t queue_small = 4096;
   int rt_priority = 0;  // SCHED_FIFO of the delivery threads; 0 = normal
+  bool crc = false;     // chunk and data section CRC-32s (0 in the file: not computed)
+  std::string writer_priority = "auto";  // the writer thread's (thread_priority.hpp)
 };
 
 // "all" -> 1, "none" -> 0, "every:N" (N >= 1) -> N; throws common::CliError naming --frames.

@@ -5,13 +5,18 @@
 // allocates: it acquires a free slot, fills it (the sample's CDR, copied straight out of
 // the middleware's loan), and commits it; with no free slot the sample is dropped and
 // counted, never waited for. The writer pops committed slots in commit order and
-// releases them.
+// releases them (a frame's slot once the chunk that borrows it is written).
+//
+// No lock anywhere (slot_ring.hpp): the writer thread runs at the lowest priority and may
+// be pre-empted at any instruction without holding up a taker. It sleeps on a futex when
+// nothing is queued; a commit wakes it only when it sleeps.
+#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <mutex>
 #include <vector>
+
+#include "services/record/slot_ring.hpp"
 
 namespace tweezers::record {
 
@@ -43,28 +48,42 @@ class RecordQueue {
   // Gives back an acquired slot unused (the sample did not serialise).
   void abandon(Slot* slot) noexcept;
   void commit(Slot* slot) noexcept;
-  // The oldest committed slot, waiting up to timeout; nullptr if none came.
+  // The oldest committed slot, waiting up to timeout; nullptr if none came (or wake()).
   Slot* pop(std::chrono::milliseconds timeout) noexcept;
+  // Ends a pop() waiting now (the writer's stop).
+  void wake() noexcept;
   void release(Slot* slot) noexcept;
 
   QueueStats stats() const;
+  // Slots of the size class taken and not yet released, and the class's total.
+  std::size_t in_use(bool large) const noexcept {
+    return (large ? large_ : small_).in_use.load(std::memory_order_relaxed);
+  }
+  std::size_t total(bool large) const noexcept { return (large ? large_ : small_).total; }
   std::size_t small_bytes() const noexcept { return small_bytes_; }
   std::size_t large_bytes() const noexcept { return large_bytes_; }
 
  private:
+  struct Pool {
+    explicit Pool(std::size_t n) : free(n), total(n) {}
+    SlotRing<Slot> free;
+    std::size_t total;
+    std::atomic<std::size_t> in_use{0};
+    std::atomic<std::size_t> peak{0};
+    std::atomic<std::uint64_t> dropped{0};
+  };
+  Pool& pool(bool large) noexcept { return large ? large_ : small_; }
+  void ring_bell() noexcept;
+
   std::vector<Slot> slots_;
-  std::vector<Slot*> free_large_;
-  std::vector<Slot*> free_small_;
-  std::vector<Slot*> ring_;  // committed, FIFO; capacity = every slot
-  std::size_t head_ = 0;
-  std::size_t count_ = 0;
-  std::size_t large_total_;
-  std::size_t small_total_;
+  Pool large_;
+  Pool small_;
+  SlotRing<Slot> committed_;
   std::size_t large_bytes_;
   std::size_t small_bytes_;
-  mutable std::mutex mutex_;
-  std::condition_variable ready_;
-  QueueStats stats_;
+  std::atomic<std::uint64_t> commits_{0};
+  alignas(64) std::atomic<std::uint32_t> bell_{0};  // the futex the writer sleeps on
+  std::atomic<std::uint32_t> sleeping_{0};
 };
 
 }  // namespace tweezers::record

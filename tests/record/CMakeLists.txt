@@ -1,5 +1,5 @@
 find_package(ZLIB REQUIRED)
-tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp test_mcap_malformed.cpp
+tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp test_mcap_malformed.cpp test_mcap_borrowed.cpp
   DEPS tweezers::mcap LABELS unit)
 
 # Files from the reference writer (@mcap/core under node: js/write.js; skipped, saying so,

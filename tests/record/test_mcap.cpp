@@ -32,6 +32,7 @@ void write_file(const std::string& path, rec::Compression c, int n) {
   rec::WriterOptions o;
   o.compression = c;
   o.chunk_size = 4096;
+  o.crc = true;
   rec::McapWriter w(path, o);
   const auto s = w.add_schema("demo::A", "omgidl", "module demo { struct A { long x; }; };");
   const auto a = w.add_channel(s, "a/topic", "cdr", {{"k", "v"}});

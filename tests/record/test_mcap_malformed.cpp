@@ -34,6 +34,7 @@ std::vector<char> good_file(rec::Compression c) {
     rec::WriterOptions o;
     o.compression = c;
     o.chunk_size = 2048;
+    o.crc = true;
     rec::McapWriter w(path, o);
     const auto s = w.add_schema("demo::A", "omgidl", "module demo { struct A { long x; }; };");
     const auto ch = w.add_channel(s, "a/topic", "cdr");

@@ -1,6 +1,8 @@
 // tweezers-record on a live domain: known samples published on five topics are recorded
-// (zstd chunks), read back by the project's reader and by the reference reader
-// (@mcap/core, through js/check.js), and a recorder killed mid-run (lz4 chunks) leaves a
+// twice, as the recorder writes full-rate frames by default (uncompressed chunks written
+// straight from the queue's slots, no chunk or data CRCs) and with zstd chunks and
+// --crc; each is read back by the project's reader and by the reference reader
+// (@mcap/core, through js/check.js). A recorder killed mid-run (lz4 chunks) leaves a
 // file readable up to its last complete chunk.
 #include <gtest/gtest.h>
 
@@ -25,41 +27,52 @@ struct Recorded {
   std::string why;
 };
 
-Recorded& recording() {
-  static Recorded r = [] {
-    Recorded out;
-    const std::string dir = ::testing::TempDir() + "record_" + std::to_string(::getpid());
-    [[maybe_unused]] int rc = std::system(("mkdir -p " + dir).c_str());
-    out.file = dir + "/known.mcap";
-    out.expected = dir + "/expected.json";
-    out.report = dir + "/report.json";
-    const int domain = tt::test_domain();
-    const pid_t recorder =
-        tt::start_process(tt::record_args(domain, out.file, {"--compression", "zstd"}), out.report);
-    const bool ready = tt::wait_ready(out.file, 60s);
-    const pid_t publisher =
-        tt::start_process({tt::publisher_path(), std::to_string(domain), "150", out.expected}, "");
-    const int pub_rc = tt::wait_exit(publisher, 60s);
-    ::kill(recorder, SIGINT);
-    const int rec_rc = tt::wait_exit(recorder, 30s);
-    tt::clean_shm();
-    out.ok = ready && pub_rc == 0 && rec_rc == 0;
-    out.why =
-        "publisher exit " + std::to_string(pub_rc) + ", recorder exit " + std::to_string(rec_rc);
-    return out;
-  }();
-  return r;
+// The two recordings: "nocrc" (the defaults for full frames) and "crc" (zstd, --crc).
+Recorded record_once(const std::string& mode) {
+  Recorded out;
+  const std::string dir =
+      ::testing::TempDir() + "record_" + mode + "_" + std::to_string(::getpid());
+  [[maybe_unused]] int rc = std::system(("mkdir -p " + dir).c_str());
+  out.file = dir + "/known.mcap";
+  out.expected = dir + "/expected.json";
+  out.report = dir + "/report.json";
+  const bool crc = mode == "crc";
+  const int domain = tt::test_domain();  // the two recordings run one after the other
+  const std::vector<std::string> extra =
+      crc ? std::vector<std::string>{"--compression", "zstd", "--crc"}
+          : std::vector<std::string>{"--compression", "auto"};
+  const pid_t recorder = tt::start_process(tt::record_args(domain, out.file, extra), out.report);
+  const bool ready = tt::wait_ready(out.file, 60s);
+  const pid_t publisher =
+      tt::start_process({tt::publisher_path(), std::to_string(domain), "150", out.expected}, "");
+  const int pub_rc = tt::wait_exit(publisher, 60s);
+  ::kill(recorder, SIGINT);
+  const int rec_rc = tt::wait_exit(recorder, 30s);
+  tt::clean_shm();
+  out.ok = ready && pub_rc == 0 && rec_rc == 0;
+  out.why =
+      "publisher exit " + std::to_string(pub_rc) + ", recorder exit " + std::to_string(rec_rc);
+  return out;
 }
+
+Recorded& recording(const std::string& mode) {
+  static Recorded with_crc = record_once("crc");
+  static Recorded without = record_once("nocrc");
+  return mode == "crc" ? with_crc : without;
+}
+
+class Record : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
-TEST(Record, RecordingOfKnownSamplesReadsBackWhole) {
-  Recorded& r = recording();
+TEST_P(Record, RecordingOfKnownSamplesReadsBackWhole) {
+  Recorded& r = recording(GetParam());
   ASSERT_TRUE(r.ok) << r.why;
   std::ifstream report_in(r.report);
   const nlohmann::json report = nlohmann::json::parse(report_in);
   EXPECT_EQ(report["dropped"].get<int>(), 0) << report.dump();
   EXPECT_EQ(report["write_error"].get<std::string>(), "");
+  EXPECT_EQ(report["crc"].get<bool>(), GetParam() == "crc");
   std::ifstream expected_in(r.expected);
   const nlohmann::json expected = nlohmann::json::parse(expected_in);
 
@@ -91,7 +104,7 @@ TEST(Record, RecordingOfKnownSamplesReadsBackWhole) {
   }
 }
 
-TEST(Record, ReferenceMcapReaderAcceptsTheRecording) {
+TEST_P(Record, ReferenceMcapReaderAcceptsTheRecording) {
   const std::string js = tt::source_path("tests/record/js");
   if (std::system("node --version >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "needs node (Debian: nodejs) for the @mcap/core check";
@@ -99,10 +112,10 @@ TEST(Record, ReferenceMcapReaderAcceptsTheRecording) {
   if (std::system(("test -d " + js + "/node_modules/@mcap/core").c_str()) != 0) {
     GTEST_SKIP() << "needs " << js << "/node_modules: run scripts/setup.sh (npm ci there)";
   }
-  Recorded& r = recording();
+  Recorded& r = recording(GetParam());
   ASSERT_TRUE(r.ok) << r.why;
   const std::string cmd = "node " + js + "/check.js " + r.file + " " + r.expected + " " +
-                          tt::source_path("idl/tweezers.idl") + " 2>&1";
+                          tt::source_path("idl/tweezers.idl") + " " + GetParam() + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string out;
@@ -115,7 +128,9 @@ TEST(Record, ReferenceMcapReaderAcceptsTheRecording) {
   std::printf("%s", out.c_str());
 }
 
-TEST(Record, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
+INSTANTIATE_TEST_SUITE_P(Crc, Record, ::testing::Values("crc", "nocrc"));
+
+TEST(RecordKilled, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   const std::string dir = ::testing::TempDir();
   const std::string file = dir + "killed_" + std::to_string(::getpid()) + ".mcap";
   const int domain = tt::test_domain() + 1;

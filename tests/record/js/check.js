@@ -3,7 +3,11 @@
 // stream, and this script verifies every schema, channel and message, the chunk, data
 // section and summary CRCs, and that the CDR payloads decode to what the publisher sent.
 //
-//   node check.js FILE.mcap EXPECTED.json IDL_FILE
+//   node check.js FILE.mcap EXPECTED.json IDL_FILE [crc|nocrc]
+//
+// crc (the default): the chunk and data section CRCs must be there and match; nocrc (a
+// recording without --crc): they must be 0, which MCAP defines as "not computed", and the
+// reference reader must still read every message.
 //
 // Exit 0 and "N passed, 0 failed" when every check holds; 1 otherwise, naming each failure.
 "use strict";
@@ -42,14 +46,31 @@ function checkSchemasAndChannels(reader, idl) {
   }
 }
 
-function checkDataCrc(bytes, reader) {
+function u32At(bytes, at) {
+  return new DataView(bytes.buffer, bytes.byteOffset + at, 4).getUint32(0, true);
+}
+
+function checkDataCrc(bytes, reader, crcs) {
   const dataEnd = Number(reader.footer.summaryStart) - 13;
   check(bytes[dataEnd] === 0x0f, "a DataEnd record precedes the summary");
+  check(reader.footer.summaryCrc !== 0, "the Footer carries a summary CRC (checked on open)");
+  if (crcs === "nocrc") {
+    check(u32At(bytes, dataEnd + 9) === 0, "DataEnd's CRC is 0 (not computed)");
+    for (const ci of reader.chunkIndexes) {
+      // Chunk: opcode, length, start, end, uncompressed size, then the CRC.
+      const crc = u32At(bytes, Number(ci.chunkStartOffset) + 9 + 24);
+      check(crc === 0, `chunk at ${ci.chunkStartOffset}: CRC is 0 (not computed), is ${crc}`);
+    }
+    return;
+  }
   check(reader.dataSectionCrc !== undefined, "DataEnd carries a data section CRC");
   const crc = crc32(bytes.subarray(0, dataEnd));
   check(crc === reader.dataSectionCrc,
         `data section CRC ${crc} matches DataEnd's ${reader.dataSectionCrc}`);
-  check(reader.footer.summaryCrc !== 0, "the Footer carries a summary CRC (checked on open)");
+  for (const ci of reader.chunkIndexes) {
+    const c = u32At(bytes, Number(ci.chunkStartOffset) + 9 + 24);
+    check(c !== 0, `chunk at ${ci.chunkStartOffset} carries a CRC (checked on read)`);
+  }
 }
 
 // Compares one decoded message with what was sent; `stamp` is its hop's own stamp.
@@ -66,7 +87,8 @@ function checkMessage(topic, msg, decoded, sent) {
 }
 
 async function main() {
-  const [file, expectedFile, idlFile] = process.argv.slice(2);
+  const [file, expectedFile, idlFile, crcs = "crc"] = process.argv.slice(2);
+  if (crcs !== "crc" && crcs !== "nocrc") throw new Error(`4th argument '${crcs}': crc or nocrc`);
   const bytes = new Uint8Array(fs.readFileSync(file));
   const expected = JSON.parse(fs.readFileSync(expectedFile, "utf8"));
   const idl = fs.readFileSync(idlFile, "utf8");
@@ -77,7 +99,7 @@ async function main() {
   };
   const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
   checkSchemasAndChannels(reader, idl);
-  checkDataCrc(bytes, reader);
+  checkDataCrc(bytes, reader, crcs);
 
   const counts = new Map();
   const seen = new Map();
