@@ -17,7 +17,10 @@
 # Environment: RECORD_RT_PRIORITY (default 1: SCHED_FIFO above every normal thread, so
 # the recorder is not starved, and below every pipeline thread, so it never pre-empts
 # one), QUEUE_FRAMES (default 128: frames the recorder may hold behind a slow write),
-# CAMERA_RATE (default: the launch file's 500 fps). Run it on an idle machine: its
+# WRITER_PRIORITY (default auto: the recorder's writer thread SCHED_IDLE, raised to
+# normal only while its queue backs up), CAMERA_RATE (default: the launch file's 500
+# fps). The recorder's CPU per thread (from /proc) is printed at the end. Run it on an
+# idle machine: its
 # figures are the machine's as much as the code's.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -28,6 +31,7 @@ out=${4:-/var/tmp/tweezers_overhead.mcap}
 scenario=${5:-plane_slide}
 rt_priority=${RECORD_RT_PRIORITY:-1}
 queue_frames=${QUEUE_FRAMES:-128}
+writer_priority=${WRITER_PRIORITY:-auto}
 work=$(mktemp -d /tmp/record_overhead.XXXXXX)
 recorder=""
 cleanup() {
@@ -59,6 +63,7 @@ trials without
 echo "with the recorder (every topic, full frames, to $out) ..." >&2
 "$build/bin/tweezers-record" --domain "$domain" --out "$out" --frames all --json \
   --rt-priority "$rt_priority" --queue-frames "$queue_frames" --ready-file "$work/ready" \
+  --writer-priority "$writer_priority" \
   > "$work/record.json" 2> "$work/record.log" &
 recorder=$!
 for _ in $(seq 150); do
@@ -68,6 +73,13 @@ for _ in $(seq 150); do
 done
 [ -e "$work/ready" ] || { echo "tweezers-record not ready after 30 s" >&2; exit 1; }
 trials with
+# The recorder's CPU per thread over the run (utime + stime, clock ticks), before it exits.
+tick=$(getconf CLK_TCK)
+for s in /proc/"$recorder"/task/*/stat; do
+  sed -E 's/^[0-9]+ \((.*)\) [A-Z] (([^ ]+ ){10})([0-9]+) ([0-9]+).*/\1 \4 \5/' "$s"
+done 2>/dev/null | awk -v t="$tick" '{c[$1] += ($2 + $3) / t; n[$1]++}
+  END {for (k in c) printf "  recorder thread %-16s x%-2d %8.1f s CPU\n", k, n[k], c[k]}' \
+  | sort -k5 -nr > "$work/record_cpu.txt" || true
 kill -INT "$recorder"
 wait "$recorder" || { echo "tweezers-record failed:" >&2; cat "$work/record.log" >&2; exit 1; }
 recorder=""
@@ -106,11 +118,14 @@ frames = rec["topics"].get("camera/frame", {})
 published = sum(s.get("frames_published", s["frames"]) for s in runs[1]["scenarios"])
 print("wall time of the trials: " + ", ".join(f"{r['wall_s']:.0f} s" for r in runs))
 for topic, t in sorted(rec["topics"].items()):
-    print(f"  recorded {topic:20} taken {t['taken']:>8}  dropped {t['dropped']:>8}")
+    print(f"  recorded {topic:20} taken {t['taken']:>8}  dropped {t['dropped']:>8}"
+          f"  lost before the recorder {t.get('lost_before', 0):>6}")
 print(f"recorder: {rec['messages']} messages, {rec['file_bytes'] / 1e9:.2f} GB, "
       f"{rec['record_mb_per_s']:.0f} MB/s over its {rec['seconds']:.0f} s (pipeline start to report); "
       f"camera/frame taken "
       f"{frames.get('taken', 0)} (sim published {published} during the trials), dropped "
       f"{rec['dropped']}, queue peak {rec['queue_peak_frames']} frames, write error "
-      f"'{rec['write_error']}'")
+      f"'{rec['write_error']}', writer thread {rec.get('writer_priority', '?')} "
+      f"(raised {rec.get('priority_raises', 0)} times)")
 EOF
+cat "$work/record_cpu.txt" 2>/dev/null || true

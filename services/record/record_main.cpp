@@ -112,10 +112,11 @@ void print_report(const record::RecordOptions& o, const Recording& r, const reco
         static_cast<unsigned long long>(ws.chunks), static_cast<double>(ws.bytes) / 1e6, mb_s,
         static_cast<unsigned long long>(dropped));
     for (const auto& t : r.taps) {
-      std::printf("  %-20s taken %8llu  dropped %6llu  skipped %6llu\n", t->info->topic,
-                  static_cast<unsigned long long>(t->counters.taken.load()),
+      std::printf("  %-20s taken %8llu  dropped %6llu  skipped %6llu  lost before %6llu\n",
+                  t->info->topic, static_cast<unsigned long long>(t->counters.taken.load()),
                   static_cast<unsigned long long>(t->counters.dropped.load()),
-                  static_cast<unsigned long long>(t->counters.skipped.load()));
+                  static_cast<unsigned long long>(t->counters.skipped.load()),
+                  static_cast<unsigned long long>(t->counters.lost.load()));
     }
     if (!sink.error().empty()) std::printf("write error: %s\n", sink.error().c_str());
     return;
@@ -144,6 +145,7 @@ void print_report(const record::RecordOptions& o, const Recording& r, const reco
     j.key("dropped").value(static_cast<std::uint64_t>(t->counters.dropped.load()));
     j.key("skipped").value(static_cast<std::uint64_t>(t->counters.skipped.load()));
     j.key("failed").value(static_cast<std::uint64_t>(t->counters.failed.load()));
+    j.key("lost_before").value(static_cast<std::uint64_t>(t->counters.lost.load()));
     j.end_object();
   }
   j.end_object();

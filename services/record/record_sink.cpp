@@ -1,5 +1,7 @@
 #include "services/record/record_sink.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
 
 namespace tweezers::record {
@@ -98,6 +100,7 @@ void RecordSink::adjust_priority() {
 }
 
 void RecordSink::run() {
+  pthread_setname_np(pthread_self(), "record-writer");  // names it in top and /proc
   {
     const std::string why = apply_to_this_thread(priority_);
     std::lock_guard lock(error_mutex_);

@@ -9,11 +9,11 @@
 #include <memory>
 
 #include "common/clock.hpp"
+#include "runtime/node.hpp"
+#include "runtime/observer.hpp"
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
 #include "services/record/record_queue.hpp"
-#include "runtime/node.hpp"
-#include "runtime/observer.hpp"
 
 namespace tweezers::record {
 
@@ -22,6 +22,11 @@ struct TapCounters {
   std::atomic<std::uint64_t> dropped{0};  // no free slot
   std::atomic<std::uint64_t> skipped{0};  // --frames every:N / none
   std::atomic<std::uint64_t> failed{0};   // did not serialise
+  // Gaps in the writer's own sequence (frame_seq, seq): samples the middleware lost
+  // before the recorder saw them (best effort; a frame writer's pool overwritten before
+  // the copy out of it), not the recorder's drops. A sequence that goes back (a writer
+  // restarted) starts counting afresh.
+  std::atomic<std::uint64_t> lost{0};
 };
 
 class TapBase {
@@ -68,6 +73,13 @@ class Tap final : public TapBase {
   }
   void on_sample(const Sample& s) noexcept {
     const Stamps st = stamps_of(s);
+    if (st.has_sequence) {
+      if (seen_any_ && st.sequence > last_seq_ + 1) {
+        counters.lost.fetch_add(st.sequence - last_seq_ - 1, std::memory_order_relaxed);
+      }
+      seen_any_ = true;
+      last_seq_ = st.sequence;
+    }
     if (large_ && every_ > 1 && st.sequence % every_ != 0) {
       counters.skipped.fetch_add(1, std::memory_order_relaxed);
       return;
@@ -101,6 +113,8 @@ class Tap final : public TapBase {
   runtime::NamedCounter& dropped_counter_;
   PST type_;
   std::uint64_t own_seq_ = 0;
+  std::uint64_t last_seq_ = 0;
+  bool seen_any_ = false;
   runtime::DataCallback callback_;  // last: stops before the rest goes
 };
 
