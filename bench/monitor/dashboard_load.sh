@@ -12,6 +12,9 @@
 #   bench/monitor/dashboard_load.sh [BUILD_DIR] [DOMAIN] [SECONDS_PER_PHASE]
 #   bench/monitor/dashboard_load.sh build 90 30
 #
+# CAMERA (default 0): the pages as they open by default, without the camera view; CAMERA=N
+# (1, 2, 5 or 10) opens them with it at N pictures a second (?camera=1&camera_fps=N).
+#
 # Run it on an idle machine: its figures are the machine's as much as the code's. The
 # clients run on the pipeline's machine here, so their own CPU competes with it too; on a
 # cell the browsers are elsewhere.
@@ -22,6 +25,9 @@ domain=${2:-90}
 seconds=${3:-30}
 scrape_s=${SCRAPE_S:-1}
 port=$((22000 + domain))
+camera=${CAMERA:-0}
+page="http://127.0.0.1:$port/"
+[ "$camera" != 0 ] && page="http://127.0.0.1:$port/?camera=1&camera_fps=$camera"
 work=$(mktemp -d /tmp/dashboard_load.XXXXXX)
 pids=()
 client_pids=()
@@ -108,7 +114,7 @@ for _ in $(seq 100); do  # the monitor's first report written
   [ -n "$(last_report)" ] && break
   sleep 0.2
 done
-echo "real-time sim pipeline on domain $domain, dashboard at http://127.0.0.1:$port/, $seconds s per phase"
+echo "real-time sim pipeline on domain $domain, dashboard at $page, $seconds s per phase"
 phase "0-clients"
 # The browsers share this machine's cores with the pipeline; on a cell they run elsewhere.
 # CLIENT_NICE (default 0) lowers them to stand in for that: what is left is the monitor's
@@ -117,7 +123,7 @@ for i in 1 2; do
   nice -n "${CLIENT_NICE:-0}" chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-extensions \
     --mute-audio --disable-background-networking --disable-background-timer-throttling \
     --disable-renderer-backgrounding --user-data-dir="$work/profile$i" \
-    --remote-debugging-port=0 "http://127.0.0.1:$port/" > "$work/chromium$i.log" 2>&1 &
+    --remote-debugging-port=0 "$page" > "$work/chromium$i.log" 2>&1 &
   client_pids+=($!)
 done
 ( while :; do curl -s -o /dev/null "http://127.0.0.1:$port/metrics"; sleep "$scrape_s"; done ) &

@@ -8,13 +8,15 @@ set(web_dir ${CMAKE_CURRENT_SOURCE_DIR}/web)
 set(web_assets
     "/|text/html|${web_dir}/index.html"
     "/dashboard.js|text/javascript|${web_dir}/dashboard.js"
+    "/camera.js|text/javascript|${web_dir}/camera.js"
     "/dashboard.css|text/css|${web_dir}/dashboard.css")
 set(web_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 add_custom_command(
   OUTPUT ${web_assets_cpp}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${web_assets_cpp} "-DASSETS=${web_assets}"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
-  DEPENDS ${web_dir}/index.html ${web_dir}/dashboard.js ${web_dir}/dashboard.css
+  DEPENDS ${web_dir}/index.html ${web_dir}/dashboard.js ${web_dir}/camera.js
+          ${web_dir}/dashboard.css
           ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
   COMMENT "embedding the monitor's dashboard"
   VERBATIM)

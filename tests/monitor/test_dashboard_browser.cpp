@@ -140,7 +140,9 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
 
   const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
   // Two browsers at once, and a scrape while they hold their event streams.
-  tweezers::test::DevTools a(chromium, dir / "profile-a", dir / "a.log", url, 1600, 1300);
+  // One with the camera view asked for, one as a page opens by default: without it.
+  tweezers::test::DevTools a(chromium, dir / "profile-a", dir / "a.log", url + "?camera=1", 1600,
+                             1300);
   tweezers::test::DevTools b(chromium, dir / "profile-b", dir / "b.log", url, 1600, 1300);
   const auto run_both = [&](std::chrono::milliseconds how_long) {
     for (auto t = 0ms; t < how_long; t += 200ms) {
@@ -166,7 +168,12 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
     EXPECT_GT(c2.reports, c1.reports);
     EXPECT_GT(c2.last_uptime, c1.last_uptime + 2.0);
     EXPECT_NE(c2.samples, c1.samples);
-    EXPECT_GT(c2.camera, c1.camera) << "the camera view did not refresh";
+    if (browser == &a) {
+      EXPECT_GT(c2.camera, c1.camera) << "the camera view did not refresh";
+    } else {
+      EXPECT_EQ(c2.camera, 0) << "the camera view is off by default, yet pictures came";
+      EXPECT_EQ(dom_text(*later, "camera-info"), "off");
+    }
     EXPECT_EQ(c2.errors, 0) << dom_text(*later, "script-errors");
     EXPECT_EQ(browser->script_errors(), "");
     EXPECT_NE(later->find(">camera/frame<"), std::string::npos);

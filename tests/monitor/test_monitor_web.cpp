@@ -172,6 +172,10 @@ TEST(WebServer, ServesThePageMetricsAndCamera) {
   auto js = c.Get("/dashboard.js");
   ASSERT_TRUE(js);
   EXPECT_NE(js->body.find("new EventSource('/events')"), std::string::npos);
+  auto cam = c.Get("/camera.js");
+  ASSERT_TRUE(cam);
+  EXPECT_NE(cam->body.find("/camera.jpg?after="), std::string::npos);
+  EXPECT_NE(page->body.find("<script src=\"/camera.js\"></script>"), std::string::npos);
   auto css = c.Get("/dashboard.css");
   ASSERT_TRUE(css);
   EXPECT_EQ(css->get_header_value("Content-Type"), "text/css; charset=utf-8");

@@ -1,10 +1,15 @@
-// The monitor's dashboard: one EventSource (/events) for the figures, /camera.jpg polled
-// at most 10 times a second for the view. Everything is drawn by hand on canvases: no
-// library, nothing from outside the monitor.
+// The monitor's dashboard: one EventSource (/events) for the figures, and /camera.jpg for
+// the view only when asked for (the "show" box, or ?camera=1; at 1-10 fps, 2 by default).
+// Everything is drawn by hand on canvases: no library, nothing from outside the monitor.
+//
+// A page open beside a real-time pipeline takes CPU from it, so it draws as little as it
+// can: events mark what changed and one animation frame draws it (none while the tab is
+// hidden); rows, cells and canvases are kept and touched only when their figures
+// change; a hidden tab closes its event stream and stops the camera, and a visible one
+// opens it again (a snapshot brings it up to date).
 'use strict';
 
 const HISTORY = 300;  // report periods kept, as the monitor does
-const CAMERA_PERIOD_MS = 100;  // <= 10 fps
 const STAGES = [
   ['exposure_to_frame', 'camera', 'exposure → frame published'],
   ['frame_to_features', 'tracker', 'frame → features'],
@@ -16,6 +21,7 @@ const STAGES = [
 const view = {
   topics: [], history: [], report: null, live: null, lastReportAt: 0,
   reports: 0, lives: 0, firstUptime: null, cameraLoads: 0, cameraTimes: [],
+  historyVersion: 0, historyDrawn: -1,
 };
 
 function $(id) { return document.getElementById(id); }
@@ -37,6 +43,24 @@ function cell(tr, text, cls) {
   if (cls) td.className = cls;
   tr.appendChild(td);
   return td;
+}
+// Writes to the DOM only what differs: an unchanged cell costs no style or layout.
+function setCell(td, text, cls) {
+  if (td.textContent !== text) td.textContent = text;
+  const c = cls || '';
+  if (td.className !== c) td.className = c;
+}
+function setText(id, text) {
+  const el = $(id);
+  if (el.textContent !== text) el.textContent = text;
+}
+// Replaces a table's rows only when what they show changed.
+const shown = new Map();
+function replaceIfChanged(id, data, makeRows) {
+  const key = JSON.stringify(data);
+  if (shown.get(id) === key) return;
+  shown.set(id, key);
+  $(id).replaceChildren(...makeRows());
 }
 function badge(text) {
   const span = document.createElement('span');
@@ -127,54 +151,73 @@ function buildStages() {
   }
 }
 
-function renderTopics() {
-  const body = $('topics');
-  const report = view.report;
-  if (!report) return;
-  const rows = [];
-  let missedNow = 0;
-  report.topics.forEach((t, i) => {
+// One row per topic, made once (again only when the topics change), its cells updated.
+const topicRows = { names: '', rows: [] };
+function topicRowsFor(topics) {
+  const names = topics.map(t => t.topic).join(',');
+  if (names === topicRows.names) return topicRows.rows;
+  topicRows.names = names;
+  topicRows.rows = topics.map(t => {
     const tr = document.createElement('tr');
-    cell(tr, t.topic);
-    cell(tr, fmt(t.rate_hz, 1), 'num');
-    cell(tr, t.deadline_ms ? fmt(t.deadline_ms, 1) + ' ms' : 'none', 'num');
-    cell(tr, String(t.missed), 'num' + (t.missed > 0 ? ' bad' : ''));
-    cell(tr, String(t.missed_total), 'num' + (t.missed_total > 0 ? ' warn' : ''));
-    cell(tr, String(t.gap_missed), 'num');
-    cell(tr, String(t.alive_writers), 'num' + (t.alive_writers === 0 ? ' warn' : ''));
-    missedNow += t.missed;
+    const cells = [t.topic, '', '', '', '', '', ''].map(text => cell(tr, text));
     const rate = document.createElement('canvas');
     rate.className = 'spark';
     const miss = document.createElement('canvas');
     miss.className = 'spark';
     tr.appendChild(document.createElement('td')).appendChild(rate);
     tr.appendChild(document.createElement('td')).appendChild(miss);
-    rows.push([tr, rate, miss, i]);
+    return { tr, cells, rate, miss };
   });
-  body.replaceChildren(...rows.map(r => r[0]));
-  for (const [, rate, miss, i] of rows) {
-    sparkline(rate, view.history.map(p => p.rate_hz[i] || 0), '#58a6ff', false);
-    sparkline(miss, view.history.map(p => p.missed[i] || 0), '#f85149', true);
-  }
-  $('misses-now').textContent = String(missedNow);
-  const span = view.history.length ? view.history[view.history.length - 1].uptime_s - view.history[0].uptime_s : 0;
-  $('history-span').textContent = 'rate and deadline misses · last ' + fmtDuration(span);
+  $('topics').replaceChildren(...topicRows.rows.map(r => r.tr));
+  return topicRows.rows;
 }
 
-function renderStages() {
+function renderTopics() {
+  const report = view.report;
+  if (!report) return;
+  const rows = topicRowsFor(report.topics);
+  let missedNow = 0;
+  report.topics.forEach((t, i) => {
+    const c = rows[i].cells;
+    setCell(c[1], fmt(t.rate_hz, 1), 'num');
+    setCell(c[2], t.deadline_ms ? fmt(t.deadline_ms, 1) + ' ms' : 'none', 'num');
+    setCell(c[3], String(t.missed), 'num' + (t.missed > 0 ? ' bad' : ''));
+    setCell(c[4], String(t.missed_total), 'num' + (t.missed_total > 0 ? ' warn' : ''));
+    setCell(c[5], String(t.gap_missed), 'num');
+    setCell(c[6], String(t.alive_writers), 'num' + (t.alive_writers === 0 ? ' warn' : ''));
+    missedNow += t.missed;
+  });
+  // The sparklines move once per report period: drawn then, not on a resize-free redraw.
+  if (view.historyDrawn !== view.historyVersion) {
+    view.historyDrawn = view.historyVersion;
+    rows.forEach(({ rate, miss }, i) => {
+      sparkline(rate, view.history.map(p => p.rate_hz[i] || 0), '#58a6ff', false);
+      sparkline(miss, view.history.map(p => p.missed[i] || 0), '#f85149', true);
+    });
+  }
+  setText('misses-now', String(missedNow));
+  const span = view.history.length ? view.history[view.history.length - 1].uptime_s - view.history[0].uptime_s : 0;
+  setText('history-span', 'rate and deadline misses · last ' + fmtDuration(span));
+}
+
+const stageShown = new Map();  // stage -> what its figures and histogram show now
+function renderStages(force) {
   const report = view.report;
   for (const [key] of STAGES) {
     const s = report.stages.find(x => x.stage === key);
     if (!s) continue;
-    if (s.count === 0 && s.total_count > 0) {  // a quiet period: show the whole run
-      $('fig-' + key).innerHTML = 'none this period · since start n <b>' + s.total_count +
-        '</b> · p99 <b>' + fmtUs(s.total_p99_us) + '</b>';
-      histogram($('hist-' + key), s.total_buckets, report.bounds_us, 'since start');
-      continue;
-    }
-    $('fig-' + key).innerHTML = 'n <b>' + s.count + '</b> · p50 <b>' + fmtUs(s.p50_us) +
-      '</b> · p99 <b>' + fmtUs(s.p99_us) + '</b> · max <b>' + fmtUs(s.max_us) + '</b>';
-    histogram($('hist-' + key), s.buckets, report.bounds_us, 'last period');
+    const quiet = s.count === 0 && s.total_count > 0;  // a quiet period: the whole run
+    const html = quiet
+      ? 'none this period · since start n <b>' + s.total_count + '</b> · p99 <b>' +
+        fmtUs(s.total_p99_us) + '</b>'
+      : 'n <b>' + s.count + '</b> · p50 <b>' + fmtUs(s.p50_us) + '</b> · p99 <b>' +
+        fmtUs(s.p99_us) + '</b> · max <b>' + fmtUs(s.max_us) + '</b>';
+    const buckets = quiet ? s.total_buckets : s.buckets;
+    const state = html + '|' + buckets.join(',');
+    if (!force && stageShown.get(key) === state) continue;
+    stageShown.set(key, state);
+    $('fig-' + key).innerHTML = html;
+    histogram($('hist-' + key), buckets, report.bounds_us, quiet ? 'since start' : 'last period');
   }
 }
 
@@ -182,14 +225,14 @@ function renderStages() {
 function renderMisses() {
   const m = view.report.misses;
   if (!m) return;
-  $('timer-floor').textContent = fmt(m.timer_floor_us, 0);
-  $('misses-real').textContent = String(view.report.misses_beyond_timer_floor);
+  setText('timer-floor', fmt(m.timer_floor_us, 0));
+  setText('misses-real', String(view.report.misses_beyond_timer_floor));
   const when = e => {
     if (e.in_trial) return 'trial ' + e.trial_id + ' +' + fmt(e.since_trial_start_ms, 1) + ' ms';
     if (e.since_trial_stop_ms >= 0) return 'after trial ' + e.trial_id + ' stop +' + fmt(e.since_trial_stop_ms, 1) + ' ms';
     return e.trial_id ? 'trial ' + e.trial_id + ' starting' : 'before any trial';
   };
-  const rows = m.recent.slice().reverse().map(e => {
+  replaceIfChanged('miss-events', m.recent, () => m.recent.slice().reverse().map(e => {
     const tr = document.createElement('tr');
     cell(tr, when(e));
     cell(tr, e.topic);
@@ -198,13 +241,12 @@ function renderMisses() {
     cell(tr, fmt(e.gap_ms, 2), 'num');
     cell(tr, fmt(e.excess_us, 0), 'num' + (e.within_timer_floor ? '' : ' warn'));
     return tr;
-  });
-  $('miss-events').replaceChildren(...rows);
+  }));
 }
 
 function renderReaders() {
   const readers = view.report.readers.slice().sort((a, b) => b.missed - a.missed);
-  const rows = readers.map(r => {
+  replaceIfChanged('readers', readers, () => readers.map(r => {
     const tr = document.createElement('tr');
     cell(tr, r.topic);
     cell(tr, r.reader);
@@ -213,10 +255,12 @@ function renderReaders() {
       .map(([c, n]) => c.replace(/_/g, ' ') + ' ' + n);
     cell(tr, causes.length ? causes.join(' · ') : '–', 'cause');
     return tr;
-  });
-  $('readers').replaceChildren(...rows);
+  }));
   renderMisses();
-  const nodes = view.report.nodes.map(n => {
+  // age_s moves every report: rounded as shown, so a row changes when what it shows does.
+  const nodeData = view.report.nodes.map(n => [n.node, fmt(n.age_s, 1), n.loop_iterations,
+    n.loop_overruns, fmt(n.lateness_p99_us, 0), fmt(n.lateness_max_us, 0)]);
+  replaceIfChanged('nodes', nodeData, () => view.report.nodes.map(n => {
     const tr = document.createElement('tr');
     cell(tr, n.node);
     cell(tr, fmt(n.age_s, 1), 'num' + (n.age_s > 3 ? ' bad' : ''));
@@ -225,18 +269,17 @@ function renderReaders() {
     cell(tr, n.loop_iterations ? fmt(n.lateness_p99_us, 0) : '–', 'num');
     cell(tr, n.loop_iterations ? fmt(n.lateness_max_us, 0) : '–', 'num');
     return tr;
-  });
-  $('nodes').replaceChildren(...nodes);
+  }));
 }
 
 function renderReport() {
   const r = view.report;
   if (!r) return;
   $('selfcheck').dataset.pageMs = String(Math.round(performance.now()));
-  $('uptime').textContent = fmtDuration(r.uptime_s);
-  $('time-base').textContent = r.time_base;
+  setText('uptime', fmtDuration(r.uptime_s));
+  setText('time-base', r.time_base);
   renderTopics();
-  renderStages();
+  renderStages(false);
   renderReaders();
   const check = $('selfcheck');
   if (view.firstUptime === null) view.firstUptime = r.uptime_s;
@@ -244,7 +287,7 @@ function renderReport() {
   check.dataset.firstUptime = String(view.firstUptime);
   check.dataset.lastUptime = String(r.uptime_s);
   check.dataset.samples = r.topics.map(t => t.topic + '=' + t.samples).join(',');
-  $('selfcheck-text').textContent = view.reports + ' reports, ' + view.lives + ' live updates';
+  setText('selfcheck-text', view.reports + ' reports, ' + view.lives + ' live updates');
 }
 
 function renderLive() {
@@ -252,21 +295,21 @@ function renderLive() {
   if (!live) return;
   const s = live.servo;
   if (s.samples > 0) {
-    $('grasp').textContent = s.grasp;
-    $('grasp').dataset.grasp = s.grasp;
-    $('strategy').textContent = s.strategy;
-    $('phase').textContent = String(s.phase);
-    $('contact').textContent = s.contact;
-    $('gain').textContent = fmt(s.gain, 3);
-    $('error').textContent = fmt(s.error_u, 1) + ', ' + fmt(s.error_v, 1) + ' px';
-    $('grip').textContent = fmt(s.grip_force, 3) + ' N';
-    $('sigma').textContent = fmt(s.min_singular_value, 4);
-    $('stale').textContent = s.stale_features + ' / ' + s.saturated;
-    $('servo-trial').textContent = String(s.trial_id);
-    $('reason').textContent = s.reason || '–';
-    $('servo-age').textContent = 'updated ' + fmt(s.age_s, 1) + ' s ago';
+    setText('grasp', s.grasp);
+    if ($('grasp').dataset.grasp !== s.grasp) $('grasp').dataset.grasp = s.grasp;
+    setText('strategy', s.strategy);
+    setText('phase', String(s.phase));
+    setText('contact', s.contact);
+    setText('gain', fmt(s.gain, 3));
+    setText('error', fmt(s.error_u, 1) + ', ' + fmt(s.error_v, 1) + ' px');
+    setText('grip', fmt(s.grip_force, 3) + ' N');
+    setText('sigma', fmt(s.min_singular_value, 4));
+    setText('stale', s.stale_features + ' / ' + s.saturated);
+    setText('servo-trial', String(s.trial_id));
+    setText('reason', s.reason || '–');
+    setText('servo-age', 'updated ' + fmt(s.age_s, 1) + ' s ago');
   }
-  const rows = live.trials.map(t => {
+  if (live.trials.length) replaceIfChanged('trials', live.trials, () => live.trials.map(t => {
     const tr = document.createElement('tr');
     tr.title = 'trial ' + t.trial_id + ', seed ' + t.seed;
     cell(tr, String(t.trial_id), 'id');
@@ -274,10 +317,9 @@ function renderLive() {
     cell(tr, fmt(t.outcome_time >= 0 ? t.outcome_time : t.sim_time, 2) + ' s', 'num');
     cell(tr, fmtDuration(t.ended_s >= 0 ? t.ended_s : t.started_s), 'num');
     return tr;
-  });
-  if (rows.length) $('trials').replaceChildren(...rows);
-  const tally = $('tally');
-  tally.replaceChildren(...Object.entries(live.outcomes).filter(([, n]) => n > 0).map(([k, n]) => {
+  }));
+  const outcomes = Object.entries(live.outcomes).filter(([, n]) => n > 0);
+  replaceIfChanged('tally', outcomes, () => outcomes.map(([k, n]) => {
     const b = badge(k);
     b.textContent = k + ' ' + n;
     return b;
@@ -285,17 +327,35 @@ function renderLive() {
   $('selfcheck').dataset.live = String(view.lives);
 }
 
+// Events only mark what changed; one animation frame draws it (rAF does not run in a
+// hidden tab, and the timer is the fallback for a browser that throttles it).
+const dirty = { report: false, live: false, frame: false };
+function schedule(what) {
+  dirty[what] = true;
+  if (dirty.frame) return;
+  dirty.frame = true;
+  requestAnimationFrame(draw);
+  setTimeout(draw, 1000);
+}
+function draw() {
+  if (!dirty.frame) return;
+  dirty.frame = false;
+  if (dirty.report) { dirty.report = false; renderReport(); }
+  if (dirty.live) { dirty.live = false; renderLive(); }
+}
+
 function onSnapshot(data) {
   view.topics = data.topics;
   view.history = data.history.slice(-HISTORY);
+  ++view.historyVersion;
   if (data.report && data.report.topics) {
     view.report = data.report;
     ++view.reports;
     view.lastReportAt = Date.now();
   }
   view.live = data.live;
-  renderReport();
-  renderLive();
+  schedule('report');
+  schedule('live');
 }
 
 function onReport(data) {
@@ -304,75 +364,63 @@ function onReport(data) {
     view.topics = data.topics;
     view.history.push(data.point);
     if (view.history.length > HISTORY) view.history.shift();
+    ++view.historyVersion;
   }
   view.report = data.report;
   ++view.reports;
   view.lastReportAt = Date.now();
-  renderReport();
+  schedule('report');
 }
 
+let source = null;
 function connect() {
-  const source = new EventSource('/events');
+  if (source) return;
+  source = new EventSource('/events');
   const conn = $('conn');
   source.addEventListener('open', () => { conn.dataset.state = 'live'; conn.textContent = 'live'; });
   source.addEventListener('error', () => { conn.dataset.state = 'down'; conn.textContent = 'reconnecting'; });
   source.addEventListener('snapshot', e => onSnapshot(JSON.parse(e.data)));
   source.addEventListener('report', e => onReport(JSON.parse(e.data)));
-  source.addEventListener('live', e => { view.live = JSON.parse(e.data); ++view.lives; renderLive(); });
+  source.addEventListener('live', e => { view.live = JSON.parse(e.data); ++view.lives; schedule('live'); });
 }
-
-// The camera view: each request asks for the picture after the last one shown, and the
-// monitor answers when it has it (at most 10 a second), so no timer paces this loop.
-async function camera() {
-  const img = $('camera');
-  let after = 0;
-  let shown = null;
-  for (;;) {
-    let response = null, blob = null;
-    try {
-      response = await fetch('/camera.jpg?after=' + after, { cache: 'no-store' });
-      blob = await response.blob();
-    } catch (e) {
-      response = null;
-    }
-    if (!response) {  // the monitor is gone: try again in a while
-      $('camera-none').hidden = false;
-      await new Promise(resolve => setTimeout(resolve, 1000));
-      continue;
-    }
-    if (!response.ok) continue;  // no picture yet: the monitor waited a second already
-    after = Number(response.headers.get('X-Image-Id')) || 0;
-    const url = URL.createObjectURL(blob);
-    await new Promise(resolve => { img.onload = resolve; img.onerror = resolve; img.src = url; });
-    if (shown) URL.revokeObjectURL(shown);
-    shown = url;
-    $('camera-none').hidden = true;
-    img.hidden = false;
-    ++view.cameraLoads;
-    const now = performance.now();
-    view.cameraTimes.push(now);
-    while (view.cameraTimes.length && now - view.cameraTimes[0] > 2000) view.cameraTimes.shift();
-    $('camera-rate').textContent = fmt(view.cameraTimes.length / 2, 1) + ' fps';
-    $('camera-info').textContent = img.naturalWidth + '×' + img.naturalHeight +
-      ', downsampled · frame ' + (response.headers.get('X-Frame-Seq') || '?');
-    $('selfcheck').dataset.camera = String(view.cameraLoads);
-  }
+function disconnect() {
+  if (!source) return;
+  source.close();
+  source = null;
+  $('conn').dataset.state = 'paused';
+  $('conn').textContent = 'paused (tab hidden)';
 }
 
 function ageTicker() {
   setInterval(() => {
+    if (document.hidden) return;
     $('selfcheck').dataset.pageMs = String(Math.round(performance.now()));
     if (!view.lastReportAt) return;
     const age = (Date.now() - view.lastReportAt) / 1000;
-    $('report-age').textContent = fmt(age, 1) + ' s ago';
+    setText('report-age', fmt(age, 1) + ' s ago');
     const conn = $('conn');
     if (age > 3 && conn.dataset.state === 'live') { conn.dataset.state = 'stale'; conn.textContent = 'stale'; }
     if (age <= 3 && conn.dataset.state === 'stale') { conn.dataset.state = 'live'; conn.textContent = 'live'; }
-  }, 500);
+  }, 1000);
 }
 
+document.addEventListener('visibilitychange', () => {
+  if (document.hidden) {
+    disconnect();
+  } else {
+    connect();
+    wakeCamera();
+  }
+});
+
 buildStages();
-connect();
+cameraSettings();
+if (!document.hidden) connect();
 camera();
 ageTicker();
-window.addEventListener('resize', () => { if (view.report) renderReport(); });
+window.addEventListener('resize', () => {
+  if (!view.report) return;
+  ++view.historyVersion;  // canvases resize: draw them all again
+  renderReport();
+  renderStages(true);
+});
