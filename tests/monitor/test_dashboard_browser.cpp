@@ -150,7 +150,14 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
       b.pump(100ms);
     }
   };
+  // Until both pages show two reports: on a loaded machine a page can take a while to
+  // load (the monitor's HTTP threads run at nice 19), which is not what this checks.
+  const auto loaded_by = std::chrono::steady_clock::now() + 40s;
   run_both(6s);
+  while (std::chrono::steady_clock::now() < loaded_by &&
+         (check_of(a.dom()).reports < 2 || check_of(b.dom()).reports < 2)) {
+    run_both(1s);
+  }
   const std::string a1 = a.dom(), b1 = b.dom();
   const auto scrape = http.Get("/metrics");
   ASSERT_TRUE(scrape);
