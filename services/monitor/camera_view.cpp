@@ -36,7 +36,10 @@ CameraView::~CameraView() {
 }
 
 bool CameraView::offer(const FrameView& f, std::uint64_t now_ns) noexcept {
-  if (now_ns > watched_until_ns_.load(std::memory_order_relaxed)) return false;
+  if (waiting_.load(std::memory_order_relaxed) == 0 &&
+      now_ns > watched_until_ns_.load(std::memory_order_relaxed)) {
+    return false;
+  }
   if (now_ns < last_copy_ns_.load(std::memory_order_relaxed) + min_interval_ns_) return false;
   const std::size_t bytes = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
   if (f.data == nullptr || f.width <= 0 || f.height <= 0 || bytes > buffer_.size()) return false;
@@ -85,10 +88,14 @@ std::shared_ptr<const CameraImage> CameraView::latest(std::uint64_t now_ns) {
 
 std::shared_ptr<const CameraImage> CameraView::next_after(std::uint64_t after_id,
                                                           std::chrono::milliseconds timeout) {
+  // Frames are copied for this client only while it waits: a page that asks twice a
+  // second gets two pictures encoded a second, not the view's ten.
   const auto now = std::chrono::steady_clock::now();
-  watched_until_ns_.store(common::monotonic_ns() + kWatchNs, std::memory_order_relaxed);
   std::unique_lock lock(image_mutex_);
+  if (image_ && image_->id > after_id) return image_;
+  waiting_.fetch_add(1, std::memory_order_relaxed);
   image_ready_.wait_until(lock, now + timeout, [&] { return image_ && image_->id > after_id; });
+  waiting_.fetch_sub(1, std::memory_order_relaxed);
   return image_;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The dashboard's camera view: at most max_fps frames a second, and only while someone
-// is looking (a JPEG was asked for within the last few seconds), the delivery thread
+// is looking (a client waits for the next picture, or asked for the latest within the
+// last few seconds), the delivery thread
 // copies a decimated frame (every n-th pixel, no narrower than the view) out of its
 // loan into a buffer allocated at start-up and hands it to this object's own thread
 // (nice 19), which resizes it to the view, draws the tracked target and tip over it
@@ -62,7 +63,8 @@ class CameraView {
   std::shared_ptr<const CameraImage> latest(std::uint64_t now_ns);
   // The same, once there is one newer than image after_id, or the latest (maybe null)
   // when timeout passes first: a client asks for the next picture and gets it when it
-  // is there, at the view's rate, without timers of its own.
+  // is there. Frames are copied for it only while it waits, so a client's own pace
+  // (the page's 1-10 fps) is the encoder's, up to max_fps.
   std::shared_ptr<const CameraImage> next_after(std::uint64_t after_id,
                                                 std::chrono::milliseconds timeout);
   std::uint64_t frames_encoded() const noexcept { return encoded_.load(); }
@@ -74,7 +76,8 @@ class CameraView {
   const std::uint64_t min_interval_ns_;
   const int max_width_;
   std::atomic<std::uint64_t> last_copy_ns_{0};
-  std::atomic<std::uint64_t> watched_until_ns_{0};
+  std::atomic<std::uint64_t> watched_until_ns_{0};  // latest() keeps frames coming till then
+  std::atomic<int> waiting_{0};                     // next_after() callers waiting now
   std::atomic<std::uint64_t> encoded_{0};
 
   std::mutex frame_mutex_;  // try-locked by the delivery thread

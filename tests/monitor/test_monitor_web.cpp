@@ -156,6 +156,27 @@ TEST(CameraView, CopiesOnlyWhenWatchedAndAtMostTenTimesASecond) {
   EXPECT_FALSE(view.offer(too_big, now + 400'000'000));
 }
 
+TEST(CameraView, CopiesForAWaitingClientOnlyWhileItWaits) {
+  m::CameraView view(64 * 64, 10.0, 64);
+  std::vector<std::uint8_t> frame(64 * 64, 90);
+  const m::FrameView f{frame.data(), 64, 64, 0, 0, 3};
+  EXPECT_FALSE(view.offer(f, monotonic_ns())) << "nobody waits: no copy";
+  std::thread delivery([&] {
+    // Frames at 50 Hz for half a second, as a delivery thread would offer them.
+    for (int i = 0; i < 25; ++i) {
+      view.offer(f, monotonic_ns());
+      std::this_thread::sleep_for(20ms);
+    }
+  });
+  const auto image = view.next_after(0, 2000ms);
+  ASSERT_NE(image, nullptr);
+  EXPECT_EQ(image->id, 1u);
+  delivery.join();
+  // Served, the client stopped waiting: at most the picture being encoded followed.
+  EXPECT_LE(view.frames_encoded(), 2u);
+  EXPECT_FALSE(view.offer(f, monotonic_ns() + 1'000'000'000)) << "nobody waits any more";
+}
+
 TEST(WebServer, ServesThePageMetricsAndCamera) {
   m::DashboardState state;
   m::CameraView camera(64 * 64, 10.0, 480);
