@@ -118,8 +118,8 @@ frames = rec["topics"].get("camera/frame", {})
 published = sum(s.get("frames_published", s["frames"]) for s in runs[1]["scenarios"])
 print("wall time of the trials: " + ", ".join(f"{r['wall_s']:.0f} s" for r in runs))
 for topic, t in sorted(rec["topics"].items()):
-    print(f"  recorded {topic:20} taken {t['taken']:>8}  dropped {t['dropped']:>8}"
-          f"  lost before the recorder {t.get('lost_before', 0):>6}")
+    print(f"  recorded {topic:20} taken {t['taken']:>8}  dropped {t['dropped']:>8}")
+print(f"  camera/frame lost before the recorder (frame_seq gaps): {frames.get('lost_before', 0)}")
 print(f"recorder: {rec['messages']} messages, {rec['file_bytes'] / 1e9:.2f} GB, "
       f"{rec['record_mb_per_s']:.0f} MB/s over its {rec['seconds']:.0f} s (pipeline start to report); "
       f"camera/frame taken "

@@ -22,10 +22,11 @@ struct TapCounters {
   std::atomic<std::uint64_t> dropped{0};  // no free slot
   std::atomic<std::uint64_t> skipped{0};  // --frames every:N / none
   std::atomic<std::uint64_t> failed{0};   // did not serialise
-  // Gaps in the writer's own sequence (frame_seq, seq): samples the middleware lost
-  // before the recorder saw them (best effort; a frame writer's pool overwritten before
-  // the copy out of it), not the recorder's drops. A sequence that goes back (a writer
-  // restarted) starts counting afresh.
+  // camera/frame only: gaps in frame_seq, frames the middleware lost before the
+  // recorder saw them (best effort; the frame writer's pool overwritten before the copy
+  // out of it), not the recorder's drops. Other topics' sequences skip by design (a
+  // tracker answers some frames, status follows commands). A frame_seq that goes back
+  // (the camera restarted) starts counting afresh.
   std::atomic<std::uint64_t> lost{0};
 };
 
@@ -73,7 +74,7 @@ class Tap final : public TapBase {
   }
   void on_sample(const Sample& s) noexcept {
     const Stamps st = stamps_of(s);
-    if (st.has_sequence) {
+    if (large_ && st.has_sequence) {
       if (seen_any_ && st.sequence > last_seq_ + 1) {
         counters.lost.fetch_add(st.sequence - last_seq_ - 1, std::memory_order_relaxed);
       }
