@@ -35,3 +35,6 @@ set_tests_properties(test_replay_lockstep PROPERTIES RUN_SERIAL TRUE)
 
 tweezers_add_test(NAME test_lockstep_queue SOURCES test_lockstep_queue.cpp
   DEPS tweezers::replay_order LABELS unit)
+
+tweezers_add_test(NAME test_record_queue SOURCES test_record_queue.cpp
+  DEPS tweezers::mcap LABELS unit)
