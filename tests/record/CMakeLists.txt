@@ -1,5 +1,5 @@
 find_package(ZLIB REQUIRED)
-tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp test_mcap_malformed.cpp
+tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp test_mcap_malformed.cpp test_mcap_borrowed.cpp
   DEPS tweezers::mcap LABELS unit)
 
 # Files from the reference writer (@mcap/core under node: js/write.js; skipped, saying so,
@@ -35,3 +35,6 @@ set_tests_properties(test_replay_lockstep PROPERTIES RUN_SERIAL TRUE)
 
 tweezers_add_test(NAME test_lockstep_queue SOURCES test_lockstep_queue.cpp
   DEPS tweezers::replay_order LABELS unit)
+
+tweezers_add_test(NAME test_record_queue SOURCES test_record_queue.cpp
+  DEPS tweezers::mcap LABELS unit)
