@@ -5,31 +5,6 @@
 
 namespace tweezers::tracker {
 
-bool find_crossing(const double* p, int n, int start, int dir, double thr, double& pos) noexcept {
-  if (start < 0 || start >= n) return false;
-  const bool above = p[start] >= thr;
-  for (int k = start + dir; k >= 0 && k < n; k += dir) {
-    if ((p[k] >= thr) != above) {
-      const int j = k - dir;
-      const double d = p[k] - p[j];
-      const double f = d != 0.0 ? (thr - p[j]) / d : 0.5;
-      pos = j + f * dir;
-      return true;
-    }
-  }
-  return false;
-}
-
-bool mean_range(const double* p, int n, int first, int last, double& mean) noexcept {
-  first = std::max(first, 0);
-  last = std::min(last, n - 1);
-  if (last < first) return false;
-  double s = 0.0;
-  for (int k = first; k <= last; ++k) s += p[k];
-  mean = s / (last - first + 1);
-  return true;
-}
-
 double median_inplace(double* v, int n) noexcept {
   if (n <= 0) return 0.0;
   std::nth_element(v, v + n / 2, v + n);

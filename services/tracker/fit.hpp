@@ -7,11 +7,34 @@ namespace tweezers::tracker {
 
 // Fractional index where profile p (n samples) first crosses thr when walking from
 // `start` in direction dir (+1 or -1); the crossing is interpolated linearly between the
-// two samples that straddle it. False when it never crosses.
-bool find_crossing(const double* p, int n, int start, int dir, double thr, double& pos) noexcept;
+// two samples that straddle it. False when it never crosses. Inline, as mean_range: both
+// run several times per section or ray, on a few samples each.
+inline bool find_crossing(const double* p, int n, int start, int dir, double thr,
+                          double& pos) noexcept {
+  if (start < 0 || start >= n) return false;
+  const bool above = p[start] >= thr;
+  for (int k = start + dir; k >= 0 && k < n; k += dir) {
+    if ((p[k] >= thr) != above) {
+      const int j = k - dir;
+      const double d = p[k] - p[j];
+      const double f = d != 0.0 ? (thr - p[j]) / d : 0.5;
+      pos = j + f * dir;
+      return true;
+    }
+  }
+  return false;
+}
 
 // Mean of p[first..last] (clamped to [0, n)); false when the range is empty.
-bool mean_range(const double* p, int n, int first, int last, double& mean) noexcept;
+inline bool mean_range(const double* p, int n, int first, int last, double& mean) noexcept {
+  first = first > 0 ? first : 0;
+  last = last < n - 1 ? last : n - 1;
+  if (last < first) return false;
+  double s = 0.0;
+  for (int k = first; k <= last; ++k) s += p[k];
+  mean = s / (last - first + 1);
+  return true;
+}
 
 struct CircleFit {
   bool ok = false;

@@ -88,7 +88,7 @@ void Tracker::measure_target(const ImageView& img, double x, double y, double r,
 void Tracker::measure_tip(const ImageView& img, double x, double y, double ax, double ay,
                           bool predicted) noexcept {
   if (!config_.tip.marker) {
-    tip_refiner_.measure(img, x, y, ax, ay, background_, dark_, tip_m_);
+    tip_refiner_.measure(img, x, y, ax, ay, background_, dark_, predicted, tip_m_);
     return;
   }
   // Marker mode: (x, y) is the silhouette's extreme (acquisition) or the marker's

@@ -21,3 +21,5 @@ tweezers_add_test(NAME test_tracker_independent SOURCES test_tracker_independent
   DEPS tweezers::tracker tweezers_tracker_test_frames LABELS unit TIMEOUT 300)
 tweezers_add_test(NAME test_tracker_filter SOURCES test_tracker_filter.cpp
   DEPS tweezers::tracker LABELS unit)
+tweezers_add_test(NAME test_tracker_thin_tips SOURCES test_tracker_thin_tips.cpp
+  DEPS tweezers::tracker tweezers_tracker_test_frames LABELS unit TIMEOUT 300)
