@@ -1,6 +1,7 @@
 #include "services/tracker/acquisition.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -48,6 +49,22 @@ void away_from(Side side, double& x, double& y) {
   }
 }
 
+// One scan row at a step of 8 (the default's): every 8-byte word's first byte. As whole
+// words, the compiler vectorises the loop (loads, a mask and packs), where byte moves
+// cost an instruction each for a fifth of the frame's cache lines.
+void gather_row8(const std::uint8_t* row, std::uint8_t* g, int gw, int width) noexcept {
+  int gx = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    const int words = width / 8;  // whole words inside the row
+    for (; gx < words; ++gx) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, row + 8 * static_cast<std::ptrdiff_t>(gx), sizeof w);
+      g[gx] = static_cast<std::uint8_t>(w);
+    }
+  }
+  for (; gx < gw; ++gx) g[gx] = row[8 * static_cast<std::ptrdiff_t>(gx)];
+}
+
 }  // namespace
 
 Acquirer::Acquirer(const AcquisitionConfig& acq, const TargetConfig& target, const TipConfig& tip,
@@ -81,6 +98,10 @@ void Acquirer::gather(const ImageView& img, int gw, int gh) noexcept {
       for (int x = 0; x < img.width; x += 64) __builtin_prefetch(ahead + x);
     }
     std::uint8_t* g = grid_.data() + static_cast<std::ptrdiff_t>(gy) * gw;
+    if (s == 8) {
+      gather_row8(row, g, gw, img.width);
+      continue;
+    }
     // Unrolled by hand: left alone, the compiler emulates a vector gather, which costs
     // more than these plain byte moves.
     const std::uint8_t* p = row;
