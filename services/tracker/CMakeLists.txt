@@ -1,6 +1,6 @@
 # The DDS-free algorithm library: plain images in, plain features out.
 tweezers_add_library(NAME tracker
-  SOURCES config.cpp acquisition.cpp fit.cpp target.cpp tip.cpp marker.cpp filter.cpp track.cpp
+  SOURCES config.cpp acquisition.cpp scan_grid.cpp fit.cpp target.cpp tip.cpp marker.cpp filter.cpp track.cpp
           tracker.cpp
   PUBLIC_DEPS tweezers::common)
 

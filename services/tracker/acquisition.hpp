@@ -64,9 +64,6 @@ class Acquirer {
     double sgrey = 0;
   };
 
-  // Copies every subsample-th pixel of every subsample-th row into grid_ (gw x gh).
-  void gather(const ImageView& img, int gw, int gh) noexcept;
-  double estimate_background(int gw, int gh) noexcept;
   // Labels the grid rows into runs_ and parent_; returns the number of runs.
   int label_runs(int gw, int gh, double bright_thr, double dark_thr,
                  AcquisitionResult& out) noexcept;

@@ -23,3 +23,5 @@ tweezers_add_test(NAME test_tracker_filter SOURCES test_tracker_filter.cpp
   DEPS tweezers::tracker LABELS unit)
 tweezers_add_test(NAME test_tracker_thin_tips SOURCES test_tracker_thin_tips.cpp
   DEPS tweezers::tracker tweezers_tracker_test_frames LABELS unit TIMEOUT 300)
+tweezers_add_test(NAME test_tracker_scan_grid SOURCES test_tracker_scan_grid.cpp
+  DEPS tweezers::tracker LABELS unit)
