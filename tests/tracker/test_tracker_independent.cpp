@@ -112,8 +112,8 @@ TEST(TrackerIndependent, RawTipOnTaperedTipsOfVariousWidthsTapersAndAngles) {
                      e.summary());
         EXPECT_EQ(e.tip.valid, e.tip.frames);
         // The thinnest point (7 degrees) loses only 0.25 px of width per px of length, so
-        // a width error moves its apex four times as far: up to 0.49 px rms per case, the
-        // target not met there (known limit). Every other case meets it.
+        // a width error moves its apex four times as far: a case may exceed the target
+        // there (known limit; test_tracker_thin_tips). Every other case meets it.
         EXPECT_LE(e.tip.measured.rms(), taper < 10.0 ? 0.5 : kTipRms);
         EXPECT_LE(e.tip.measured.max, kMaxError);
         all.sq += e.tip.measured.sq;
