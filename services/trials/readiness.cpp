@@ -62,4 +62,33 @@ std::string unready_links(const std::vector<Endpoint>& endpoints,
   return out;
 }
 
+std::vector<Endpoint> cell_endpoints(const std::vector<Endpoint>& all) {
+  std::vector<Endpoint> out;
+  for (const Endpoint& e : all) {
+    if (e.node == "trials" ||
+        std::find(kCellNodes.begin(), kCellNodes.end(), e.node) != kCellNodes.end()) {
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+bool ReadyGate::update(const std::vector<Endpoint>& all, std::uint64_t now_ns) {
+  missing_ = unready_links(all, kCellNodes);
+  if (!missing_.empty() && now_ns >= start_ns_ + timing_.observer_grace_ns &&
+      unready_links(cell_endpoints(all), kCellNodes).empty()) {
+    if (!observers_waived_) observer_warning_ = missing_;
+    observers_waived_ = true;
+    missing_.clear();
+  }
+  if (!missing_.empty()) {
+    up_since_ = 0;
+  } else if (up_since_ == 0) {
+    up_since_ = now_ns;
+  } else if (now_ns >= up_since_ + timing_.settle_ns) {
+    return true;
+  }
+  return false;
+}
+
 }  // namespace tweezers::trials
