@@ -30,6 +30,7 @@ void TimerFloor::run(int fifo_priority, common::Logger& log) {
     common::sleep_until_ns(next);
     const std::uint64_t now = common::monotonic_ns();
     late_us_.push_back(static_cast<double>(now - next) / 1e3);
+    wake_ups_.store(late_us_.size());
     next += kPeriodNs;
     if (now > next) next = now + kPeriodNs;
   }

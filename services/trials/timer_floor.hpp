@@ -24,6 +24,8 @@ class TimerFloor {
   void stop();
   // Lateness of each wake-up in microseconds; after stop().
   common::Summary lateness_us() const { return common::summarize(late_us_); }
+  // Wake-ups measured so far (safe to read while the loop runs).
+  std::size_t wake_ups() const { return wake_ups_.load(); }
   // The SCHED_FIFO priority the loop got: 0 when normal scheduling was asked or refused.
   int priority() const { return priority_.load(); }
 
@@ -32,6 +34,7 @@ class TimerFloor {
   std::vector<double> late_us_;
   std::atomic<bool> done_{false};
   std::atomic<int> priority_{0};
+  std::atomic<std::size_t> wake_ups_{0};
   std::thread thread_;
 };
 

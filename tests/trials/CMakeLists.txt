@@ -10,3 +10,9 @@ tweezers_add_test(NAME test_trials_video SOURCES test_trials_video.cpp
   DEPS tweezers::trials_video opencv_imgproc opencv_imgcodecs opencv_videoio LABELS unit)
 tweezers_add_test(NAME test_trials_readiness SOURCES test_readiness.cpp
   DEPS tweezers::trials LABELS unit)
+tweezers_add_test(NAME test_trials_options SOURCES test_options.cpp test_diagnostics_tally.cpp
+  test_run_output.cpp DEPS tweezers::trials LABELS unit)
+tweezers_add_test(NAME test_trials_trace SOURCES test_trace_writer.cpp test_truth_frames.cpp
+  test_timer_floor.cpp DEPS tweezers::trials_node LABELS unit)
+tweezers_add_test(NAME test_trials_runner DDS SOURCES test_runner.cpp
+  DEPS tweezers::trials_node LABELS integration TIMEOUT 120)

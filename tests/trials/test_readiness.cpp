@@ -68,3 +68,62 @@ TEST(Readiness, EndpointsFromDiagnosticsCounters) {
   EXPECT_EQ(e[1].name, "w:camera/frame");
   EXPECT_EQ(e[1].matched, 2);
 }
+
+namespace tweezers::trials {
+namespace {
+
+using Gate = ReadyGate;
+constexpr std::uint64_t kMs = 1'000'000;
+
+std::vector<Endpoint> cell_up() {
+  return {{"sim", "w:camera/frame", 1}, {"tracker", "r:camera/frame", 1},
+          {"servo", "w:x", 1},          {"trials", "r:x", 1},
+          {"tracker", "w:y", 1},        {"servo", "r:y", 1}};
+}
+
+TEST(ReadyGate, ReadyOnlyAfterTheLinksStayedUpForTheSettlingTime) {
+  Gate g(1000 * kMs, {.settle_ns = 100 * kMs, .observer_grace_ns = 5000 * kMs});
+  EXPECT_FALSE(g.update(cell_up(), 1010 * kMs));  // up from here
+  EXPECT_FALSE(g.update(cell_up(), 1090 * kMs));
+  auto down = cell_up();
+  down[1].matched = 0;
+  EXPECT_FALSE(g.update(down, 1100 * kMs));  // down again: the settling starts over
+  EXPECT_NE(g.missing().find("tracker r:camera/frame matched 0 of 1"), std::string::npos);
+  EXPECT_FALSE(g.update(cell_up(), 1120 * kMs));
+  EXPECT_FALSE(g.update(cell_up(), 1210 * kMs));
+  EXPECT_TRUE(g.update(cell_up(), 1220 * kMs));
+  EXPECT_EQ(g.missing(), "");
+}
+
+TEST(ReadyGate, AnObserversLinkIsWaitedForOnlyUntilTheGraceEnds) {
+  Gate g(0 + kMs, {.settle_ns = 10 * kMs, .observer_grace_ns = 500 * kMs});
+  auto with_monitor = cell_up();
+  with_monitor.push_back({"monitor", "r:camera/frame", 0});  // its handshake stalled
+  EXPECT_FALSE(g.update(with_monitor, 100 * kMs));
+  EXPECT_NE(g.missing().find("monitor"), std::string::npos);
+  EXPECT_EQ(g.take_observer_warning(), "");
+  EXPECT_FALSE(g.update(with_monitor, 600 * kMs));  // grace over: the cell is up
+  EXPECT_NE(g.take_observer_warning().find("monitor r:camera/frame"), std::string::npos);
+  EXPECT_TRUE(g.update(with_monitor, 620 * kMs));
+  EXPECT_EQ(g.take_observer_warning(), "") << "warned once";
+}
+
+TEST(ReadyGate, TheCellsOwnLinksAreWaitedForWhateverTheGrace) {
+  Gate g(kMs, {.settle_ns = 10 * kMs, .observer_grace_ns = 0});
+  auto down = cell_up();
+  down[5].matched = 0;  // the servo's reader
+  for (std::uint64_t t = 2; t < 100; ++t) EXPECT_FALSE(g.update(down, t * 10 * kMs));
+  EXPECT_NE(g.missing().find("servo r:y"), std::string::npos);
+}
+
+TEST(Readiness, CellEndpointsLeaveTheObserversOut) {
+  auto all = cell_up();
+  all.push_back({"monitor", "r:camera/frame", 1});
+  all.push_back({"recorder", "r:y", 1});
+  const auto cell = cell_endpoints(all);
+  EXPECT_EQ(cell.size(), cell_up().size());
+  for (const auto& e : cell) EXPECT_TRUE(e.node != "monitor" && e.node != "recorder") << e.node;
+}
+
+}  // namespace
+}  // namespace tweezers::trials
