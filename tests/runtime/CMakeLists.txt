@@ -17,3 +17,6 @@ tweezers_add_test(NAME test_runtime_node_qos DDS SOURCES test_dds_threads.cpp te
   test_shared_memory_off.cpp
   test_writer_liveliness.cpp
   DEPS tweezers::runtime LABELS integration)
+# MANUAL_BY_TOPIC profiles in a process of their own (Fast DDS loads profiles once).
+tweezers_add_test(NAME test_runtime_liveliness_by_topic DDS SOURCES test_liveliness_by_topic.cpp
+  DEPS tweezers::runtime LABELS integration)

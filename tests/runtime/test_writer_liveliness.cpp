@@ -1,6 +1,9 @@
 // Writer::assert_liveliness keeps a writer of a manual-liveliness topic (vision/features)
 // alive for its readers while it publishes nothing; once it stops asserting, its readers
-// report it lost within the lease (500 ms in config/qos/tweezers.xml).
+// report it lost within the lease (500 ms in config/qos/tweezers.xml). The pair of tests
+// at the end differ only in the assertion (liveliness_pair.hpp): a writer that falls
+// silent after one sample is lost, one that asserts meanwhile is kept, so the second
+// could not pass if assert_liveliness() did nothing.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +12,7 @@
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "runtime/node.hpp"
+#include "tests/runtime/liveliness_pair.hpp"
 #include "tests/support/test_env.hpp"
 
 namespace rt = tweezers::runtime;
@@ -44,4 +48,16 @@ TEST(WriterLiveliness, AssertingWithoutWritingKeepsTheWriterAlive) {
   while (reader.health().liveliness_lost.load() == 0 && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(50ms);
   EXPECT_GE(reader.health().liveliness_lost.load(), 1U) << "a silent writer was never lost";
+}
+
+// The project's profile (MANUAL_BY_PARTICIPANT); test_liveliness_by_topic.cpp runs the
+// pair under MANUAL_BY_TOPIC.
+TEST(WriterLiveliness, AWriterThatNeverAssertsIsLost) {
+  EXPECT_GE(tweezers::test::liveliness_losses_after_one_sample("", {}, false), 1U)
+      << "a silent writer of a manual-liveliness topic stayed alive";
+}
+
+TEST(WriterLiveliness, AWriterThatAssertsIsKept) {
+  EXPECT_EQ(tweezers::test::liveliness_losses_after_one_sample("", {}, true), 0U)
+      << "lost although it asserted every 100 ms of a 500 ms lease";
 }
