@@ -16,7 +16,7 @@
 #include "tests/tracker/independent_frames.hpp"
 
 #ifdef TWEEZERS_HAVE_VISP
-#include "bench/tracker/visp_dot2.hpp"
+#include "bench/tracker/visp_dot2_loops.hpp"
 #endif
 
 namespace {
@@ -130,38 +130,23 @@ void BM_IndependentAcquisition(benchmark::State& state) {
 BENCHMARK(BM_IndependentAcquisition)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);
 
 #ifdef TWEEZERS_HAVE_VISP
-// vpDot2 on the same independent frames, grey levels [130, 255] as on the sim's frames
-// (the sphere's limb is ~140, the background ~92). Its centre of gravity against the
-// mid-exposure truth: it has no filter and no exposure model. It finds bright blobs only:
-// the tweezers' tip has no vpDot2 counterpart.
-bool visp_init(bench::VispDot2& dot, const testing_frames::IndependentFrame& fr) {
-  return dot.init(fr.pixels.data(), fr.width, fr.height, fr.target_mid.u, fr.target_mid.v, 130,
-                  255);
+// vpDot2 on the same independent frames. Its centre of gravity against the mid-exposure
+// truth: it has no filter and no exposure model. It finds bright blobs only: the
+// tweezers' tip has no vpDot2 counterpart.
+bench::Dot2Frame dot2_frame(const std::vector<testing_frames::IndependentFrame>& f, std::size_t i) {
+  const auto& fr = f[i % f.size()];
+  return {fr.pixels.data(), fr.width,         fr.height, fr.target_mid.u,
+          fr.target_mid.v,  i % f.size() == 0};  // played forward only: the track starts again on
+                                                 // frame 0
 }
 
 void BM_VispDot2IndependentTracking(benchmark::State& state) {
   const auto& f = independent(static_cast<int>(state.range(0)));
-  bench::VispDot2 dot;
-  if (!visp_init(dot, f[0])) {
-    state.SkipWithError("vpDot2 initTracking failed");
-    return;
-  }
   Errors target;
-  std::size_t i = 1;
-  int failures = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % f.size();
-    const auto& fr = f[k];
-    double u = 0, v = 0;
-    if (k != 0 && dot.track(fr.pixels.data(), fr.width, fr.height, u, v)) {
-      target.add(true, u - fr.target_mid.u, v - fr.target_mid.v);
-    } else {
-      if (k != 0) ++failures;
-      visp_init(dot, fr);
-    }
-  }
+  bench::dot2_tracking(
+      state, [&](std::size_t i) { return dot2_frame(f, i); },
+      [&](double du, double dv) { target.add(true, du, dv); });
   report(state, "target", target);
-  state.counters["failures"] = failures;
 }
 BENCHMARK(BM_VispDot2IndependentTracking)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);
 
@@ -169,19 +154,10 @@ BENCHMARK(BM_VispDot2IndependentTracking)->Arg(10)->Arg(15)->Unit(benchmark::kMi
 // first frame's dot as reference).
 void BM_VispDot2IndependentAcquisition(benchmark::State& state) {
   const auto& f = independent(static_cast<int>(state.range(0)));
-  bench::VispDot2 dot;
-  if (!visp_init(dot, f[0])) {
-    state.SkipWithError("vpDot2 initTracking failed");
-    return;
-  }
   Errors target;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& fr = f[i++ % f.size()];
-    double u = 0, v = 0;
-    const bool found = dot.search(fr.pixels.data(), fr.width, fr.height, u, v);
-    target.add(found, u - fr.target_mid.u, v - fr.target_mid.v);
-  }
+  bench::dot2_search(
+      state, [&](std::size_t i) { return dot2_frame(f, i); },
+      [&](bool found, double du, double dv) { target.add(found, du, dv); });
   report(state, "target", target);
 }
 BENCHMARK(BM_VispDot2IndependentAcquisition)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);

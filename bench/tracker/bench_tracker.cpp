@@ -16,7 +16,7 @@
 #include "bench/provenance_main.hpp"
 #include "bench/tracker/rms.hpp"
 #ifdef TWEEZERS_HAVE_VISP
-#include "bench/tracker/visp_dot2.hpp"
+#include "bench/tracker/visp_dot2_loops.hpp"
 #endif
 
 namespace {
@@ -198,30 +198,18 @@ void BM_TrackerRoiTargetOnly(benchmark::State& state) {
 BENCHMARK(BM_TrackerRoiTargetOnly)->Unit(benchmark::kMicrosecond);
 
 #ifdef TWEEZERS_HAVE_VISP
-// vpDot2 tracking the disc frame to frame (its own ROI logic), grey levels [130, 255]
-// (the tracker's threshold: background 90 + bright_delta 40).
+bench::Dot2Frame dot2_frame(const Frame& fr) {
+  return {fr.pixels.data(), 1280, 1024, fr.target_u, fr.target_v};
+}
+
+// vpDot2 tracking the disc frame to frame (its own ROI logic), played back and forth.
 void BM_VispDot2Tracking(benchmark::State& state) {
   const auto& f = frames();
-  bench::VispDot2 dot;
-  if (!dot.init(f[0].pixels.data(), 1280, 1024, f[0].target_u, f[0].target_v, 130, 255)) {
-    state.SkipWithError("vpDot2 initTracking failed");
-    return;
-  }
   Rms target;
-  std::size_t i = 1;
-  int failures = 0;
-  for (auto _ : state) {
-    const Frame& fr = f[ping_pong(i++, f.size())];
-    double u = 0, v = 0;
-    if (dot.track(fr.pixels.data(), 1280, 1024, u, v)) {
-      target.add(u - fr.target_u, v - fr.target_v);
-    } else {
-      ++failures;
-      dot.init(fr.pixels.data(), 1280, 1024, fr.target_u, fr.target_v, 130, 255);
-    }
-  }
+  bench::dot2_tracking(
+      state, [&](std::size_t i) { return dot2_frame(f[ping_pong(i, f.size())]); },
+      [&](double du, double dv) { target.add(du, dv); });
   state.counters["target_rms_px"] = target.value();
-  state.counters["failures"] = failures;
 }
 BENCHMARK(BM_VispDot2Tracking)->Unit(benchmark::kMicrosecond);
 
@@ -254,19 +242,12 @@ BENCHMARK(BM_TargetAcquisitionSizeMatched)->Unit(benchmark::kMicrosecond);
 // vpDot2 finding the disc over the whole frame (searchDotsInArea with a reference dot).
 void BM_VispDot2Acquisition(benchmark::State& state) {
   const auto& f = frames();
-  bench::VispDot2 dot;
-  if (!dot.init(f[0].pixels.data(), 1280, 1024, f[0].target_u, f[0].target_v, 130, 255)) {
-    state.SkipWithError("vpDot2 initTracking failed");
-    return;
-  }
   Rms target;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Frame& fr = f[i++ % f.size()];
-    double u = 0, v = 0;
-    if (dot.search(fr.pixels.data(), 1280, 1024, u, v))
-      target.add(u - fr.target_u, v - fr.target_v);
-  }
+  bench::dot2_search(
+      state, [&](std::size_t i) { return dot2_frame(f[i % f.size()]); },
+      [&](bool found, double du, double dv) {
+        if (found) target.add(du, dv);
+      });
   state.counters["target_rms_px"] = target.value();
   state.counters["found_frac"] =
       static_cast<double>(target.n) / static_cast<double>(state.iterations());
