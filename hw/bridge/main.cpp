@@ -52,6 +52,122 @@ std::string summary_json(const hw::safety::Supervisor& sup, const hw::link::Cont
   return j.str();
 }
 
+// One period of the bridge: the e-stops and commands that came, the controller's next
+// datagram, the joint state, the counters. Its scratch is allocated once, before the loop.
+class BridgeCycle {
+ public:
+  BridgeCycle(hw::safety::Supervisor& sup, hw::link::ControllerLink& link,
+              runtime::Reader<msgs::JointCommandPubSubType>& commands,
+              runtime::Reader<msgs::EStopPubSubType>& estops,
+              runtime::Writer<msgs::JointStatePubSubType>& states,
+              hw::bridge::BridgeCounters& counters, const hw::bridge::BridgeConfig& config,
+              common::Logger& log)
+      : sup_(sup),
+        link_(link),
+        commands_(commands),
+        estops_(estops),
+        states_(states),
+        counters_(counters),
+        config_(config),
+        log_(log),
+        reported_(sup.lifecycle()) {}
+
+  void step(std::uint64_t now) {
+    const int fresh = link_.receive(now);
+    note_command_writers(now);
+    take_estops();
+    take_commands(now);
+    if (link_.send(now)) {
+      const std::uint64_t src = link_.last_tick().source_seq;
+      if (src != 0 && src != applied_seq_ && src == accepted_seq_) {
+        applied_trace_ = accepted_trace_;
+        applied_trace_.applied_ns(link_.last_send_ns());
+        applied_seq_ = src;
+      }
+    }
+    if (fresh > 0) {
+      hw::bridge::to_joint_state(link_.state(), ++state_seq_, link_.state_rx_ns(), applied_trace_,
+                                 state_msg_);
+      states_.write(state_msg_);
+    }
+    counters_.update(sup_, link_);
+    report_lifecycle();
+  }
+
+ private:
+  // A command writer that matched (a servo started or restarted), and below the first
+  // command the bridge takes of each writer's incarnation, are logged with the
+  // period's CLOCK_MONOTONIC time, the clock commands are stamped on: so how soon the
+  // bridge follows a new servo can be told apart from how soon DDS discovery let it.
+  void note_command_writers(std::uint64_t now) {
+    const int matched = commands_.health().matched.load(std::memory_order_relaxed);
+    if (matched == command_writers_) return;
+    if (matched > command_writers_) {
+      log_.info("hand/joint_command: %d writers matched at t=%.6f s", matched,
+                static_cast<double>(now) / 1e9);
+    }
+    command_writers_ = matched;
+  }
+
+  void take_estops() {
+    while (estops_.take(estop_msg_)) {
+      if (estop_msg_.engage()) {
+        sup_.engage_estop();
+      } else {
+        sup_.rearm();
+      }
+    }
+  }
+
+  void take_commands(std::uint64_t now) {
+    while (commands_.take(cmd_msg_)) {
+      hw::bridge::to_command_input(cmd_msg_, input_);
+      if (input_.incarnation != heard_incarnation_) {
+        heard_incarnation_ = input_.incarnation;
+        log_.info("hand/joint_command: first command of incarnation %llu at t=%.6f s",
+                  static_cast<unsigned long long>(input_.incarnation),
+                  static_cast<double>(now) / 1e9);
+      }
+      if (sup_.submit(input_, now) == hw::safety::Event::kAccepted) {
+        accepted_trace_ = cmd_msg_.trace();
+        accepted_seq_ = input_.seq;
+      }
+    }
+  }
+
+  void report_lifecycle() {
+    if (sup_.lifecycle() == reported_) return;
+    reported_ = sup_.lifecycle();
+    if (reported_ == hw::safety::Lifecycle::kFault) {
+      log_.error("controller silent for %.0f ms: fault, holding, probing with backoff",
+                 static_cast<double>(config_.safety.reply_timeout_ns) / 1e6);
+    } else {
+      log_.info("lifecycle: %s", hw::safety::to_string(reported_));
+    }
+  }
+
+  hw::safety::Supervisor& sup_;
+  hw::link::ControllerLink& link_;
+  runtime::Reader<msgs::JointCommandPubSubType>& commands_;
+  runtime::Reader<msgs::EStopPubSubType>& estops_;
+  runtime::Writer<msgs::JointStatePubSubType>& states_;
+  hw::bridge::BridgeCounters& counters_;
+  const hw::bridge::BridgeConfig& config_;
+  common::Logger& log_;
+  msgs::JointCommand cmd_msg_;
+  msgs::EStop estop_msg_;
+  msgs::JointState state_msg_;
+  hw::safety::CommandInput input_;
+  msgs::Trace accepted_trace_;  // of the newest accepted command
+  std::uint64_t accepted_seq_ = 0;
+  msgs::Trace applied_trace_;  // of the command last sent to the controller
+  std::uint64_t applied_seq_ = 0;
+  std::uint64_t state_seq_ = 0;
+  hw::safety::Lifecycle reported_;
+  int command_writers_ = 0;
+  std::uint64_t heard_incarnation_ = 0;  // of the latest command taken, whatever its verdict
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -100,63 +216,12 @@ int main(int argc, char** argv) {
         hw::link::Endpoint::resolve(config.controller_host, config.controller_port).str().c_str(),
         sup.limits().joints.size(), sup.limits().model_hash, config.rate_hz);
 
-    // Per-period scratch, allocated once.
-    msgs::JointCommand cmd_msg;
-    msgs::EStop estop_msg;
-    msgs::JointState state_msg;
-    hw::safety::CommandInput input;
-    msgs::Trace accepted_trace;  // of the newest accepted command
-    std::uint64_t accepted_seq = 0;
-    msgs::Trace applied_trace;  // of the command last sent to the controller
-    std::uint64_t applied_seq = 0;
-    std::uint64_t state_seq = 0;
-    hw::safety::Lifecycle reported = sup.lifecycle();
-
+    BridgeCycle cycle(sup, link, commands, estops, states, counters, config, log);
     runtime::apply_realtime({.fifo_priority = config.fifo_priority,
                              .cpu = config.cpu,
                              .lock_memory = config.lock_memory},
                             log);
-    loop.run([&] { return !shutdown.requested(); },
-             [&](std::uint64_t now) {
-               const int fresh = link.receive(now);
-               while (estops.take(estop_msg)) {
-                 if (estop_msg.engage()) {
-                   sup.engage_estop();
-                 } else {
-                   sup.rearm();
-                 }
-               }
-               while (commands.take(cmd_msg)) {
-                 hw::bridge::to_command_input(cmd_msg, input);
-                 if (sup.submit(input, now) == hw::safety::Event::kAccepted) {
-                   accepted_trace = cmd_msg.trace();
-                   accepted_seq = input.seq;
-                 }
-               }
-               if (link.send(now)) {
-                 const std::uint64_t src = link.last_tick().source_seq;
-                 if (src != 0 && src != applied_seq && src == accepted_seq) {
-                   applied_trace = accepted_trace;
-                   applied_trace.applied_ns(link.last_send_ns());
-                   applied_seq = src;
-                 }
-               }
-               if (fresh > 0) {
-                 hw::bridge::to_joint_state(link.state(), ++state_seq, link.state_rx_ns(),
-                                            applied_trace, state_msg);
-                 states.write(state_msg);
-               }
-               counters.update(sup, link);
-               if (sup.lifecycle() != reported) {
-                 reported = sup.lifecycle();
-                 if (reported == hw::safety::Lifecycle::kFault) {
-                   log.error("controller silent for %.0f ms: fault, holding, probing with backoff",
-                             static_cast<double>(config.safety.reply_timeout_ns) / 1e6);
-                 } else {
-                   log.info("lifecycle: %s", hw::safety::to_string(reported));
-                 }
-               }
-             });
+    loop.run([&] { return !shutdown.requested(); }, [&](std::uint64_t now) { cycle.step(now); });
 
     // A last hold, so the controller does not wait for its watchdog.
     sup.deactivate();

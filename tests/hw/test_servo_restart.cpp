@@ -1,9 +1,10 @@
 // A servo killed (SIGKILL) and restarted by tweezers-launch, with the hardware bridge and
 // the controller emulator under the same launcher: the bridge holds once the old servo's
 // commands stop, follows the restarted servo (a new incarnation whose seq starts at 1
-// again) and the motor moves again within 50 ms of the new servo's first command; an
-// e-stop then holds it. The test stands in for the camera and tracker (vision/features at
-// 500 Hz, the target far from the tip, so the servo commands motion).
+// again) within 50 ms of receiving its first command, and the motor moves again within
+// 50 ms of the new servo's first command to move; an e-stop then holds it. The test
+// stands in for the camera and tracker (vision/features at 500 Hz, the target far from
+// the tip, so the servo commands motion).
 //
 // Prints the three safety figures of the bridge (joint states are stamped by the bridge,
 // commands by the servo, on one host's CLOCK_MONOTONIC):
@@ -15,10 +16,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <regex>
+#include <string>
 #include <thread>
 
 #include "common/clock.hpp"
@@ -78,7 +82,7 @@ std::string write_launch_file(const std::string& dir, int port) {
                       << "\n"
                          "    args: [--controller-port, '"
                       << p
-                      << "', --log-level, warn]\n"
+                      << "', --log-level, info]\n"
                          "    required: true\n"
                          "  - name: servo\n"
                          "    executable: tweezers-servo\n"
@@ -205,6 +209,119 @@ double ms(std::uint64_t from, std::uint64_t to) {
   return (static_cast<double>(to) - static_cast<double>(from)) / 1e6;
 }
 
+// The bridge's CLOCK_MONOTONIC time (the clock commands are stamped on) of the first
+// line of its log matching `what` ("writers matched", "first command of incarnation") after
+// after_ns, waiting 2 s for the launcher to pass the line on; 0 if none came.
+std::uint64_t bridge_logged_ns(const std::string& log_path, const std::string& what,
+                               std::uint64_t after_ns) {
+  const std::regex re("hand/joint_command: .*" + what + ".* t=([0-9.]+) s");
+  for (int look = 0; look < 40; ++look, std::this_thread::sleep_for(50ms)) {
+    std::ifstream in(log_path);
+    std::smatch m;
+    for (std::string line; std::getline(in, line);) {
+      if (!std::regex_search(line, m, re)) continue;
+      const auto t = static_cast<std::uint64_t>(std::stod(m[1]) * 1e9);
+      if (t > after_ns) return t;
+    }
+  }
+  return 0;
+}
+
+// The bridge's safety figures, printed and recorded (ms).
+struct Figures {
+  double to_hold, estop_to_hold, motion_cmd_to_motion, received_to_sent, match_to_sent,
+      first_cmd_to_sent, first_cmd_to_motion;
+};
+
+void print_figures(const Figures& f) {
+  std::printf(
+      "safety figures: last valid command -> hold %.2f ms; e-stop -> hold %.2f ms; new servo's "
+      "first motion command -> motion %.2f ms (its first command received by the bridge -> "
+      "sent on %.2f ms; the bridge's match of it -> sent on %.2f ms; its first command -> "
+      "sent on %.2f ms, -> motion %.2f ms, as it holds until it has joint states)\n",
+      f.to_hold, f.estop_to_hold, f.motion_cmd_to_motion, f.received_to_sent, f.match_to_sent,
+      f.first_cmd_to_sent, f.first_cmd_to_motion);
+  using ::testing::Test;
+  Test::RecordProperty("last_command_to_hold_ms", std::to_string(f.to_hold));
+  Test::RecordProperty("estop_to_hold_ms", std::to_string(f.estop_to_hold));
+  Test::RecordProperty("bridge_received_to_first_sent_ms", std::to_string(f.received_to_sent));
+  Test::RecordProperty("bridge_match_to_first_sent_ms", std::to_string(f.match_to_sent));
+  Test::RecordProperty("new_servo_motion_command_to_motion_ms",
+                       std::to_string(f.motion_cmd_to_motion));
+  Test::RecordProperty("new_servo_first_command_to_sent_ms", std::to_string(f.first_cmd_to_sent));
+}
+
+// The test's side of the cell: it watches commands and joint states, sends e-stops and
+// stands in for the camera and the tracker.
+struct TestSide {
+  explicit TestSide(int domain)
+      : node({.name = "servo-restart-test",
+              .domain_id = domain,
+              .qos_file = source_path("config/qos/tweezers.xml"),
+              .deadlines = {.camera_rate_hz = kCameraHz}},
+             log),
+        commands(node.make_reader<msgs::JointCommandPubSubType>(
+            tr::topics::kJointCommand, tr::Role::kCommand, {.deadline = 0ns, .depth = 4096})),
+        states(node.make_reader<msgs::JointStatePubSubType>(
+            tr::topics::kJointState, tr::Role::kState, {.deadline = 0ns, .depth = 4096})),
+        estop(node.make_writer<msgs::EStopPubSubType>(tr::topics::kEStop, tr::Role::kEvents)),
+        diag(node),
+        features(node) {}
+
+  // Every link up; then a re-arm with nothing latched, which does nothing but open the
+  // reliable e-stop channel, so the e-stop measures the bridge, not the first sample's
+  // discovery handshake.
+  bool up() {
+    EXPECT_TRUE(features.writer().wait_for_matched(1, 30s)) << "the servo did not come up";
+    EXPECT_TRUE(commands.wait_for_matched(1, 30s));
+    EXPECT_TRUE(states.wait_for_matched(1, 30s)) << "the bridge did not come up";
+    EXPECT_TRUE(estop.wait_for_matched(1, 30s));
+    msgs::EStop rearm;
+    rearm.engage(false);
+    rearm.source("test");
+    rearm.stamp_ns(monotonic_ns());
+    return !::testing::Test::HasFailure() && estop.write(rearm);
+  }
+
+  tweezers::common::Logger log{"test_servo_restart", tweezers::common::LogLevel::kWarn};
+  tr::Node node;
+  tr::Reader<msgs::JointCommandPubSubType> commands;
+  tr::Reader<msgs::JointStatePubSubType> states;
+  tr::Writer<msgs::EStopPubSubType> estop;
+  DiagnosticsProbe diag;
+  FeatureSource features;
+};
+
+// E-stop: the time until the bridge holds, whatever the servo keeps sending; and then no
+// motion under the latched e-stop.
+double estop_to_hold_ms(tr::Writer<msgs::EStopPubSubType>& estop, Watch& w) {
+  msgs::EStop e;
+  e.engage(true);
+  e.seq(1);
+  e.source("test");
+  e.reason("servo restart test");
+  const std::uint64_t estop_ns = monotonic_ns();
+  e.stamp_ns(estop_ns);
+  EXPECT_TRUE(estop.write(e));
+  EXPECT_TRUE(w.until(
+      [&](const msgs::JointState& s) { return s.stamp_ns() > estop_ns && !moving(s); }, 2s));
+  const double hold_ms = ms(estop_ns, w.last_state_ns);
+  EXPECT_FALSE(w.until([](const msgs::JointState& s) { return moving(s); }, 300ms))
+      << "the motor moved under a latched e-stop";
+  return hold_ms;
+}
+
+// The bridge saw one new incarnation and never ignored the new servo as out of order.
+void expect_one_new_incarnation(DiagnosticsProbe& diag) {
+  std::uint64_t incarnations = 0;
+  for (int i = 0; i < 40 && incarnations == 0; ++i) {
+    incarnations = diag.counter_or_zero("hw_bridge", "cmd_new_incarnation");
+    std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_EQ(incarnations, 1U);
+  EXPECT_EQ(diag.counter_or_zero("hw_bridge", "cmd_ignored_out_of_order"), 0U);
+}
+
 }  // namespace
 
 TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
@@ -220,32 +337,10 @@ TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
   ASSERT_GT(first_servo, 0) << "no servo in " << launch.path();
   const auto first_servo_seen = std::chrono::steady_clock::now();
 
-  tweezers::common::Logger log("test_servo_restart", tweezers::common::LogLevel::kWarn);
-  tr::Node node({.name = "servo-restart-test",
-                 .domain_id = domain,
-                 .qos_file = source_path("config/qos/tweezers.xml"),
-                 .deadlines = {.camera_rate_hz = kCameraHz}},
-                log);
-  auto commands = node.make_reader<msgs::JointCommandPubSubType>(
-      tr::topics::kJointCommand, tr::Role::kCommand, {.deadline = 0ns, .depth = 4096});
-  auto states = node.make_reader<msgs::JointStatePubSubType>(
-      tr::topics::kJointState, tr::Role::kState, {.deadline = 0ns, .depth = 4096});
-  auto estop = node.make_writer<msgs::EStopPubSubType>(tr::topics::kEStop, tr::Role::kEvents);
-  DiagnosticsProbe diag(node);
-  FeatureSource features(node);
-  ASSERT_TRUE(features.writer().wait_for_matched(1, 30s)) << "the servo did not come up";
-  ASSERT_TRUE(commands.wait_for_matched(1, 30s));
-  ASSERT_TRUE(states.wait_for_matched(1, 30s)) << "the bridge did not come up";
-  ASSERT_TRUE(estop.wait_for_matched(1, 30s));
-  // A re-arm with nothing latched does nothing; it opens the reliable e-stop channel, so the
-  // e-stop below measures the bridge, not the first sample's discovery handshake.
-  msgs::EStop rearm;
-  rearm.engage(false);
-  rearm.source("test");
-  rearm.stamp_ns(monotonic_ns());
-  ASSERT_TRUE(estop.write(rearm));
+  TestSide t(domain);
+  ASSERT_TRUE(t.up());
 
-  Watch w{commands, states};
+  Watch w{t.commands, t.states};
   ASSERT_TRUE(
       w.until([&](const msgs::JointState& s) { return moving(s) && w.incarnation != 0; }, 20s))
       << "the first servo never moved the motor; log: " << launch.path();
@@ -274,52 +369,32 @@ TEST(ServoRestart, MotorMovesAgainWithin50msOfTheNewServosFirstCommand) {
       << "the restarted servo never moved the motor; log: " << launch.path();
   ASSERT_GT(launch.pid_of("servo", 1s, 1), 0);
   // The new servo's first commands are holds until its joint-state reader matches the
-  // bridge's writer (it has no joint state to act on). The bridge follows the new
-  // incarnation once its own reader has matched the new writer: that match is discovery
-  // (the bridge talks by UDP only, the test's reader by shared memory too, so the test can
-  // see commands the bridge never got), hence the loose bound on the first one sent on.
-  // What the cell needs is the tight one: motion within 50 ms of the first command that
-  // asks to move.
+  // bridge's writer (it has no joint state to act on). The bridge must follow the new
+  // incarnation from the first of its commands it takes (logged, whatever the verdict):
+  // one goes on within 50 ms of it. Before that first command lies DDS discovery, which
+  // the bridge does not control: its reader matches the new writer (logged), but the
+  // writer must also match the reader, and the servo must have started commanding, before
+  // the bridge hears anything; on a loaded machine that took up to a few hundred ms more,
+  // so the bound is not taken from the match, which is printed.
   ASSERT_NE(w.first_applied_ns, 0U) << "the bridge never sent on the new servo's commands";
+  const std::uint64_t matched_ns = bridge_logged_ns(launch.path(), "writers matched", old_last_cmd);
+  const std::uint64_t followed_ns =
+      bridge_logged_ns(launch.path(), "first command of incarnation", old_last_cmd);
+  ASSERT_NE(followed_ns, 0U) << "the bridge logged no new incarnation; log: " << launch.path();
+  const double match_to_sent_ms = matched_ns ? ms(matched_ns, w.first_applied_ns) : -1.0;
+  const double followed_to_sent_ms = ms(followed_ns, w.first_applied_ns);
   const double first_cmd_sent_ms = ms(w.first_cmd_ns, w.first_applied_ns);
   const double first_cmd_to_motion_ms = ms(w.first_cmd_ns, w.last_state_ns);
   const double motion_cmd_to_motion_ms = ms(w.first_motion_cmd_ns, w.last_state_ns);
-  EXPECT_LE(first_cmd_sent_ms, 500.0) << "the new servo's commands were not followed";
+  EXPECT_LE(followed_to_sent_ms, 50.0)
+      << "the new servo's commands were not followed: its first received at " << followed_ns
+      << ", first sent on at " << w.first_applied_ns;
   EXPECT_LE(motion_cmd_to_motion_ms, 50.0)
       << "first velocity command of the new servo at " << w.first_motion_cmd_ns;
 
-  // E-stop: held within the bridge's next period, whatever the servo keeps sending.
-  msgs::EStop e;
-  e.engage(true);
-  e.seq(1);
-  e.source("test");
-  e.reason("servo restart test");
-  const std::uint64_t estop_ns = monotonic_ns();
-  e.stamp_ns(estop_ns);
-  ASSERT_TRUE(estop.write(e));
-  ASSERT_TRUE(w.until(
-      [&](const msgs::JointState& s) { return s.stamp_ns() > estop_ns && !moving(s); }, 2s));
-  const double estop_to_hold_ms = ms(estop_ns, w.last_state_ns);
-  ASSERT_FALSE(w.until([](const msgs::JointState& s) { return moving(s); }, 300ms))
-      << "the motor moved under a latched e-stop";
+  const double estop_hold_ms = estop_to_hold_ms(t.estop, w);
+  expect_one_new_incarnation(t.diag);
 
-  // The bridge saw one new incarnation and never ignored the new servo as out of order.
-  std::uint64_t incarnations = 0;
-  for (int i = 0; i < 40 && incarnations == 0; ++i) {
-    incarnations = diag.counter_or_zero("hw_bridge", "cmd_new_incarnation");
-    std::this_thread::sleep_for(100ms);
-  }
-  EXPECT_EQ(incarnations, 1U);
-  EXPECT_EQ(diag.counter_or_zero("hw_bridge", "cmd_ignored_out_of_order"), 0U);
-
-  std::printf(
-      "safety figures: last valid command -> hold %.2f ms; e-stop -> hold %.2f ms; new servo's "
-      "first motion command -> motion %.2f ms (its first command -> sent on by the bridge %.2f "
-      "ms; -> motion %.2f ms, as it holds until it has joint states)\n",
-      to_hold_ms, estop_to_hold_ms, motion_cmd_to_motion_ms, first_cmd_sent_ms,
-      first_cmd_to_motion_ms);
-  RecordProperty("last_command_to_hold_ms", std::to_string(to_hold_ms));
-  RecordProperty("estop_to_hold_ms", std::to_string(estop_to_hold_ms));
-  RecordProperty("new_servo_motion_command_to_motion_ms", std::to_string(motion_cmd_to_motion_ms));
-  RecordProperty("new_servo_first_command_to_sent_ms", std::to_string(first_cmd_sent_ms));
+  print_figures({to_hold_ms, estop_hold_ms, motion_cmd_to_motion_ms, followed_to_sent_ms,
+                 match_to_sent_ms, first_cmd_sent_ms, first_cmd_to_motion_ms});
 }
