@@ -45,7 +45,7 @@ class Writer {
     } catch (...) {
       // The shared-memory transport throws when a reader's process died holding its
       // port's lock (boost::interprocess "mutex timeout"): that reader is lost, not the
-      // writer's process (a SIGKILLed servo used to abort the bridge here).
+      // writer's process (uncaught, a SIGKILLed servo would abort the bridge here).
       return false;
     }
     if (ok) health_->samples.fetch_add(1, std::memory_order_relaxed);

@@ -1,6 +1,6 @@
 // Tracker speed and accuracy on the independent frames (tests/tracker/independent_frames:
 // not the sim's renderer), side by side with ViSP's vpDot2 on the same frames when ViSP is
-// available: the figures bench/README.md compares with the targets. Part of
+// available: the figures bench/README.md compares with the tracker's targets. Part of
 // bench_tracker (its main is in bench_tracker.cpp).
 #include <benchmark/benchmark.h>
 

@@ -43,8 +43,8 @@ limits:
   # moment it causes (model::passive_joint_load) stays within this share of mu_rs F_n
   # at the commanded grip; the rest covers the actuators' lag and the neglected terms.
   # The sim's first-order actuators (3 ms) reach ~1.4x the mean acceleration right after
-  # each 2 ms command step: at 0.8 the passive joint slipped in ~30 % of approach frames,
-  # at 0.65 in 4 % (plane) / 13 % (upward), at 0.55 in ~1 % but slower (fewer grasps).
+  # each 2 ms command step: a larger share lets the passive joint slip in many approach
+  # frames, a smaller one slows the approach (fewer grasps); 0.65 keeps slips rare.
   grip_moment_fraction: 0.65
 
 freshness:                    # each at most 5 frame periods (refused at start-up)

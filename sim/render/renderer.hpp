@@ -35,7 +35,7 @@ class Renderer {
   explicit Renderer(const SensorConfig& sensor);  // throws RenderError
 
   // Another noise level on the same sensor (a trial's draw): rescales the noise table,
-  // ~0.1 ms instead of the ~2.5 ms of building a renderer. Throws RenderError outside
+  // far cheaper than building a renderer. Throws RenderError outside
   // [0, 50] grey levels.
   void set_noise_sigma(double sigma);
 

@@ -85,7 +85,7 @@ TEST(Clock, BothClocksAdvanceAndSleepAbsolutely) {
     EXPECT_GE(t1, deadline);                // never woken early
     EXPECT_LT(t1 - t0, 10'000'000'000ULL);  // and it did wake (loose: a loaded machine)
   }
-  // TAI is REALTIME plus a small offset (0 without PTP, 37 s in 2026 with it): far from
+  // TAI is REALTIME plus a small offset (0 without PTP, 37 s with it): far from
   // CLOCK_MONOTONIC's seconds since boot, which is the point of choosing it across hosts.
   timespec rt{};
   clock_gettime(CLOCK_REALTIME, &rt);

@@ -24,7 +24,7 @@ TEST(Stats, NearestRankPercentiles) {
 }
 
 TEST(Json, DoublesGoThroughAndBackUnchanged) {
-  // Values %.10g used to cut: more than ten significant digits, tiny, huge, negative.
+  // Values a %.10g format would cut: more than ten significant digits, tiny, huge, negative.
   const double values[] = {0.1,     1.0 / 3.0, 123456.78901234567, 1e-300, 6.02214076e23,
                            -2.5e-7, 1e308,     4.9e-324,           0.0,    -1.7976931348623157e308};
   for (const double d : values) {

@@ -74,8 +74,8 @@ TEST(Pipeline, ReportGivesRestartCountsTimesAndTheTrialsThatOverlapped) {
   ASSERT_GT(monitor, 0);
   // A death within startup_s (1 s in sim.yaml) would be a failed start, stopping everything.
   // The kill comes 1.5 s after the monitor's start: the run must outlast it by far (a
-  // plane_slide trial takes ~70 ms in lockstep, so 12 trials could end before the kill;
-  // 40 last ~3 s, the restart 0.5 s after the kill comes well within them).
+  // plane_slide trial is short in lockstep, so 12 trials could end before the kill; 40
+  // last seconds, and the restart 0.5 s after the kill comes well within them).
   while (static_cast<double>(tweezers::common::monotonic_ns()) / 1e9 < started_at + 1.5) {
     std::this_thread::sleep_for(50ms);
   }

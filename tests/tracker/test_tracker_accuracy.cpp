@@ -1,4 +1,4 @@
-// Sub-pixel accuracy on rendered frames with sensor noise: the figures are
+// Sub-pixel accuracy on rendered frames with sensor noise: the tracker's targets are
 // target < 0.1 px RMS and tip < 0.5 px RMS at noise sigma 2.
 #include <gtest/gtest.h>
 

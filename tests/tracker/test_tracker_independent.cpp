@@ -22,7 +22,7 @@ constexpr double kTargetRms = 0.05;  // px, published
 constexpr double kTipRms = 0.3;
 constexpr double kMaxError = 1.0;  // no valid feature farther off
 
-// The issue's scene: a disc of 9-13 px radius at ~10 px/frame on a parabola
+// The reference scene: a disc of 9-13 px radius at ~10 px/frame on a parabola
 // (0.1 px/frame^2), the tweezers from the right, their tip 25 px beside it, wobbling.
 SequenceConfig issue_scene(double radius = 11.0, std::uint64_t seed = 1) {
   SequenceConfig c;

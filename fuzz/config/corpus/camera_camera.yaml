@@ -1,4 +1,4 @@
-# The side camera of docs/frames.md (issue 3), read by model::Camera::from_yaml_file.
+# The side camera of docs/frames.md, read by model::Camera::from_yaml_file.
 # Basler A504k as in the paper (Sec. IV-A): 1280 x 1024 mono8.
 width: 1280
 height: 1024

@@ -1,4 +1,4 @@
-# Fingertip skin, friction and tweezers spring (issue 3), read by
+# Fingertip skin, friction and tweezers spring, read by
 # model::grip_model_from_yaml_file. Masses and geometry are in hand.urdf.
 skin:
   # Silicone rubber of hardness 30 (the paper's softer finger, Sec. IV-B; we read its
@@ -17,9 +17,9 @@ spring:
   # The squeeze at the grip [N] below which the tips stay fully open. The grip that holds
   # the tweezers in soft-finger contact also fights the spring, so the spring sets how
   # hard the hand may accelerate in the air: the 12 g tool's weight alone takes ~3 N mm
-  # of the moment about the passive joint, and at the first guess of 4 N (air grip
-  # ~3.6 N, held moment ~5 N mm) almost nothing was left for the hand's motion (the
-  # servo, limited to what the grip holds, could not reach the grain within 200 ms).
+  # of the moment about the passive joint, and at 4 N (air grip ~3.6 N, held moment
+  # ~5 N mm) almost nothing is left for the hand's motion (the servo, limited to what
+  # the grip holds, cannot reach the grain within 200 ms).
   # 7 N is a stiff pair of precision tweezers (a few N to start closing, like common
   # steel tweezers squeezed at the grip, 30 mm from the rear end) [assumption]: at the
   # air grip (~6.6 N) the skin holds ~12 N mm, ~2.5 times the weight's share.

@@ -9,7 +9,7 @@
 case: plane
 duration_s: 0.8    # hard stop of a trial; the window decides long before
 window_s: 0.2      # paper Sec. IV-C: grasp within 200 ms of the vision sensor seeing it
-hold_s: 0.1        # issue 4: held and moving with the tips for 100 ms = grasped
+hold_s: 0.1        # held and moving with the tips for 100 ms = grasped
 target:
   radius: 0.005          # paper Sec. IV-B
   density: 1050          # polystyrene (assumption: "plastic sphere")

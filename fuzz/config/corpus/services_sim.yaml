@@ -16,7 +16,7 @@ world:
   # Thumbs' squeeze rate [N/s]: the fingers' full 12 N output in 40 ms (they close 180 deg
   # in 0.1 s, Sec. IV-A) [assumption]; the 3.75 N of spring travel closes the tips in
   # ~13 ms, and the plane's air-to-point grip change (~4 N) fits between frames of the
-  # descent. The first guess, 80 N/s, took ~60 ms to close, beyond the servo's 50 ms.
+  # descent. A rate much lower would take longer to close than the servo's 50 ms.
   squeeze_rate: 300.0
   table_stiffness: 3000.0         # tip-table penalty contact [N/m]
   table_damping: 4.0              # ~critical for the tweezers swinging on the table [N s/m]
