@@ -103,6 +103,18 @@ int joints(const model::RobotModel& robot, bool json) {
   return 0;
 }
 
+// A matrix as an array of its rows.
+template <class Matrix>
+void matrix_json(JsonWriter& j, const char* key, const Matrix& m) {
+  j.key(key).begin_array();
+  for (int r = 0; r < m.rows(); ++r) {
+    j.begin_array();
+    for (int c = 0; c < m.cols(); ++c) j.value(m(r, c));
+    j.end_array();
+  }
+  j.end_array();
+}
+
 int fk_or_jacobian(const Cli& cli, const model::RobotModel& robot, bool jacobian) {
   const Eigen::VectorXd q = read_q(cli, robot);
   model::PassiveState passive;
@@ -135,28 +147,12 @@ int fk_or_jacobian(const Cli& cli, const model::RobotModel& robot, bool jacobian
     j.key("within_limits").value(robot.within_limits(q));
     j.key("position").array(std::vector<double>{p.x(), p.y(), p.z()});
     j.key("quaternion_wxyz").array(std::vector<double>{rot.w(), rot.x(), rot.y(), rot.z()});
-    if (jacobian) {
-      j.key("jacobian").begin_array();
-      for (int r = 0; r < 3; ++r) {
-        j.begin_array();
-        for (int c = 0; c < jp.cols(); ++c) j.value(jp(r, c));
-        j.end_array();
-      }
-      j.end_array();
-    }
+    if (jacobian) matrix_json(j, "jacobian", jp);
     if (camera) {
       j.key("projected").value(projected);
       j.key("uv").array(std::vector<double>{uv.x(), uv.y()});
       j.key("in_view").value(projected && camera->in_view(uv));
-      if (jacobian) {
-        j.key("image_jacobian").begin_array();
-        for (int r = 0; r < 2; ++r) {
-          j.begin_array();
-          for (int c = 0; c < ji.cols(); ++c) j.value(ji(r, c));
-          j.end_array();
-        }
-        j.end_array();
-      }
+      if (jacobian) matrix_json(j, "image_jacobian", ji);
     }
     j.end_object();
     std::puts(j.str().c_str());

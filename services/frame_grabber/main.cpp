@@ -16,15 +16,15 @@
 #include "common/log.hpp"
 #include "common/run_main.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "runtime/node.hpp"
+#include "runtime/options.hpp"
+#include "runtime/role.hpp"
+#include "runtime/shutdown.hpp"
 #include "services/frame_grabber/aravis_factory.hpp"
 #include "services/frame_grabber/config.hpp"
 #include "services/frame_grabber/grab_stats.hpp"
 #include "services/frame_grabber/publisher.hpp"
 #include "services/frame_grabber/source_health.hpp"
-#include "runtime/node.hpp"
-#include "runtime/options.hpp"
-#include "runtime/role.hpp"
-#include "runtime/shutdown.hpp"
 
 using namespace tweezers;
 
@@ -94,7 +94,19 @@ struct Loop {
   frame_grabber::GrabStats* stats;
 
   int run();
+  // A camera fault raised or cleared: said now, not at the next periodic sample.
+  void report_health(frame_grabber::SourceHealthCounters& health);
 };
+
+void Loop::report_health(frame_grabber::SourceHealthCounters& health) {
+  if (!health.update()) return;
+  node.publish_diagnostics();
+  if (health.fault()) {
+    node.log().error("camera fault: %s", source.error().c_str());
+  } else {
+    node.log().info("camera frames again: %s", source.describe().c_str());
+  }
+}
 
 int Loop::run() {
   common::Logger& log = node.log();
@@ -154,14 +166,7 @@ int Loop::run() {
         log.warn("%s", source.error().c_str());
       }
     }
-    if (health && health->update()) {
-      // Raised or cleared: said now, not at the next periodic sample.
-      node.publish_diagnostics();
-      if (health->fault())
-        log.error("camera fault: %s", source.error().c_str());
-      else
-        log.info("camera frames again: %s", source.describe().c_str());
-    }
+    if (health) report_health(*health);
     if (paced) {
       const auto o = clock.finish(common::monotonic_ns());
       if (o.late) late.add();

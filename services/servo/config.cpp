@@ -52,14 +52,8 @@ void check_freshness(const ConfigMap& root, const ConfigMap& fr, double rate_hz)
   }
 }
 
-}  // namespace
-
-ServoConfig load_servo_config(const ConfigMap& root) {
-  ServoConfig c;
-  c.source = root.file();
-  const double rate = root.number("frame_rate_hz", {.min = 1.0, .max = 100000.0});
-  c.frame_period_s = 1.0 / rate;
-
+// The model files, the control law and the joints it moves, and the limits on them.
+void read_law(const ConfigMap& root, ServoConfig& c) {
   const ConfigMap model = root.map("model");
   c.urdf_path = resolve(model, "urdf");
   c.camera_path = resolve(model, "camera");
@@ -93,12 +87,10 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.speed_fraction = lim.number("speed_fraction", kFraction);
   c.accel_time_s = lim.number("accel_time_s", kPositive);
   c.grip_moment_fraction = lim.number("grip_moment_fraction", kFraction);
+}
 
-  const ConfigMap fr = root.map("freshness");
-  c.freshness.max_feature_age_ns = ms_to_ns(fr.number("max_feature_age_ms", kPositive));
-  c.freshness.max_joint_age_ns = ms_to_ns(fr.number("max_joint_age_ms", kPositive));
-  check_freshness(root, fr, rate);
-
+// How the servo picks its strategy, and the plane strategy's gains and geometry.
+void read_strategy(const ConfigMap& root, ServoConfig& c) {
   const ConfigMap st = root.map("strategy");
   c.strategy_table_clearance_m = st.number("table_clearance_m", kNonNegative);
   c.strategy.fixed = parse_strategy(st.choice("mode", {"auto", "plane", "upward", "downward"}));
@@ -122,8 +114,10 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.plane_below_centre_m = pl.number("below_centre_m", {.min = 0.0, .max = 0.05});
   c.plane_jaw_reach_m = pl.number("jaw_reach_m", {.min = 0.0, .max = 0.1});
   c.rate.smoothing = pl.number("smoothing", kFraction);
+}
 
-  const ConfigMap dn = root.map("downward");
+// The downward strategy's interception.
+void read_downward(const ConfigMap& dn, ServoConfig& c) {
   c.downward_closing_s = dn.number("closing_time_s", kNonNegative);
   c.downward_k_min = dn.number("k_min", kPositive);
   c.downward_k_max = dn.number("k_max", kPositive);
@@ -136,7 +130,10 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.downward_grain_diameter = dn.number("grain_diameter_m", kPositive);
   c.downward_jaw_point_m = dn.number("jaw_point_m", kNonNegative);
   c.downward_close_within_px = dn.number("close_within_px", kPositive);
+}
 
+// When a grasp closes, holds or gives up, and how hard the grip squeezes.
+void read_grasp(const ConfigMap& root, ServoConfig& c) {
   const ConfigMap gr = root.map("grasp");
   c.grasp.timeout_s = gr.number("timeout_s", kPositive);
   c.grasp.lost_s = gr.number("lost_s", kPositive);
@@ -147,16 +144,33 @@ ServoConfig load_servo_config(const ConfigMap& root) {
   c.grasp.min_hold_gap = gr.number("min_hold_gap_m", kNonNegative);
   c.grasp.verify_time_s = gr.number("verify_time_s", kNonNegative);
   c.grasp.hold_px = gr.number("hold_px", kPositive);
-  if (c.downward_closing_s >= c.grasp.timeout_s) {
-    dn.fail("closing_time_s", "must be shorter than grasp.timeout_s");
-  }
 
   const ConfigMap gp = root.map("grip");
   c.grip.air_accel = gp.number("air_accel_m_s2", kNonNegative);
   c.grip.plane_accel = gp.number("plane_accel_m_s2", kNonNegative);
   c.grip.touch_force = gp.number("touch_force_n", kPositive);
   c.grip.margin = gp.number("margin", {.min = 0.0, .max = 1.0, .max_exclusive = true});
+}
 
+}  // namespace
+
+ServoConfig load_servo_config(const ConfigMap& root) {
+  ServoConfig c;
+  c.source = root.file();
+  const double rate = root.number("frame_rate_hz", {.min = 1.0, .max = 100000.0});
+  c.frame_period_s = 1.0 / rate;
+  read_law(root, c);
+  const ConfigMap fr = root.map("freshness");
+  c.freshness.max_feature_age_ns = ms_to_ns(fr.number("max_feature_age_ms", kPositive));
+  c.freshness.max_joint_age_ns = ms_to_ns(fr.number("max_joint_age_ms", kPositive));
+  check_freshness(root, fr, rate);
+  read_strategy(root, c);
+  const ConfigMap dn = root.map("downward");
+  read_downward(dn, c);
+  read_grasp(root, c);
+  if (c.downward_closing_s >= c.grasp.timeout_s) {
+    dn.fail("closing_time_s", "must be shorter than grasp.timeout_s");
+  }
   c.contact_angle_tol = root.map("contact").number("angle_tol_rad", kPositive);
   root.finish();
   return c;
