@@ -1,7 +1,7 @@
 # The frame renderer: plain scene in, mono8 pixels out. No DDS, so the sim node, the
 # tracker's tests and the benchmarks all link it directly.
 tweezers_add_library(NAME sim_render
-  SOURCES coverage.cpp noise_table.cpp renderer.cpp image_io.cpp
+  SOURCES coverage.cpp noise_table.cpp renderer.cpp renderer_prepare.cpp scene_check.cpp image_io.cpp
   PRIVATE_DEPS opencv_core opencv_imgcodecs)
 
 # World state -> Scene through model::Camera, for the sim; separate so that linking the

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <sstream>
-#include <string_view>
 
 namespace tweezers::sim_render {
 namespace {
@@ -13,40 +11,6 @@ namespace {
 // Half the diagonal of a unit pixel: farther than this from an edge, a pixel is fully in
 // or fully out of a disc.
 constexpr double kHalfDiagonal = 0.70710678118654752 + 1e-9;
-// Coordinates beyond this are surely a bug upstream, and would overflow column indices.
-constexpr double kMaxCoordinate = 1e6;
-constexpr double kMaxSpeed = 1e7;  // px/s
-
-// Field names are string_views so that checking a good scene allocates nothing; the
-// message is only built for a bad one.
-std::string describe(std::string_view field, double value, std::string_view rule) {
-  std::ostringstream s;
-  s << field << " = " << value << ": " << rule;
-  return s.str();
-}
-
-bool in_range(double x, double lo, double hi) {
-  return std::isfinite(x) && x >= lo && x <= hi;
-}
-
-std::string check_coordinate(std::string_view field, double x) {
-  if (!in_range(x, -kMaxCoordinate, kMaxCoordinate)) {
-    return describe(field, x, "must be a finite pixel coordinate within +-1e6");
-  }
-  return {};
-}
-
-std::string check_speed(std::string_view field, double x) {
-  if (!in_range(x, -kMaxSpeed, kMaxSpeed)) {
-    return describe(field, x, "must be a finite image velocity within +-1e7 px/s");
-  }
-  return {};
-}
-
-std::string check_grey(std::string_view field, double x) {
-  if (!in_range(x, 0.0, 255.0)) return describe(field, x, "must be a grey level in [0, 255]");
-  return {};
-}
 
 // Pixel columns whose squares can meet the extent [x_min, x_max] (pixel i spans
 // [i - 0.5, i + 0.5]), clipped to [lo, hi).
@@ -58,125 +22,6 @@ void columns(double x_min, double x_max, int lo, int hi, int& first, int& end) {
 }
 
 }  // namespace
-
-std::string check_sensor(const SensorConfig& s) {
-  if (s.width < 1 || s.width > kMaxWidth) {
-    return describe("sensor.width", s.width, "must be 1.." + std::to_string(kMaxWidth) + " px");
-  }
-  if (s.height < 1 || s.height > kMaxHeight) {
-    return describe("sensor.height", s.height, "must be 1.." + std::to_string(kMaxHeight) + " px");
-  }
-  if (!in_range(s.noise_sigma, 0.0, 50.0)) {
-    return describe("sensor.noise_sigma", s.noise_sigma, "must be in [0, 50] grey levels");
-  }
-  if (!in_range(s.blur_step_px, 0.01, 10.0)) {
-    return describe("sensor.blur_step_px", s.blur_step_px, "must be in [0.01, 10] px");
-  }
-  return {};
-}
-
-bool tweezers_outline(const Tweezers& tw, Point tip, Point grip, ConvexPolygon& out) {
-  const double dx = tip.x - grip.x;
-  const double dy = tip.y - grip.y;
-  const double length = std::hypot(dx, dy);
-  if (!(length > tw.point_length)) return false;
-  const double ax = dx / length;
-  const double ay = dy / length;
-  const double nx = -ay;
-  const double ny = ax;
-  const Point shoulder{tip.x - ax * tw.point_length, tip.y - ay * tw.point_length};
-  const Point v[5] = {
-      {grip.x + nx * tw.grip_half_width, grip.y + ny * tw.grip_half_width},
-      {shoulder.x + nx * tw.tip_half_width, shoulder.y + ny * tw.tip_half_width},
-      tip,
-      {shoulder.x - nx * tw.tip_half_width, shoulder.y - ny * tw.tip_half_width},
-      {grip.x - nx * tw.grip_half_width, grip.y - ny * tw.grip_half_width},
-  };
-  return make_convex_polygon(v, 5, out);
-}
-
-std::string check_scene(const Scene& sc, const SensorConfig& sensor) {
-  const Roi& r = sc.roi;
-  if (r.width < 1 || r.height < 1 || r.x < 0 || r.y < 0 || r.x > sensor.width - r.width ||
-      r.y > sensor.height - r.height) {
-    std::ostringstream s;
-    s << "scene.roi = " << r.width << "x" << r.height << " at (" << r.x << ", " << r.y
-      << "): must be non-empty and inside the " << sensor.width << "x" << sensor.height
-      << " sensor";
-    return s.str();
-  }
-  if (!in_range(sc.exposure_s, 0.0, 0.1)) {
-    return describe("scene.exposure_s", sc.exposure_s, "must be in [0, 0.1] s");
-  }
-  std::string e;
-  if (sc.table.enabled) {
-    if (!(e = check_coordinate("scene.table.u0", sc.table.u0)).empty()) return e;
-    if (!(e = check_coordinate("scene.table.v0", sc.table.v0)).empty()) return e;
-    if (!(e = check_coordinate("scene.table.u1", sc.table.u1)).empty()) return e;
-    if (!(e = check_coordinate("scene.table.v1", sc.table.v1)).empty()) return e;
-
-    if (!(std::abs(sc.table.u1 - sc.table.u0) > 1e-6)) {
-      return describe("scene.table.u1", sc.table.u1,
-                      "must differ from u0 (the edge is a "
-                      "line across the image, not vertical)");
-    }
-  }
-  if (sc.disc.enabled) {
-    const Disc& d = sc.disc;
-    if (!(e = check_coordinate("scene.disc.u", d.u)).empty()) return e;
-    if (!(e = check_coordinate("scene.disc.v", d.v)).empty()) return e;
-    if (!in_range(d.radius, 0.5, 200.0)) {
-      return describe("scene.disc.radius", d.radius, "must be in [0.5, 200] px");
-    }
-    if (!(e = check_speed("scene.disc.du", d.du)).empty()) return e;
-    if (!(e = check_speed("scene.disc.dv", d.dv)).empty()) return e;
-    if (!(e = check_grey("scene.disc.lit_grey", d.lit_grey)).empty()) return e;
-    if (!(e = check_grey("scene.disc.shadow_grey", d.shadow_grey)).empty()) return e;
-    const double norm =
-        std::sqrt(d.light_x * d.light_x + d.light_y * d.light_y + d.light_z * d.light_z);
-    if (!std::isfinite(norm) || norm < 1e-9) {
-      return describe("scene.disc.light", norm, "the light direction must be finite, non-zero");
-    }
-  }
-  if (sc.tweezers.enabled) {
-    const Tweezers& t = sc.tweezers;
-    if (!(e = check_coordinate("scene.tweezers.tip_u", t.tip_u)).empty()) return e;
-    if (!(e = check_coordinate("scene.tweezers.tip_v", t.tip_v)).empty()) return e;
-    if (!(e = check_coordinate("scene.tweezers.grip_u", t.grip_u)).empty()) return e;
-    if (!(e = check_coordinate("scene.tweezers.grip_v", t.grip_v)).empty()) return e;
-    if (!(e = check_speed("scene.tweezers.tip_du", t.tip_du)).empty()) return e;
-    if (!(e = check_speed("scene.tweezers.tip_dv", t.tip_dv)).empty()) return e;
-    if (!(e = check_speed("scene.tweezers.grip_du", t.grip_du)).empty()) return e;
-    if (!(e = check_speed("scene.tweezers.grip_dv", t.grip_dv)).empty()) return e;
-    if (!in_range(t.grip_half_width, 0.01, 1000.0)) {
-      return describe("scene.tweezers.grip_half_width", t.grip_half_width,
-                      "must be in [0.01, 1000] px");
-    }
-    if (!in_range(t.tip_half_width, 0.01, 1000.0)) {
-      return describe("scene.tweezers.tip_half_width", t.tip_half_width,
-                      "must be in [0.01, 1000] px");
-    }
-    if (!in_range(t.point_length, 0.01, 1000.0)) {
-      return describe("scene.tweezers.point_length", t.point_length,
-                      "must be in [0.01, 1000] px (a pointed tip, so the tip is the "
-                      "silhouette's extreme point)");
-    }
-    if (!(e = check_grey("scene.tweezers.grey", t.grey)).empty()) return e;
-    const double length = std::hypot(t.tip_u - t.grip_u, t.tip_v - t.grip_v);
-    if (!(length > t.point_length)) {
-      return describe("scene.tweezers", length,
-                      "tip-to-grip length must exceed point_length (" +
-                          std::to_string(t.point_length) + " px)");
-    }
-    ConvexPolygon poly;
-    if (!tweezers_outline(t, {t.tip_u, t.tip_v}, {t.grip_u, t.grip_v}, poly)) {
-      return describe("scene.tweezers.tip_half_width", t.tip_half_width,
-                      "the outline is not convex: the point flares out (make point_length "
-                      "shorter or tip_half_width closer to grip_half_width)");
-    }
-  }
-  return {};
-}
 
 Renderer::Renderer(const SensorConfig& sensor)
     : sensor_(sensor),
@@ -198,77 +43,6 @@ void Renderer::set_noise_sigma(double sigma) {
   noise_.set_sigma(sigma);
   noise_.fill_flat(sensor_.background_grey, background_row_);
   noise_.fill_flat(sensor_.table_grey, table_row_);
-}
-
-void Renderer::prepare(const Scene& sc) {
-  const double t_exp = sc.exposure_s;
-  // Each layer gets as many samples as its own travel needs: a still hand costs one
-  // tweezers sample however fast the grain is, and the other way round.
-  const auto samples_for = [&](double speed) {
-    return std::clamp(static_cast<int>(std::ceil(speed * t_exp / sensor_.blur_step_px)), 1,
-                      kMaxBlurSamples);
-  };
-  disc_samples_ = sc.disc.enabled ? samples_for(std::hypot(sc.disc.du, sc.disc.dv)) : 1;
-  tweezers_samples_ =
-      sc.tweezers.enabled
-          ? samples_for(std::max(std::hypot(sc.tweezers.tip_du, sc.tweezers.tip_dv),
-                                 std::hypot(sc.tweezers.grip_du, sc.tweezers.grip_dv)))
-          : 1;
-  roi_lo_ = sc.roi.x;
-  roi_hi_ = sc.roi.x + sc.roi.width;
-
-  // Midpoints of equal sub-intervals: for linear motion the average position is the
-  // mid-exposure one, so the blurred centroid is not biased.
-  if (sc.disc.enabled) {
-    for (int k = 0; k < disc_samples_; ++k) {
-      const double t = t_exp * (k + 0.5) / disc_samples_;
-      disc_[static_cast<std::size_t>(k)] = {sc.disc.u + sc.disc.du * t, sc.disc.v + sc.disc.dv * t};
-    }
-  }
-  if (sc.tweezers.enabled) {
-    const Tweezers& tw = sc.tweezers;
-    for (int k = 0; k < tweezers_samples_; ++k) {
-      const double t = t_exp * (k + 0.5) / tweezers_samples_;
-      const auto i = static_cast<std::size_t>(k);
-      const Point tip{tw.tip_u + tw.tip_du * t, tw.tip_v + tw.tip_dv * t};
-      const Point grip{tw.grip_u + tw.grip_du * t, tw.grip_v + tw.grip_dv * t};
-      if (!tweezers_outline(tw, tip, grip, tweezers_[i])) {
-        throw RenderError(
-            "scene.tweezers: the outline is not convex (or shorter than "
-            "point_length) at blur sample " +
-            std::to_string(k) + " of " + std::to_string(tweezers_samples_) +
-            ": the tip and grip velocities fold it during the exposure");
-      }
-      const ConvexPolygon& poly = tweezers_[i];
-      tweezers_top_[i] = std::numeric_limits<double>::infinity();
-      tweezers_bottom_[i] = -std::numeric_limits<double>::infinity();
-      for (int j = 0; j < poly.count; ++j) {
-        const Point& p = poly.vertex[static_cast<std::size_t>(j)];
-        tweezers_top_[i] = std::min(tweezers_top_[i], p.y);
-        tweezers_bottom_[i] = std::max(tweezers_bottom_[i], p.y);
-      }
-    }
-  }
-  tweezers_top_all_ = *std::min_element(tweezers_top_, tweezers_top_ + tweezers_samples_);
-  tweezers_bottom_all_ = *std::max_element(tweezers_bottom_, tweezers_bottom_ + tweezers_samples_);
-  if (sc.disc.enabled) {
-    disc_radius_ = sc.disc.radius;
-    const double v_end = sc.disc.v + sc.disc.dv * t_exp;
-    disc_top_ = std::min(sc.disc.v, v_end) - sc.disc.radius;
-    disc_bottom_ = std::max(sc.disc.v, v_end) + sc.disc.radius;
-    const double n =
-        std::sqrt(sc.disc.light_x * sc.disc.light_x + sc.disc.light_y * sc.disc.light_y +
-                  sc.disc.light_z * sc.disc.light_z);
-    light_[0] = sc.disc.light_x / n;
-    light_[1] = sc.disc.light_y / n;
-    light_[2] = sc.disc.light_z / n;
-  }
-  if (sc.table.enabled) {
-    // Outward normal of the table region {v > edge(u)}: pointing to smaller v.
-    const double m = (sc.table.v1 - sc.table.v0) / (sc.table.u1 - sc.table.u0);
-    const double n = std::sqrt(1.0 + m * m);
-    table_edge_ = make_edge(m / n, -1.0 / n, (m * sc.table.u0 - sc.table.v0) / n);
-  }
 }
 
 Renderer::Span Renderer::disc_span(int k, int y) const noexcept {
@@ -432,14 +206,12 @@ void Renderer::shade_tweezers(int k, int y, Span span) noexcept {
   edge_pixels(full_hi, span.hi);
 }
 
-void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
-  const std::uint32_t offset = NoiseTable::row_offset(sc.frame_seed, y);
-  int dirty_lo = roi_hi_;
-  int dirty_hi = roi_lo_;
-  const auto add = [&](Span s) {
+Renderer::Span Renderer::row_spans(const Scene& sc, int y) noexcept {
+  Span dirty{roi_hi_, roi_lo_};
+  const auto add = [&dirty](Span s) {
     if (s.lo < s.hi) {
-      dirty_lo = std::min(dirty_lo, s.lo);
-      dirty_hi = std::max(dirty_hi, s.hi);
+      dirty.lo = std::min(dirty.lo, s.lo);
+      dirty.hi = std::max(dirty.hi, s.hi);
     }
   };
   // Most rows meet neither primitive at any sample: one test each instead of a span
@@ -472,31 +244,45 @@ void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
       add(s);
     }
   }
+  return dirty;
+}
+
+void Renderer::render_row(const Scene& sc, int y, std::uint8_t* out_row) {
+  const std::uint32_t offset = NoiseTable::row_offset(sc.frame_seed, y);
+  const Span dirty = row_spans(sc, y);
+  const ConvexPolygon::Edge& te = table_edge_;
+  const double row_term = te.ny * y - te.c;
   const auto flat_row = [&](int x) -> const std::uint8_t* {
     const bool on_table = sc.table.enabled && te.nx * x + row_term < 0.0;
     return (on_table ? table_row_ : background_row_).data() + offset;
   };
   std::uint8_t* out = out_row - roi_lo_;  // indexed by sensor column
-  if (dirty_lo >= dirty_hi) {
+  if (dirty.lo >= dirty.hi) {
     std::memcpy(out + roi_lo_, flat_row(roi_lo_) + roi_lo_,
                 static_cast<std::size_t>(roi_hi_ - roi_lo_));
     return;
   }
-  if (dirty_lo > roi_lo_) {
+  if (dirty.lo > roi_lo_) {
     std::memcpy(out + roi_lo_, flat_row(roi_lo_) + roi_lo_,
-                static_cast<std::size_t>(dirty_lo - roi_lo_));
+                static_cast<std::size_t>(dirty.lo - roi_lo_));
   }
-  if (dirty_hi < roi_hi_) {
-    std::memcpy(out + dirty_hi, flat_row(dirty_hi) + dirty_hi,
-                static_cast<std::size_t>(roi_hi_ - dirty_hi));
+  if (dirty.hi < roi_hi_) {
+    std::memcpy(out + dirty.hi, flat_row(dirty.hi) + dirty.hi,
+                static_cast<std::size_t>(roi_hi_ - dirty.hi));
   }
+  composite(sc, y, dirty, offset, out);
+}
 
+void Renderer::composite(const Scene& sc, int y, Span dirty, std::uint32_t offset,
+                         std::uint8_t* out) noexcept {
+  const int dirty_lo = dirty.lo;
+  const int dirty_hi = dirty.hi;
   const auto bg = static_cast<double>(sensor_.background_grey);
   const auto tg = static_cast<double>(sensor_.table_grey);
   for (int x = dirty_lo; x < dirty_hi; ++x) {
     auto value = static_cast<float>(bg);
     if (sc.table.enabled) {
-      const double coverage = edge_fraction(te, x, y);
+      const double coverage = edge_fraction(table_edge_, x, y);
       value = static_cast<float>(bg + coverage * (tg - bg));
     }
     base_[static_cast<std::size_t>(x)] = value;

@@ -17,6 +17,7 @@
 #include "sim/render/coverage.hpp"
 #include "sim/render/noise_table.hpp"
 #include "sim/render/scene.hpp"
+#include "sim/render/scene_check.hpp"
 
 namespace tweezers::sim_render {
 
@@ -24,11 +25,6 @@ class RenderError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
-
-// "" when the sensor is usable, else what is wrong ("sensor.width = 2000: ...").
-std::string check_sensor(const SensorConfig& sensor);
-// "" when the scene can be rendered on this sensor, else the first field that cannot.
-std::string check_scene(const Scene& scene, const SensorConfig& sensor);
 
 class Renderer {
  public:
@@ -62,6 +58,12 @@ class Renderer {
 
   void prepare(const Scene& scene);
   void render_row(const Scene& scene, int y, std::uint8_t* out_row);
+  // Each sample's span of the row for the grain and the tweezers (into disc_spans_,
+  // tweezers_spans_), and the columns anything but the flat backdrop touches.
+  Span row_spans(const Scene& scene, int y) noexcept;
+  // The dirty columns: backdrop, grain and tweezers blurred over their samples, noise.
+  void composite(const Scene& scene, int y, Span dirty, std::uint32_t offset,
+                 std::uint8_t* out) noexcept;
   Span disc_span(int k, int y) const noexcept;
   Span tweezers_span(int k, int y) noexcept;  // also notes the edges the row meets
   void shade_disc(int k, int y, Span span) noexcept;
@@ -101,9 +103,5 @@ class Renderer {
   std::vector<float> disc_sum_;   // sum over samples of grain coverage * (grain - backdrop)
   std::vector<float> cover_sum_;  // sum over samples of tweezers coverage
 };
-
-// The tweezers' pentagon at one instant (see Tweezers in scene.hpp); false when the
-// parameters give no convex outline.
-bool tweezers_outline(const Tweezers& tweezers, Point tip, Point grip, ConvexPolygon& out);
 
 }  // namespace tweezers::sim_render
