@@ -23,6 +23,9 @@
 
 namespace tweezers::sim {
 
+// The gravity the world runs under [m/s^2] (z up).
+inline const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
+
 enum class CommandMode { kHold, kVelocity, kPosition };
 
 // What hand/joint_command asks for, already checked (model_hash, count) by the caller.
