@@ -1,6 +1,6 @@
 tweezers_add_test(NAME test_sim_render_coverage SOURCES test_coverage.cpp
   DEPS tweezers::sim_render LABELS unit)
-tweezers_add_test(NAME test_sim_render SOURCES test_renderer.cpp
+tweezers_add_test(NAME test_sim_render SOURCES test_renderer.cpp test_scene_check.cpp
   DEPS tweezers::sim_render LABELS unit)
 tweezers_add_test(NAME test_sim_render_image_io SOURCES test_image_io.cpp
   DEPS tweezers::sim_render opencv_core opencv_imgcodecs LABELS unit)
