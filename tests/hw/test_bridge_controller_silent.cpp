@@ -29,6 +29,46 @@ constexpr std::size_t kWrist = 1;
 // loaded machine time to match the DDS endpoints and move the joint first.
 constexpr int kRepliesBeforeSilence = 5000;
 
+// Commands the wrist to move, one velocity command every 2 ms, keeping the newest joint
+// state and the bridge's latest diagnostics counters.
+struct Driver {
+  runtime::Writer<msgs::JointCommandPubSubType>& commands;
+  runtime::Reader<msgs::JointStatePubSubType>& states;
+  runtime::Reader<msgs::DiagnosticsPubSubType>& diagnostics;
+  std::uint32_t model_hash = 0;
+  std::map<std::string, std::uint64_t> bridge_counters;
+  msgs::JointState state;
+  std::uint64_t seq = 0;
+
+  // Drives until done() or ms have passed; done()'s last answer.
+  template <class Done>
+  bool drive_until(Done done, double ms) {
+    const std::uint64_t end = common::monotonic_ns() + static_cast<std::uint64_t>(ms * 1e6);
+    while (common::monotonic_ns() < end) {
+      if (done()) return true;
+      msgs::JointCommand c;
+      c.seq(++seq);
+      c.trace().frame_seq(seq);
+      c.trace().command_pub_ns(common::monotonic_ns());
+      c.model_hash(model_hash);
+      c.count(11);
+      c.mode(msgs::COMMAND_VELOCITY);
+      c.qdot_d()[kWrist] = 0.2;
+      c.grip_force(0.5);
+      commands.write(c);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      while (states.take(state)) {
+      }
+      msgs::Diagnostics d;
+      while (diagnostics.take(d)) {
+        if (std::string(d.node().c_str()) != "hw_bridge") continue;
+        for (const auto& k : d.counters()) bridge_counters[k.name().c_str()] = k.value();
+      }
+    }
+    return done();
+  }
+};
+
 TEST(BridgeNode, SilentControllerIsReportedAndMotionIsHeld) {
   const int domain = tweezers::test::test_domain();
   EmulatorProcess emu({"--silent-after", std::to_string(kRepliesBeforeSilence)});
@@ -53,35 +93,10 @@ TEST(BridgeNode, SilentControllerIsReportedAndMotionIsHeld) {
   ASSERT_TRUE(commands.wait_for_matched(1, std::chrono::seconds(20)));
   ASSERT_TRUE(states.wait_for_matched(1, std::chrono::seconds(20)));
 
-  std::map<std::string, std::uint64_t> bridge_counters;
-  msgs::JointState state;
-  std::uint64_t seq = 0;
-  // One velocity command every 2 ms; the newest state and bridge counters kept.
-  auto drive_until = [&](auto done, double ms) {
-    const std::uint64_t end = common::monotonic_ns() + static_cast<std::uint64_t>(ms * 1e6);
-    while (common::monotonic_ns() < end) {
-      if (done()) return true;
-      msgs::JointCommand c;
-      c.seq(++seq);
-      c.trace().frame_seq(seq);
-      c.trace().command_pub_ns(common::monotonic_ns());
-      c.model_hash(hash);
-      c.count(11);
-      c.mode(msgs::COMMAND_VELOCITY);
-      c.qdot_d()[kWrist] = 0.2;
-      c.grip_force(0.5);
-      commands.write(c);
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      while (states.take(state)) {
-      }
-      msgs::Diagnostics d;
-      while (diagnostics.take(d)) {
-        if (std::string(d.node().c_str()) != "hw_bridge") continue;
-        for (const auto& k : d.counters()) bridge_counters[k.name().c_str()] = k.value();
-      }
-    }
-    return done();
-  };
+  Driver driver{commands, states, diagnostics, hash};
+  const msgs::JointState& state = driver.state;
+  auto& bridge_counters = driver.bridge_counters;
+  const auto drive_until = [&driver](auto done, double ms) { return driver.drive_until(done, ms); };
 
   ASSERT_TRUE(drive_until([&] { return state.q()[kWrist] > 0.01; }, 4000))
       << "the joint did not move before the controller went silent";
