@@ -1,9 +1,8 @@
 // tweezers-frame-grabber against Aravis's fake GigE Vision camera (arv-fake-gv-camera-0.8,
 // the real GVCP/GVSP protocols over UDP on 127.0.0.1), all real processes: frames reach a
 // camera/frame reader and tweezers-tracker at the requested rate, size and format with
-// consecutive seq; the
-// camera killed gives a diagnostics fault at once; restarted, frames come again from the
-// same grabber process.
+// consecutive seq; the camera killed gives a diagnostics fault at once; restarted, frames
+// come again from the same grabber process.
 //
 // The fake camera answers on the GVCP port 3956 of the address it is given, and only on
 // an address an interface has (127.0.0.1 on loopback): two at once would share it, so
@@ -28,11 +27,12 @@
 #include "common/clock.hpp"
 #include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "services/frame_grabber/aravis_factory.hpp"
-#include "services/frame_grabber/config.hpp"
 #include "runtime/node.hpp"
 #include "runtime/observer.hpp"
 #include "runtime/role.hpp"
+#include "services/frame_grabber/aravis_factory.hpp"
+#include "services/frame_grabber/config.hpp"
+#include "tests/frame_grabber/fake_camera.hpp"
 #include "tests/support/test_env.hpp"
 
 namespace tweezers::frame_grabber {
@@ -41,83 +41,13 @@ namespace {
 using namespace std::chrono_literals;
 namespace rt = tweezers::runtime;
 using common::monotonic_ns;
+using fake_camera::find_in_path;
+using fake_camera::kFakeCamera;
+using fake_camera::PortLock;
+using fake_camera::Process;
 
-constexpr const char* kFakeCamera = "arv-fake-gv-camera-0.8";
 constexpr int kWidth = 640, kHeight = 480;
 constexpr double kRate = 50.0;
-
-std::string find_in_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string p = path ? path : "/usr/bin:/bin";
-  for (std::size_t start = 0; start <= p.size();) {
-    const std::size_t end = std::min(p.find(':', start), p.size());
-    const std::string candidate = p.substr(start, end - start) + "/" + name;
-    if (access(candidate.c_str(), X_OK) == 0) return candidate;
-    start = end + 1;
-  }
-  return "";
-}
-
-// A process this test started: stopped by its pid (SIGTERM, then SIGKILL) and reaped.
-class Process {
- public:
-  Process(std::vector<std::string> argv, const std::string& log) {
-    fd_ = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    pid_ = common::spawn_process(argv, {.stdout_fd = fd_, .stderr_fd = fd_, .stdin_null = true});
-  }
-  ~Process() {
-    stop(SIGTERM, 30s);
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
-  pid_t pid() const { return pid_; }
-  bool running() {
-    if (pid_ <= 0) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) pid_ = -1;
-    return pid_ > 0;
-  }
-  // Returns the exit code, or -1 if it had to be killed (or was not running).
-  int stop(int sig, std::chrono::milliseconds grace) {
-    if (pid_ <= 0) return -1;
-    kill(pid_, sig);
-    const auto end = std::chrono::steady_clock::now() + grace;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int fd_ = -1;
-};
-
-// Holds the loopback GVCP port for this test (see the top of the file).
-class PortLock {
- public:
-  PortLock() {
-    fd_ = ::open("/tmp/tweezers-arv-fake-gvcp-3956.lock", O_RDWR | O_CREAT, 0666);
-    if (fd_ >= 0) locked_ = flock(fd_, LOCK_EX) == 0;
-  }
-  ~PortLock() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  bool locked() const { return locked_; }
-
- private:
-  int fd_ = -1;
-  bool locked_ = false;
-};
 
 std::uint64_t counter(const msgs::Diagnostics& d, const std::string& name) {
   for (const auto& c : d.counters())
@@ -220,6 +150,36 @@ std::uint64_t wait_fault(rt::Reader<msgs::DiagnosticsPubSubType>& diag, std::uin
   return 0;
 }
 
+// The first run's frames: the rate, size and format asked for, seq consecutive, and
+// stamped by the camera a moment before they were published.
+void expect_first_frames(const Observed& a, const std::string& log) {
+  ASSERT_GE(a.frames, 100) << "frames from the fake camera: " << a.frames << " (" << log << ")";
+  EXPECT_EQ(a.bad_format, 0) << a.first_bad;
+  EXPECT_FALSE(a.seq_backwards);
+  EXPECT_GE(a.consecutive, (a.frames - 1) * 9 / 10) << "seq steps of 1 among " << a.frames;
+  // The camera's own rate from its frame ids (frames it sent, lost ones included), and
+  // what reached the reader of them.
+  const double seconds = static_cast<double>(a.last_ns - a.first_ns) / 1e9;
+  const double fps = (a.frames - 1) / seconds;
+  const double sent_fps = static_cast<double>(a.last_seq - a.first_seq) / seconds;
+  std::printf("camera sent %.1f fps, %.1f reached the reader (requested %.0f)\n", sent_fps, fps,
+              kRate);
+  EXPECT_GE(fps, 0.85 * sent_fps) << "frames the camera sent did not reach camera/frame";
+  // The exposure stamps are the camera's, mapped: the fake camera stamps as it starts
+  // sending, so a frame is published a few milliseconds after its stamp, not seconds.
+  std::vector<double> lag = a.stamp_to_pub_ms;
+  std::sort(lag.begin(), lag.end());
+  ASSERT_FALSE(lag.empty());
+  std::printf("exposure stamp -> published: median %.2f ms\n", lag[lag.size() / 2]);
+  EXPECT_LT(lag[lag.size() / 2], 50.0);
+  EXPECT_LT(sent_fps, kRate * 1.2);
+  double load = 0.0;
+  if (getloadavg(&load, 1) == 1 && load > 2.0 * static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)))
+    std::printf("load average %.1f: the fake camera's own rate is not judged\n", load);
+  else
+    EXPECT_GT(sent_fps, kRate * 0.6) << "the camera did not run at the requested rate";
+}
+
 TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
   const std::string fake = find_in_path(kFakeCamera);
   if (fake.empty()) GTEST_SKIP() << kFakeCamera << " not found on PATH (Debian: aravis-tools)";
@@ -267,31 +227,7 @@ TEST(AravisFakeCamera, FramesFaultAndReconnectWithoutRestart) {
 
   // Frames at the requested rate, size and format, seq consecutive.
   const Observed a = watch_frames(frames, 20s, 100);
-  ASSERT_GE(a.frames, 100) << "frames from the fake camera: " << a.frames << " (" << log << ")";
-  EXPECT_EQ(a.bad_format, 0) << a.first_bad;
-  EXPECT_FALSE(a.seq_backwards);
-  EXPECT_GE(a.consecutive, (a.frames - 1) * 9 / 10) << "seq steps of 1 among " << a.frames;
-  // The camera's own rate from its frame ids (frames it sent, lost ones included), and
-  // what reached the reader of them.
-  const double seconds = static_cast<double>(a.last_ns - a.first_ns) / 1e9;
-  const double fps = (a.frames - 1) / seconds;
-  const double sent_fps = static_cast<double>(a.last_seq - a.first_seq) / seconds;
-  std::printf("camera sent %.1f fps, %.1f reached the reader (requested %.0f)\n", sent_fps, fps,
-              kRate);
-  EXPECT_GE(fps, 0.85 * sent_fps) << "frames the camera sent did not reach camera/frame";
-  // The exposure stamps are the camera's, mapped: the fake camera stamps as it starts
-  // sending, so a frame is published a few milliseconds after its stamp, not seconds.
-  std::vector<double> lag = a.stamp_to_pub_ms;
-  std::sort(lag.begin(), lag.end());
-  ASSERT_FALSE(lag.empty());
-  std::printf("exposure stamp -> published: median %.2f ms\n", lag[lag.size() / 2]);
-  EXPECT_LT(lag[lag.size() / 2], 50.0);
-  EXPECT_LT(sent_fps, kRate * 1.2);
-  double load = 0.0;
-  if (getloadavg(&load, 1) == 1 && load > 2.0 * static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)))
-    std::printf("load average %.1f: the fake camera's own rate is not judged\n", load);
-  else
-    EXPECT_GT(sent_fps, kRate * 0.6) << "the camera did not run at the requested rate";
+  expect_first_frames(a, log);
   // The tracker takes them too (its reader's count on system/diagnostics).
   EXPECT_GE(reader_samples(diag, "tracker", rt::topics::kFrame, 50, 10s), 50U);
   tracker.stop(SIGTERM, 10s);

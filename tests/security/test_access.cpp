@@ -21,8 +21,8 @@
 #include "common/child_process.hpp"
 #include "common/clock.hpp"
 #include "msgs/tweezersPubSubTypes.h"
-#include "security_dirs.hpp"
 #include "runtime/node.hpp"
+#include "security_dirs.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;
@@ -91,6 +91,24 @@ class Peer {
   int exit_code_ = -1;
   bool hung_ = false;
 };
+
+// The figures for bench/README.md: what each writer wrote and the sim got (by marker),
+// and what each listener heard of the servo's commands.
+void print_figures(Peer& servo, const std::vector<std::pair<Peer*, unsigned long long>>& writers,
+                   const std::vector<Peer*>& listeners,
+                   std::map<unsigned long long, long long>& received) {
+  std::printf("security figures: servo wrote %lld, sim received %lld\n", servo.count("wrote"),
+              received[1]);
+  std::printf("security figures: monitor (no permission): writer refused by DDS\n");
+  for (const auto& [p, marker] : writers) {
+    std::printf("security figures: %s wrote %lld, sim received %lld\n", p->label().c_str(),
+                p->count("wrote"), received[marker]);
+  }
+  for (Peer* p : listeners) {
+    std::printf("security figures: %s received %lld of the servo's commands\n", p->label().c_str(),
+                p->count("received"));
+  }
+}
 
 }  // namespace
 
@@ -162,21 +180,8 @@ TEST(Security, OnlyTheServoGetsCommandsToTheSim) {
   EXPECT_EQ(listen_other_ca.count("received"), 0) << listen_other_ca.output();
   EXPECT_EQ(listen_unsecured.count("received"), 0) << listen_unsecured.output();
 
-  // The figures for bench/README.md.
-  std::printf("security figures: servo wrote %lld, sim received %lld\n", servo.count("wrote"),
-              received[1]);
-  std::printf("security figures: monitor (no permission): writer refused by DDS\n");
-  for (Peer* p : {&forged, &other_ca, &unsecured}) {
-    std::printf("security figures: %s wrote %lld, sim received %lld\n", p->label().c_str(),
-                p->count("wrote"),
-                received[p == &forged     ? 3
-                         : p == &other_ca ? 4
-                                          : 5]);
-  }
-  for (Peer* p : {&listen_other_ca, &listen_unsecured}) {
-    std::printf("security figures: %s received %lld of the servo's commands\n", p->label().c_str(),
-                p->count("received"));
-  }
+  print_figures(servo, {{&forged, 3}, {&other_ca, 4}, {&unsecured, 5}},
+                {&listen_other_ca, &listen_unsecured}, received);
 }
 
 // Local access control: who may create which writer.
