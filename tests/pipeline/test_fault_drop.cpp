@@ -39,7 +39,64 @@ struct AppliedWatch {
   // Most frames between the frames two successive applied commands answer: how long the
   // sim went on with an older command.
   std::atomic<std::uint64_t> longest_gap_frames{0};
+
+  // Takes the joint states until done, judging each newly applied command once.
+  void watch(tr::Reader<msgs::JointStatePubSubType>& states, const std::atomic<bool>& done) {
+    msgs::JointState s;
+    while (!done.load()) {
+      states.wait(5ms);
+      while (states.take(s)) add(s.last_applied());
+    }
+  }
+
+  void add(const msgs::Trace& a) {
+    if (a.applied_ns() == 0 || a.applied_ns() == last_applied_ns_) return;
+    // Frame seqs grow across trials (the sim numbers frames once per run).
+    if (a.frame_seq() < last_seq_) ++backwards;
+    // In frames, not time: no frames flow between trials.
+    if (last_seq_ != 0 && a.frame_seq() > last_seq_ &&
+        a.frame_seq() - last_seq_ > longest_gap_frames.load()) {
+      longest_gap_frames.store(a.frame_seq() - last_seq_);
+    }
+    last_seq_ = a.frame_seq();
+    last_applied_ns_ = a.applied_ns();
+    ++applied;
+    const std::uint64_t age =
+        a.applied_ns() > a.command_pub_ns() ? a.applied_ns() - a.command_pub_ns() : 0;
+    if (age > kMaxCommandAgeNs) ++too_old;
+    if (age > worst_age_ns.load()) worst_age_ns.store(age);
+  }
+
+ private:
+  std::uint64_t last_seq_ = 0, last_applied_ns_ = 0;  // the watching thread's own
 };
+
+// The figures for bench/README.md.
+void print_figures(const nlohmann::json& s, const AppliedWatch& watch, DiagnosticsProbe& diag,
+                   const std::string& monitor_out, std::uint64_t monitor_lost) {
+  const auto& outcomes = s["outcomes"];
+  std::printf(
+      "10%% drop on tracker+servo: %d trials, grasped %d, outcomes %s; monitor: features lost "
+      "%llu, features deadline misses %llu, gap misses %llu, command deadline misses %llu; "
+      "servo features_missing %llu, stale_features %llu; sim commands_stale (not applied) "
+      "%llu, rejected %llu; applied %d, worst applied age %.1f ms, most frames between "
+      "applied commands %llu, stale applied %d\n",
+      s["trials"].get<int>(), s["grasped"].get<int>(), outcomes.dump().c_str(),
+      static_cast<unsigned long long>(monitor_lost),
+      static_cast<unsigned long long>(
+          monitor_topic_max(monitor_out, "vision/features", "deadline_missed")),
+      static_cast<unsigned long long>(
+          monitor_topic_max(monitor_out, "vision/features", "gap_missed")),
+      static_cast<unsigned long long>(
+          monitor_topic_max(monitor_out, "hand/joint_command", "deadline_missed")),
+      static_cast<unsigned long long>(diag.counter_or_zero("servo", "features_missing")),
+      static_cast<unsigned long long>(diag.counter_or_zero("servo", "stale_features")),
+      static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_stale")),
+      static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_rejected")),
+      watch.applied.load(), static_cast<double>(watch.worst_age_ns.load()) / 1e6,
+      static_cast<unsigned long long>(watch.longest_gap_frames.load()),
+      watch.too_old.load() + watch.backwards.load());
+}
 
 }  // namespace
 
@@ -67,31 +124,7 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
 
   AppliedWatch watch;
   std::atomic<bool> done{false};
-  std::thread watcher([&] {
-    msgs::JointState s;
-    std::uint64_t last_seq = 0, last_applied_ns = 0;
-    while (!done.load()) {
-      states.wait(5ms);
-      while (states.take(s)) {
-        const msgs::Trace& a = s.last_applied();
-        if (a.applied_ns() == 0 || a.applied_ns() == last_applied_ns) continue;
-        // Frame seqs grow across trials (the sim numbers frames once per run).
-        if (a.frame_seq() < last_seq) ++watch.backwards;
-        // In frames, not time: no frames flow between trials.
-        if (last_seq != 0 && a.frame_seq() > last_seq &&
-            a.frame_seq() - last_seq > watch.longest_gap_frames.load()) {
-          watch.longest_gap_frames.store(a.frame_seq() - last_seq);
-        }
-        last_seq = a.frame_seq();
-        last_applied_ns = a.applied_ns();
-        ++watch.applied;
-        const std::uint64_t age =
-            a.applied_ns() > a.command_pub_ns() ? a.applied_ns() - a.command_pub_ns() : 0;
-        if (age > kMaxCommandAgeNs) ++watch.too_old;
-        if (age > watch.worst_age_ns.load()) watch.worst_age_ns.store(age);
-      }
-    }
-  });
+  std::thread watcher([&] { watch.watch(states, done); });
 
   const std::string cmd = bin_path("tweezers-trials") + " --attach --realtime --json --scenario " +
                           "plane_slide --trials " + std::to_string(kTrials) +
@@ -129,26 +162,5 @@ TEST(Pipeline, TenPercentDataLossIsCountedAndNoStaleCommandIsApplied) {
   EXPECT_EQ(watch.backwards.load(), 0) << "a command for an older frame applied after a newer";
   EXPECT_EQ(diag.counter_or_zero("sim", "sim.commands_rejected"), 0u);
 
-  const auto outcomes = s["outcomes"];
-  std::printf(
-      "10%% drop on tracker+servo: %d trials, grasped %d, outcomes %s; monitor: features lost "
-      "%llu, features deadline misses %llu, gap misses %llu, command deadline misses %llu; "
-      "servo features_missing %llu, stale_features %llu; sim commands_stale (not applied) "
-      "%llu, rejected %llu; applied %d, worst applied age %.1f ms, most frames between "
-      "applied commands %llu, stale applied %d\n",
-      s["trials"].get<int>(), s["grasped"].get<int>(), outcomes.dump().c_str(),
-      static_cast<unsigned long long>(monitor_lost),
-      static_cast<unsigned long long>(
-          monitor_topic_max(monitor_out, "vision/features", "deadline_missed")),
-      static_cast<unsigned long long>(
-          monitor_topic_max(monitor_out, "vision/features", "gap_missed")),
-      static_cast<unsigned long long>(
-          monitor_topic_max(monitor_out, "hand/joint_command", "deadline_missed")),
-      static_cast<unsigned long long>(diag.counter_or_zero("servo", "features_missing")),
-      static_cast<unsigned long long>(diag.counter_or_zero("servo", "stale_features")),
-      static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_stale")),
-      static_cast<unsigned long long>(diag.counter_or_zero("sim", "sim.commands_rejected")),
-      watch.applied.load(), static_cast<double>(watch.worst_age_ns.load()) / 1e6,
-      static_cast<unsigned long long>(watch.longest_gap_frames.load()),
-      watch.too_old.load() + watch.backwards.load());
+  print_figures(s, watch, diag, monitor_out, monitor_lost);
 }
