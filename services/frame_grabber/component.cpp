@@ -97,7 +97,19 @@ struct Loop {
   frame_grabber::GrabStats* stats;
 
   int run();
+  // A camera fault raised or cleared: said now, not at the next periodic sample.
+  void report_health(frame_grabber::SourceHealthCounters& health);
 };
+
+void Loop::report_health(frame_grabber::SourceHealthCounters& health) {
+  if (!health.update()) return;
+  node.publish_diagnostics();
+  if (health.fault()) {
+    node.log().error("camera fault: %s", source.error().c_str());
+  } else {
+    node.log().info("camera frames again: %s", source.describe().c_str());
+  }
+}
 
 int Loop::run() {
   common::Logger& log = node.log();
@@ -157,14 +169,7 @@ int Loop::run() {
         log.warn("%s", source.error().c_str());
       }
     }
-    if (health && health->update()) {
-      // Raised or cleared: said now, not at the next periodic sample.
-      node.publish_diagnostics();
-      if (health->fault())
-        log.error("camera fault: %s", source.error().c_str());
-      else
-        log.info("camera frames again: %s", source.describe().c_str());
-    }
+    if (health) report_health(*health);
     if (paced) {
       const auto o = clock.finish(common::monotonic_ns());
       if (o.late) late.add();

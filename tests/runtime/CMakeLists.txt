@@ -24,3 +24,6 @@ tweezers_add_test(NAME test_runtime_lockstep_clock SOURCES test_lockstep_clock.c
   DEPS tweezers::runtime LABELS unit)
 tweezers_add_test(NAME test_runtime_lifecycle DDS SOURCES test_lifecycle.cpp
   DEPS tweezers::runtime LABELS integration TIMEOUT 120)
+# MANUAL_BY_TOPIC profiles in a process of their own (Fast DDS loads profiles once).
+tweezers_add_test(NAME test_runtime_liveliness_by_topic DDS SOURCES test_liveliness_by_topic.cpp
+  DEPS tweezers::runtime LABELS integration)
