@@ -62,12 +62,13 @@ struct NodeOptions {
   // Fast DDS's timer thread runs normally (housekeeping.hpp); true leaves every thread of
   // the participant the process's real-time policy.
   bool realtime_dds_threads = false;
-  // --dds-threads receive (the default): with realtime_dds_threads false, the transports'
+  // --dds-threads receive (not the default: see docs/known-limits.md): with
+  // realtime_dds_threads false, the transports'
   // receive threads (UDP, shared-memory transport) get the creating thread's real-time
   // policy back once the participant exists (receive_threads.hpp), so input that comes by
   // a transport (a `--shared-memory no` node, another host) is not queued behind normal
   // work; the timer thread stays normal. No effect in a thread at normal scheduling.
-  bool realtime_receive_threads = true;
+  bool realtime_receive_threads = false;
   FaultOptions fault;  // fault injection (tests only): fault_transport.hpp
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.

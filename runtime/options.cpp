@@ -29,11 +29,12 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
   add_security_options(cli);
   cli.flag("mlock", "lock all memory (mlockall) so no page fault stalls the control path");
   cli.option("dds-threads", "KIND",
-             "scheduling of Fast DDS's own threads in a real-time process: receive (default: "
-             "the transport receive threads keep the process's policy, the timer thread runs "
-             "normally), normal (both normal; the readers' data-sharing threads keep the policy "
-             "either way) or realtime (every thread keeps the policy)",
-             "receive");
+             "scheduling of Fast DDS's own threads in a real-time process: normal (default: "
+             "the timer and the transport receive threads run normally; the readers' "
+             "data-sharing threads keep the policy either way), receive (the transport receive "
+             "threads keep the process's policy, the timer thread runs normally) or realtime "
+             "(every thread keeps the policy)",
+             "normal");
   cli.option("shared-memory", "yes|no",
              "yes: same-host peers by data-sharing and the SHM transport; no: by loopback UDP "
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "

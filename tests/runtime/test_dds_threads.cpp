@@ -158,7 +158,7 @@ TEST(DdsThreads, OptionParses) {
     return rt::node_options(cli);
   };
   EXPECT_FALSE(parse({"t"}).realtime_dds_threads);
-  EXPECT_TRUE(parse({"t"}).realtime_receive_threads) << "receive is the default";
+  EXPECT_FALSE(parse({"t"}).realtime_receive_threads) << "normal is the default";
   EXPECT_TRUE(parse({"t", "--dds-threads", "realtime"}).realtime_dds_threads);
   EXPECT_FALSE(parse({"t", "--dds-threads", "normal"}).realtime_dds_threads);
   EXPECT_FALSE(parse({"t", "--dds-threads", "normal"}).realtime_receive_threads);
