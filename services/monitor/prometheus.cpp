@@ -128,13 +128,7 @@ void write_deadline_misses(Writer& w, const Report& r) {
   w.sample("tweezers_monitor_timer_floor_seconds", "", r.misses.timer_floor_us / 1e6);
 }
 
-}  // namespace
-
-std::string format_prometheus(const Report& r) {
-  Writer w;
-  w.family("tweezers_monitor_uptime_seconds", "gauge", "Time since the monitor started.");
-  w.sample("tweezers_monitor_uptime_seconds", "", r.uptime_s);
-
+void write_topics(Writer& w, const Report& r) {
   struct TopicMetric {
     const char* name;
     const char* type;
@@ -175,7 +169,9 @@ std::string format_prometheus(const Report& r) {
     w.family(m.name, m.type, m.help);
     for (const auto& t : r.topics) w.sample(m.name, label("topic", t.topic), m.get(t));
   }
+}
 
+void write_stages(Writer& w, const Report& r) {
   w.family("tweezers_stage_latency_seconds", "histogram",
            "Per-stage and end-to-end latency from the message stamps since start (one host or "
            "PTP).");
@@ -188,7 +184,9 @@ std::string format_prometheus(const Report& r) {
   for (const auto& s : r.stages) {
     w.sample("tweezers_stage_invalid_stamps_total", label("stage", s.stage), s.invalid);
   }
+}
 
+void write_node_loops(Writer& w, const Report& r) {
   w.family("tweezers_node_diagnostics_age_seconds", "gauge",
            "Time since the node's last system/diagnostics sample.");
   for (const auto& n : r.nodes) {
@@ -209,7 +207,9 @@ std::string format_prometheus(const Report& r) {
     w.histogram("tweezers_node_loop_lateness_seconds", label("node", n.node),
                 n.loop_lateness_buckets, n.loop_lateness_sum_s);
   }
-  write_deadline_misses(w, r);
+}
+
+void write_node_endpoints(Writer& w, const Report& r) {
   w.family("tweezers_node_topic_deadline_missed_total", "counter",
            "Deadline misses a node counted on its own endpoints.");
   for (const auto& n : r.nodes) {
@@ -239,6 +239,19 @@ std::string format_prometheus(const Report& r) {
                value);
     }
   }
+}
+
+}  // namespace
+
+std::string format_prometheus(const Report& r) {
+  Writer w;
+  w.family("tweezers_monitor_uptime_seconds", "gauge", "Time since the monitor started.");
+  w.sample("tweezers_monitor_uptime_seconds", "", r.uptime_s);
+  write_topics(w, r);
+  write_stages(w, r);
+  write_node_loops(w, r);
+  write_deadline_misses(w, r);
+  write_node_endpoints(w, r);
   return w.take();
 }
 
