@@ -3,6 +3,7 @@ tweezers_add_library(NAME servo
   SOURCES names.cpp pseudo_inverse.cpp null_space.cpp saturation.cpp gain.cpp strategy.cpp
           freshness.cpp grasp.cpp config.cpp grip_forces.cpp grip_accel.cpp intercept.cpp
           controller.cpp controller_setup.cpp incarnation.cpp jaw_aim.cpp
+          joint_tables.cpp
   PUBLIC_DEPS tweezers::model tweezers::common Eigen3::Eigen)
 
 # Message conversions: the only servo code that sees DDS types (no participant).

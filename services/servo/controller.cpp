@@ -2,20 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/config.hpp"
 #include "model/tool_params.hpp"
 #include "services/servo/controller_setup.hpp"
 #include "services/servo/jaw_aim.hpp"
+#include "services/servo/joint_tables.hpp"
 #include "services/servo/saturation.hpp"
 
 namespace tweezers::servo {
 
 namespace {
-
-[[noreturn]] void config_fail(const std::string& where, const std::string& what) {
-  throw common::ConfigError(where + ": " + what);
-}
 
 bool finite_state(const JointStateIn& s, int n) noexcept {
   for (int i = 0; i < n; ++i) {
@@ -59,39 +57,12 @@ Controller::Controller(const ServoConfig& config, const model::RobotModel& robot
     throw common::ConfigError(cfg_.source + ": the robot has " + std::to_string(n_) +
                               " actuated joints, more than the messages carry (16)");
   }
-  const auto& lim = robot.joint_limits();
-  weights_ = JointVec::Zero(n_);
-  speed_.resize(n_);
-  accel_.resize(n_);
-  rest_ = JointVec::Zero(n_);
-  limits_.lower.resize(n_);
-  limits_.upper.resize(n_);
-  for (int i = 0; i < n_; ++i) {
-    const auto& l = lim[static_cast<std::size_t>(i)];
-    speed_(i) = l.velocity * cfg_.speed_fraction;
-    accel_(i) = speed_(i) / cfg_.accel_time_s;
-    limits_.lower(i) = l.lower;
-    limits_.upper(i) = l.upper;
-    if (!(speed_(i) > 0.0)) {
-      config_fail(cfg_.task_joints_where, "joint '" + l.name + "' has no velocity limit");
-    }
-  }
-  limits_.speed = speed_;
-  for (const std::string& name : cfg_.task_joints) {
-    const auto index = robot.find_actuated(name);
-    if (!index) config_fail(cfg_.task_joints_where, "'" + name + "' is not an actuated joint");
-    weights_(*index) = speed_(*index);
-  }
-  for (const JointValue& p : cfg_.posture) {
-    const auto index = robot.find_actuated(p.joint);
-    if (!index || weights_(*index) == 0.0) {
-      config_fail(cfg_.posture_where, "'" + p.joint + "' is not one of task_joints");
-    }
-    if (p.value < limits_.lower(*index) || p.value > limits_.upper(*index)) {
-      config_fail(cfg_.posture_where, "posture of '" + p.joint + "' is outside its limits");
-    }
-    rest_(*index) = p.value;
-  }
+  JointTables t = joint_tables(cfg_, robot);
+  weights_ = std::move(t.weights);
+  speed_ = std::move(t.speed);
+  accel_ = std::move(t.accel);
+  rest_ = std::move(t.rest);
+  limits_ = std::move(t.limits);
   // The command applies from the next frame; then the squeeze climbs from the air grip
   // at the thumbs' rate until the tip gap is the grain's diameter and an arm touches it.
   close_lead_s_ =

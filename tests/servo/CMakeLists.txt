@@ -5,6 +5,7 @@ tweezers_add_test(NAME test_servo_parts
 
 tweezers_add_test(NAME test_servo_loop
   SOURCES test_config.cpp test_closed_loop.cpp test_grip_accel.cpp test_jaw_aim.cpp
+          test_joint_tables.cpp
   DEPS tweezers::servo LABELS unit)
 target_compile_definitions(test_servo_loop PRIVATE
   TWEEZERS_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
