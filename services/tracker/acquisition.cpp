@@ -26,9 +26,6 @@ double border_distance(const ImageView& img, double x, double y) {
 void away_from(Side side, double& x, double& y) {
   switch (side) {
     case Side::kAuto:
-      x = 1;
-      y = 0;
-      break;
     case Side::kLeft:
       x = 1;
       y = 0;
@@ -46,6 +43,71 @@ void away_from(Side side, double& x, double& y) {
       y = -1;
       break;
   }
+}
+
+// Whether no sample of the row g[0..gw) is of a class that is on: darker than lo
+// (dark_bit set) or brighter than hi (bright_bit set). Branch-free, so it vectorises.
+inline bool row_is_background(const std::uint8_t* g, int gw, std::uint8_t lo, std::uint8_t hi,
+                              std::uint8_t dark_bit, std::uint8_t bright_bit) noexcept {
+  std::uint8_t row_min = 255, row_max = 0;
+  for (int gx = 0; gx < gw; ++gx) {
+    row_min = std::min(row_min, g[gx]);
+    row_max = std::max(row_max, g[gx]);
+  }
+  return (dark_bit == kNone || row_min > lo) && (bright_bit == kNone || row_max < hi);
+}
+
+// The class bits of every sample of the row into cls (branch-free, so it vectorises).
+inline void classify_row(const std::uint8_t* g, int gw, std::uint8_t lo, std::uint8_t hi,
+                         std::uint8_t dark_bit, std::uint8_t bright_bit,
+                         std::uint8_t* cls) noexcept {
+  for (int gx = 0; gx < gw; ++gx) {
+    const std::uint8_t v = g[gx];
+    cls[gx] = static_cast<std::uint8_t>((v >= hi ? bright_bit : 0) | (v <= lo ? dark_bit : 0));
+  }
+}
+
+// The centroid (mx, my) and the unit principal axis (ax, ay) of a blob's second moments
+// (Moments: the acquirer's Blob, with its sample count n and sums sx, sy, sxx, sxy, syy).
+template <class Moments>
+void principal_axis(const Moments& b, double& mx, double& my, double& ax, double& ay) noexcept {
+  mx = b.sx / b.n;
+  my = b.sy / b.n;
+  const double cxx = b.sxx / b.n - mx * mx;
+  const double cxy = b.sxy / b.n - mx * my;
+  const double cyy = b.syy / b.n - my * my;
+  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
+  ax = std::cos(angle);
+  ay = std::sin(angle);
+}
+
+// From (px, py), steps of one pixel along the unit axis (ax, ay) while the image stays
+// darker than dark_thr within kTipWalkHalfWidth of the line (three misses end it); tip_x,
+// tip_y become the last dark step, or stay as they are when there is none.
+void walk_to_tip(const ImageView& img, double dark_thr, double ax, double ay, double px, double py,
+                 double& tip_x, double& tip_y) noexcept {
+  const double nx = -ay, ny = ax;
+  double last_x = tip_x, last_y = tip_y;
+  for (int step = 0, misses = 0; step < kMaxTipWalk && misses < 3; ++step) {
+    px += ax;
+    py += ay;
+    bool dark = false;
+    for (int off = -kTipWalkHalfWidth; off <= kTipWalkHalfWidth && !dark; ++off) {
+      const int x = round_to_int(px + nx * off);
+      const int y = round_to_int(py + ny * off);
+      if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
+      dark = img.at(x, y) < dark_thr;
+    }
+    if (dark) {
+      misses = 0;
+      last_x = px;
+      last_y = py;
+    } else {
+      ++misses;
+    }
+  }
+  tip_x = last_x;
+  tip_y = last_y;
 }
 
 }  // namespace
@@ -110,20 +172,12 @@ int Acquirer::label_runs(int gw, int gh, double bright_thr, double dark_thr,
     const std::uint8_t* g = grid_.data() + static_cast<std::ptrdiff_t>(gy) * gw;
     const int row_begin = runs;
     // Most rows are all background: their range of levels says so without classifying
-    // each sample (both loops are branch-free, so the compiler vectorises them).
-    std::uint8_t row_min = 255, row_max = 0;
-    for (int gx = 0; gx < gw; ++gx) {
-      row_min = std::min(row_min, g[gx]);
-      row_max = std::max(row_max, g[gx]);
-    }
-    if ((dark_bit == kNone || row_min > lo) && (bright_bit == kNone || row_max < hi)) {
+    // each sample.
+    if (row_is_background(g, gw, lo, hi, dark_bit, bright_bit)) {
       prev_begin = prev_end = runs;
       continue;
     }
-    for (int gx = 0; gx < gw; ++gx) {
-      const std::uint8_t v = g[gx];
-      cls[gx] = static_cast<std::uint8_t>((v >= hi ? bright_bit : 0) | (v <= lo ? dark_bit : 0));
-    }
+    classify_row(g, gw, lo, hi, dark_bit, bright_bit, cls);
     std::uint8_t open = kNone;
     for (int gx = 0; gx < gw;) {
       // Eight background samples at a time.
@@ -270,15 +324,8 @@ void Acquirer::pick_tweezers(const ImageView& img, int runs, int blobs,
   }
   if (best < 0) return;
   const Blob& b = blobs_[static_cast<std::size_t>(best)];
-  const double mx = b.sx / b.n;
-  const double my = b.sy / b.n;
-  const double cxx = b.sxx / b.n - mx * mx;
-  const double cxy = b.sxy / b.n - mx * my;
-  const double cyy = b.syy / b.n - my * my;
-  // Principal axis of the blob's second moments.
-  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
-  double ax = std::cos(angle);
-  double ay = std::sin(angle);
+  double mx = 0, my = 0, ax = 0, ay = 0;
+  principal_axis(b, mx, my, ax, ay);
   // The member samples farthest along the axis either way are ends of the blob's runs.
   const int s = acq_.subsample;
   const int root_id = -(best + 2);
@@ -341,31 +388,9 @@ void Acquirer::pick_tweezers(const ImageView& img, int runs, int blobs,
   // scan's extreme can lie far behind the real tip: follow the axis at full resolution
   // while the silhouette stays dark across a few pixels of the midline.
   const double dark_thr = out.background - acq_.dark_delta;
-  const double nx = -ay, ny = ax;
   // Start on the axis line through the centroid, level with the scanned extreme.
-  double px = mx + ax * best_proj;
-  double py = my + ay * best_proj;
-  double last_x = out.tweezers.tip_x, last_y = out.tweezers.tip_y;
-  for (int step = 0, misses = 0; step < kMaxTipWalk && misses < 3; ++step) {
-    px += ax;
-    py += ay;
-    bool dark = false;
-    for (int off = -kTipWalkHalfWidth; off <= kTipWalkHalfWidth && !dark; ++off) {
-      const int x = round_to_int(px + nx * off);
-      const int y = round_to_int(py + ny * off);
-      if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
-      dark = img.at(x, y) < dark_thr;
-    }
-    if (dark) {
-      misses = 0;
-      last_x = px;
-      last_y = py;
-    } else {
-      ++misses;
-    }
-  }
-  out.tweezers.tip_x = last_x;
-  out.tweezers.tip_y = last_y;
+  walk_to_tip(img, dark_thr, ax, ay, mx + ax * best_proj, my + ay * best_proj, out.tweezers.tip_x,
+              out.tweezers.tip_y);
   out.tweezers.found = true;
   out.tweezers.axis_x = ax;
   out.tweezers.axis_y = ay;

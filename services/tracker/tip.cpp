@@ -112,6 +112,48 @@ double rough_taper(const double* d, const double* w, const bool* use, int n,
   if (m < 2 || !(det > 1e-9)) return 0.0;
   return std::max(0.0, (m * sdw - sd * sw) / det);
 }
+
+// The midline's direction (dx, dy), turned along the predicted unit axis (ax, ay); false
+// when they disagree by more than 30 deg (the sections did not cut the tweezers).
+bool turn_along(double ax, double ay, double& dx, double& dy) noexcept {
+  if (dx * ax + dy * ay < 0.0) {
+    dx = -dx;
+    dy = -dy;
+  }
+  return !(dx * ax + dy * ay < 0.866);
+}
+
+// p[j] = the image at (ox, oy) + (s0 + j kAxialStep) (dx, dy); returns how many lie in it.
+int sample_profile(const ImageView& img, double ox, double oy, double dx, double dy, double s0,
+                   int n, double* p) noexcept {
+  const double s_last = s0 + (n - 1) * kAxialStep;
+  if (img.contains(ox + dx * s0, oy + dy * s0) &&
+      img.contains(ox + dx * s_last, oy + dy * s_last)) {
+    sample_line_inside(img, ox + dx * s0, oy + dy * s0, dx * kAxialStep, dy * kAxialStep, n, p);
+    return n;
+  }
+  for (int j = 0; j < n; ++j) {
+    const double s = s0 + j * kAxialStep;
+    if (!sample_bilinear(img, ox + dx * s, oy + dy * s, p[j])) return j;
+  }
+  return n;
+}
+
+// Where the profile p[0..n) leaves the silhouette, in samples (false: it does not).
+bool end_crossing(const double* p, int n, double inside, double background, double dark_delta,
+                  double& pos) noexcept {
+  if (!refined_crossing(p, n, 0, +1, kAxialStep, inside, background, pos)) return false;
+  // Re-read the inside level just behind the end: a narrow tip is not fully dark.
+  const int near = round_to_int(pos - kLevelNear / kAxialStep);
+  const int far = round_to_int(pos - kLevelFar / kAxialStep);
+  double local_inside = inside;
+  if (mean_range(p, n, far, near, local_inside) && local_inside < inside + dark_delta) {
+    double refined = 0;
+    if (refined_crossing(p, n, 0, +1, kAxialStep, local_inside, background, refined)) pos = refined;
+  }
+  return true;
+}
+
 }  // namespace
 
 TipRefiner::TipRefiner(const TipConfig& config, double dark_delta)
@@ -318,13 +360,7 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
   const LineFit line = fit_line(mx_.data(), my_.data(), use_.get(), sections);
   if (!line.ok) return;
   double dx = line.dx, dy = line.dy;
-  if (dx * ax + dy * ay < 0.0) {
-    dx = -dx;
-    dy = -dy;
-  }
-  // The midline must agree roughly with the predicted axis (cos 30 deg), or the sections
-  // did not cut the tweezers.
-  if (dx * ax + dy * ay < 0.866) return;
+  if (!turn_along(ax, ay, dx, dy)) return;
 
   // The profile along the midline, from the nearest usable section (inside the
   // silhouette) out past the predicted tip.
@@ -337,34 +373,13 @@ void TipRefiner::measure(const ImageView& img, double x0, double y0, double ax, 
   const double s1 = tracked ? std::min(config_.search_px, kTrackedReach) : config_.search_px;
   const int n = std::min(kMaxSamples, static_cast<int>((s1 - s0) / kAxialStep) + 1);
   double* p = profile_.data();
-  int valid_n = 0;
-  const double s_last = s0 + (n - 1) * kAxialStep;
-  if (img.contains(ox + dx * s0, oy + dy * s0) &&
-      img.contains(ox + dx * s_last, oy + dy * s_last)) {
-    sample_line_inside(img, ox + dx * s0, oy + dy * s0, dx * kAxialStep, dy * kAxialStep, n, p);
-    valid_n = n;
-  } else {
-    for (int j = 0; j < n; ++j) {
-      const double s = s0 + j * kAxialStep;
-      if (!sample_bilinear(img, ox + dx * s, oy + dy * s, p[j])) break;
-      valid_n = j + 1;
-    }
-  }
+  const int valid_n = sample_profile(img, ox, oy, dx, dy, s0, n, p);
   if (valid_n < 8) return;
   double inside = 0;
   if (!mean_range(p, valid_n, 0, static_cast<int>(1.0 / kAxialStep), inside)) return;
   if (inside > 0.5 * (dark + background)) return;
   double pos = 0;
-  if (!refined_crossing(p, valid_n, 0, +1, kAxialStep, inside, background, pos)) return;
-  // Re-read the inside level just behind the end: a narrow tip is not fully dark.
-  const int near = round_to_int(pos - kLevelNear / kAxialStep);
-  const int far = round_to_int(pos - kLevelFar / kAxialStep);
-  double local_inside = inside;
-  if (mean_range(p, valid_n, far, near, local_inside) && local_inside < inside + dark_delta_) {
-    double refined = 0;
-    if (refined_crossing(p, valid_n, 0, +1, kAxialStep, local_inside, background, refined))
-      pos = refined;
-  }
+  if (!end_crossing(p, valid_n, inside, background, dark_delta_, pos)) return;
   const double s_cross = s0 + pos * kAxialStep;
   end_sd_ = kBluntEndSd;
   const double guess =
