@@ -59,6 +59,29 @@ double cpu_seconds(int who = RUSAGE_SELF) {
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
 }
 
+// Offers frames copies of frame, the i-th at t0 + i * period, as a delivery thread
+// would; returns how many found no free slot (dropped).
+std::uint64_t offer_frames(rec::RecordQueue& queue, const std::vector<std::uint8_t>& frame,
+                           std::uint16_t channel, std::uint64_t frames, std::uint64_t period,
+                           std::uint64_t t0) {
+  std::uint64_t dropped = 0;
+  for (std::uint64_t i = 0; i < frames; ++i) {
+    tweezers::common::sleep_until_ns(t0 + i * period);
+    rec::Slot* s = queue.acquire(true);
+    if (s == nullptr) {
+      ++dropped;
+      continue;
+    }
+    std::memcpy(s->data.data(), frame.data(), frame.size());
+    s->size = frame.size();
+    s->channel = channel;
+    s->sequence = static_cast<std::uint32_t>(i);
+    s->log_time = s->publish_time = monotonic_ns();
+    queue.commit(s);
+  }
+  return dropped;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,21 +121,7 @@ int main(int argc, char** argv) {
   const double cpu0 = cpu_seconds();
   const double offer_cpu0 = cpu_seconds(RUSAGE_THREAD);
   const std::uint64_t t0 = monotonic_ns();
-  std::uint64_t dropped = 0;
-  for (std::uint64_t i = 0; i < frames; ++i) {
-    tweezers::common::sleep_until_ns(t0 + i * period);
-    rec::Slot* s = queue.acquire(true);
-    if (s == nullptr) {
-      ++dropped;
-      continue;
-    }
-    std::memcpy(s->data.data(), frame.data(), frame.size());
-    s->size = frame.size();
-    s->channel = channel;
-    s->sequence = static_cast<std::uint32_t>(i);
-    s->log_time = s->publish_time = monotonic_ns();
-    queue.commit(s);
-  }
+  const std::uint64_t dropped = offer_frames(queue, frame, channel, frames, period, t0);
   const std::uint64_t offered_ns = monotonic_ns() - t0;
   const double offer_cpu = cpu_seconds(RUSAGE_THREAD) - offer_cpu0;
   sink.stop();
