@@ -96,6 +96,120 @@ double number(const std::string& object, const std::string& key) {
   return std::stod(m[1]);
 }
 
+// /metrics and the dashboard on the monitor's port; returns the metrics text.
+std::string check_metrics_and_pages(int port, const fs::path& dir) {
+  const std::string metrics = http_get(port, "/metrics");
+  EXPECT_EQ(metrics.rfind("HTTP/1.1 200 OK", 0), 0u)
+      << metrics.substr(0, 200) << read_file(dir / "monitor.err");
+  for (const char* name :
+       {"# TYPE tweezers_topic_deadline_missed_total counter",
+        "tweezers_topic_samples_total{topic=\"vision/features\"}",
+        "tweezers_topic_rate_hz{topic=\"hand/joint_state\"}",
+        "tweezers_topic_liveliness_changes_total{topic=\"vision/features\"}",
+        "tweezers_topic_samples_lost_total{topic=\"camera/frame\"}",
+        "# TYPE tweezers_stage_latency_seconds histogram",
+        "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.001\"}",
+        "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
+        "cause=\"delivery_late\"}",
+        "tweezers_node_loop_overruns_total{node=\"test-publisher\"}"}) {
+    EXPECT_NE(metrics.find(name), std::string::npos) << name;
+  }
+  // The same port serves the dashboard, and answers what it does not have with 404.
+  const std::string page = http_get(port, "/");
+  EXPECT_EQ(page.rfind("HTTP/1.1 200 OK", 0), 0u) << page.substr(0, 200);
+  EXPECT_NE(page.find("<title>tweezers"), std::string::npos);
+  EXPECT_EQ(http_get(port, "/nothing").rfind("HTTP/1.1 404", 0), 0u);
+  return metrics;
+}
+
+// The summary's counts of vision/features and hand/joint_state across the pause.
+void check_topic_counts(const std::string& summary, double first_burst, double sent) {
+  const std::string features = object_with(summary, "\"topic\":\"vision/features\"");
+  ASSERT_FALSE(features.empty()) << summary;
+  // Everything before the pause and more after it; never more than was sent.
+  EXPECT_GE(number(features, "samples"), first_burst + 50.0) << features;
+  EXPECT_LE(number(features, "samples"), sent) << features;
+  EXPECT_DOUBLE_EQ(number(features, "deadline_ms"), 4.0);
+  // A 200 ms pause is 50 deadline periods of 4 ms: DDS and the arrival gaps see them
+  // (more only if this loaded machine stalls the publisher as well).
+  // Fast DDS re-arms its deadline timer from when the timer thread ran, so on a loaded
+  // machine it under-counts a long silence (hence only half the periods asserted); the
+  // monitor's own count from arrival times is the exact one.
+  EXPECT_GE(number(features, "deadline_missed"), 25.0) << features;
+  EXPECT_LE(number(features, "deadline_missed"), 400.0) << features;
+  EXPECT_GE(number(features, "gap_missed"), 48.0) << features;
+  EXPECT_LE(number(features, "gap_missed"), 400.0) << features;
+  EXPECT_GE(number(features, "max_gap_ms"), 195.0) << features;
+  // The writer came alive and still is.
+  EXPECT_GE(number(features, "liveliness_changes"), 1.0) << features;
+  EXPECT_EQ(number(features, "alive_writers"), 1.0) << features;
+  EXPECT_LT(number(features, "max_gap_ms"), 1000.0) << features;
+  EXPECT_EQ(number(features, "malformed"), 0.0) << features;
+  const std::string state = object_with(summary, "\"topic\":\"hand/joint_state\"");
+  EXPECT_GE(number(state, "deadline_missed"), 25.0) << state;
+  EXPECT_GE(number(state, "gap_missed"), 48.0) << state;
+}
+
+void check_stage_latencies(const std::string& summary, double first_burst) {
+  // Stage latencies are those the publisher wrote into the stamps (1/64 resolution).
+  const auto total_p50 = [&](const std::string& stage) {
+    const auto at = summary.find("\"stage\":\"" + stage + "\"");
+    const std::string rest = summary.substr(at, summary.find("\"stage\"", at + 8) - at);
+    const std::string total = rest.substr(rest.find("\"total\""));
+    return std::pair{number(total, "p50_us"), number(total, "count")};
+  };
+  const auto [f2f, f2f_n] = total_p50("frame_to_features");
+  EXPECT_NEAR(f2f, 200.0, 200.0 / 64 + 0.01);
+  EXPECT_GE(f2f_n, first_burst);
+  const auto [e2e, e2e_n] = total_p50("end_to_end");
+  EXPECT_NEAR(e2e, 800.0, 800.0 / 64 + 0.01);
+  EXPECT_GE(e2e_n, first_burst);
+  const auto [c2a, c2a_n] = total_p50("command_to_applied");
+  EXPECT_NEAR(c2a, 100.0, 100.0 / 64 + 0.01);
+  // Frames came by loan (1.3 MB each, never copied by the monitor).
+  const auto [e2f, e2f_n] = total_p50("exposure_to_frame");
+  EXPECT_NEAR(e2f, 100.0, 100.0 / 64 + 0.01);
+  EXPECT_GE(e2f_n, first_burst * 0.9);
+  const std::string frame = object_with(summary, "\"topic\":\"camera/frame\"");
+  EXPECT_GE(number(frame, "gap_missed"), 48.0) << frame;
+  // Nothing published commands: that stage stays empty rather than invented.
+  EXPECT_EQ(total_p50("features_to_command").second, 0.0);
+}
+
+void check_misses_attributed(const std::string& summary, const std::string& metrics) {
+  // Every miss attributed from the stamps: in the pause the writer's stamps stop, so at
+  // least the 48 periods above are the writer's; the causes add up to the arrival-gap
+  // count, and none is left unexplained (every sample is stamped, on one clock).
+  const auto report = nlohmann::json::parse(summary.substr(summary.rfind("{\"stamp_ns\"")));
+  const auto& misses = report.at("misses");
+  EXPECT_GE(misses.at("timer_floor_us").get<double>(), 0.0);
+  for (const auto& t : misses.at("topics")) {
+    const std::string topic = t.at("topic").get<std::string>();
+    const auto& periods = t.at("periods");
+    std::uint64_t sum = 0;
+    for (const auto& [cause, n] : periods.items()) sum += n.get<std::uint64_t>();
+    const std::string gaps = object_with(summary, "\"topic\":\"" + topic + "\"");
+    EXPECT_EQ(static_cast<double>(sum), number(gaps, "gap_missed")) << topic << " " << t.dump();
+    EXPECT_EQ(periods.at("unexplained").get<int>(), 0) << topic << " " << t.dump();
+    if (topic == "vision/features" || topic == "hand/joint_state" || topic == "camera/frame") {
+      EXPECT_GE(periods.at("writer_late").get<int>(), 48) << topic << " " << t.dump();
+    }
+    std::printf("misses by cause at the monitor, %s: %s\n", topic.c_str(), periods.dump().c_str());
+  }
+  // The pause is the longest miss on vision/features, and the writer's.
+  for (const auto& t : misses.at("topics")) {
+    if (t.at("topic") != "vision/features") continue;
+    const auto& longest = t.at("longest");
+    ASSERT_TRUE(longest.is_object()) << t.dump();
+    EXPECT_GE(longest.at("gap_ms").get<double>(), 195.0) << longest.dump();
+    EXPECT_EQ(longest.at("cause").get<std::string>(), "writer_late") << longest.dump();
+  }
+  // The same in /metrics, per topic, reader and cause.
+  EXPECT_NE(metrics.find("tweezers_deadline_misses_total{topic=\"vision/features\","
+                         "reader=\"monitor\",cause=\"writer_late\"}"),
+            std::string::npos);
+}
+
 class MonitorPipeline : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -144,27 +258,8 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
       << read_file(dir_ / "pub.err");
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // 1.2 s more at 500 Hz
 
-  const std::string metrics = http_get(port, "/metrics");
-  EXPECT_EQ(metrics.rfind("HTTP/1.1 200 OK", 0), 0u)
-      << metrics.substr(0, 200) << read_file(dir_ / "monitor.err");
-  for (const char* name :
-       {"# TYPE tweezers_topic_deadline_missed_total counter",
-        "tweezers_topic_samples_total{topic=\"vision/features\"}",
-        "tweezers_topic_rate_hz{topic=\"hand/joint_state\"}",
-        "tweezers_topic_liveliness_changes_total{topic=\"vision/features\"}",
-        "tweezers_topic_samples_lost_total{topic=\"camera/frame\"}",
-        "# TYPE tweezers_stage_latency_seconds histogram",
-        "tweezers_stage_latency_seconds_bucket{stage=\"end_to_end\",le=\"0.001\"}",
-        "tweezers_deadline_misses_total{topic=\"vision/features\",reader=\"monitor\","
-        "cause=\"delivery_late\"}",
-        "tweezers_node_loop_overruns_total{node=\"test-publisher\"}"}) {
-    EXPECT_NE(metrics.find(name), std::string::npos) << name;
-  }
-  // The same port serves the dashboard, and answers what it does not have with 404.
-  const std::string page = http_get(port, "/");
-  EXPECT_EQ(page.rfind("HTTP/1.1 200 OK", 0), 0u) << page.substr(0, 200);
-  EXPECT_NE(page.find("<title>tweezers"), std::string::npos);
-  EXPECT_EQ(http_get(port, "/nothing").rfind("HTTP/1.1 404", 0), 0u);
+  std::string metrics;
+  ASSERT_NO_FATAL_FAILURE(metrics = check_metrics_and_pages(port, dir_));
 
   kill(monitor_pid_, SIGTERM);
   ASSERT_EQ(wait_exit(monitor_pid_, std::chrono::seconds(15)), 0)
@@ -190,89 +285,14 @@ TEST_F(MonitorPipeline, CountsThePauseAndReportsLatencies) {
   const std::string lines = read_file(dir_ / "report.jsonl");
   EXPECT_GE(std::count(lines.begin(), lines.end(), '\n'), 4);
 
-  const std::string features = object_with(summary, "\"topic\":\"vision/features\"");
-  ASSERT_FALSE(features.empty()) << summary;
-  // Everything before the pause and more after it; never more than was sent.
-  EXPECT_GE(number(features, "samples"), first_burst + 50.0) << features;
-  EXPECT_LE(number(features, "samples"), sent) << features;
-  EXPECT_DOUBLE_EQ(number(features, "deadline_ms"), 4.0);
-  // A 200 ms pause is 50 deadline periods of 4 ms: DDS and the arrival gaps see them
-  // (more only if this loaded machine stalls the publisher as well).
-  // Fast DDS re-arms its deadline timer from when the timer thread ran, so on a loaded
-  // machine it under-counts a long silence (hence only half the periods asserted); the
-  // monitor's own count from arrival times is the exact one.
-  EXPECT_GE(number(features, "deadline_missed"), 25.0) << features;
-  EXPECT_LE(number(features, "deadline_missed"), 400.0) << features;
-  EXPECT_GE(number(features, "gap_missed"), 48.0) << features;
-  EXPECT_LE(number(features, "gap_missed"), 400.0) << features;
-  EXPECT_GE(number(features, "max_gap_ms"), 195.0) << features;
-  // The writer came alive and still is.
-  EXPECT_GE(number(features, "liveliness_changes"), 1.0) << features;
-  EXPECT_EQ(number(features, "alive_writers"), 1.0) << features;
-  EXPECT_LT(number(features, "max_gap_ms"), 1000.0) << features;
-  EXPECT_EQ(number(features, "malformed"), 0.0) << features;
-  const std::string state = object_with(summary, "\"topic\":\"hand/joint_state\"");
-  EXPECT_GE(number(state, "deadline_missed"), 25.0) << state;
-  EXPECT_GE(number(state, "gap_missed"), 48.0) << state;
+  ASSERT_NO_FATAL_FAILURE(check_topic_counts(summary, first_burst, sent));
 
-  // Stage latencies are those the publisher wrote into the stamps (1/64 resolution).
-  const auto total_p50 = [&](const std::string& stage) {
-    const auto at = summary.find("\"stage\":\"" + stage + "\"");
-    const std::string rest = summary.substr(at, summary.find("\"stage\"", at + 8) - at);
-    const std::string total = rest.substr(rest.find("\"total\""));
-    return std::pair{number(total, "p50_us"), number(total, "count")};
-  };
-  const auto [f2f, f2f_n] = total_p50("frame_to_features");
-  EXPECT_NEAR(f2f, 200.0, 200.0 / 64 + 0.01);
-  EXPECT_GE(f2f_n, first_burst);
-  const auto [e2e, e2e_n] = total_p50("end_to_end");
-  EXPECT_NEAR(e2e, 800.0, 800.0 / 64 + 0.01);
-  EXPECT_GE(e2e_n, first_burst);
-  const auto [c2a, c2a_n] = total_p50("command_to_applied");
-  EXPECT_NEAR(c2a, 100.0, 100.0 / 64 + 0.01);
-  // Frames came by loan (1.3 MB each, never copied by the monitor).
-  const auto [e2f, e2f_n] = total_p50("exposure_to_frame");
-  EXPECT_NEAR(e2f, 100.0, 100.0 / 64 + 0.01);
-  EXPECT_GE(e2f_n, first_burst * 0.9);
-  const std::string frame = object_with(summary, "\"topic\":\"camera/frame\"");
-  EXPECT_GE(number(frame, "gap_missed"), 48.0) << frame;
-  // Nothing published commands: that stage stays empty rather than invented.
-  EXPECT_EQ(total_p50("features_to_command").second, 0.0);
+  ASSERT_NO_FATAL_FAILURE(check_stage_latencies(summary, first_burst));
 
   // The publisher's own diagnostics reached the monitor.
   EXPECT_NE(summary.find("\"node\":\"test-publisher\""), std::string::npos) << summary;
 
-  // Every miss attributed from the stamps: in the pause the writer's stamps stop, so at
-  // least the 48 periods above are the writer's; the causes add up to the arrival-gap
-  // count, and none is left unexplained (every sample is stamped, on one clock).
-  const auto report = nlohmann::json::parse(summary.substr(summary.rfind("{\"stamp_ns\"")));
-  const auto& misses = report.at("misses");
-  EXPECT_GE(misses.at("timer_floor_us").get<double>(), 0.0);
-  for (const auto& t : misses.at("topics")) {
-    const std::string topic = t.at("topic").get<std::string>();
-    const auto& periods = t.at("periods");
-    std::uint64_t sum = 0;
-    for (const auto& [cause, n] : periods.items()) sum += n.get<std::uint64_t>();
-    const std::string gaps = object_with(summary, "\"topic\":\"" + topic + "\"");
-    EXPECT_EQ(static_cast<double>(sum), number(gaps, "gap_missed")) << topic << " " << t.dump();
-    EXPECT_EQ(periods.at("unexplained").get<int>(), 0) << topic << " " << t.dump();
-    if (topic == "vision/features" || topic == "hand/joint_state" || topic == "camera/frame") {
-      EXPECT_GE(periods.at("writer_late").get<int>(), 48) << topic << " " << t.dump();
-    }
-    std::printf("misses by cause at the monitor, %s: %s\n", topic.c_str(), periods.dump().c_str());
-  }
-  // The pause is the longest miss on vision/features, and the writer's.
-  for (const auto& t : misses.at("topics")) {
-    if (t.at("topic") != "vision/features") continue;
-    const auto& longest = t.at("longest");
-    ASSERT_TRUE(longest.is_object()) << t.dump();
-    EXPECT_GE(longest.at("gap_ms").get<double>(), 195.0) << longest.dump();
-    EXPECT_EQ(longest.at("cause").get<std::string>(), "writer_late") << longest.dump();
-  }
-  // The same in /metrics, per topic, reader and cause.
-  EXPECT_NE(metrics.find("tweezers_deadline_misses_total{topic=\"vision/features\","
-                         "reader=\"monitor\",cause=\"writer_late\"}"),
-            std::string::npos);
+  ASSERT_NO_FATAL_FAILURE(check_misses_attributed(summary, metrics));
 }
 
 // The two processes under tweezers-launch: the launch file's domain (overridden on the

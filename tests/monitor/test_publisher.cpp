@@ -19,6 +19,48 @@ namespace runtime = tweezers::runtime;
 namespace msgs = tweezers::msgs;
 using tweezers::common::monotonic_ns;
 
+namespace {
+
+// The samples of frame seq published at now, with the stage stamps the test expects.
+template <class Writer>
+void write_features(Writer& features, std::uint64_t seq, std::uint64_t now) {
+  msgs::Features f;
+  f.trace().frame_seq(seq);
+  f.trace().exposure_ns(now - 300'000);
+  f.trace().frame_pub_ns(now - 200'000);
+  f.trace().features_pub_ns(now);
+  features.write(f);
+}
+
+template <class Writer>
+void write_frame(Writer& frames, std::uint64_t seq, std::uint64_t now) {
+  // Only the header matters to the monitor; the pixels stay as loaned.
+  if (msgs::Frame* frame = frames.loan()) {
+    frame->trace().frame_seq(seq);
+    frame->trace().exposure_ns(now - 300'000);
+    frame->trace().frame_pub_ns(now - 200'000);
+    frame->width(1280);
+    frame->height(1024);
+    frames.publish_loan(frame);
+  }
+}
+
+template <class Writer>
+void write_state(Writer& state, std::uint64_t seq, std::uint64_t now) {
+  msgs::JointState s;
+  s.seq(seq);
+  s.stamp_ns(now);
+  s.last_applied().frame_seq(seq);
+  s.last_applied().exposure_ns(now - 800'000);
+  s.last_applied().frame_pub_ns(now - 700'000);
+  s.last_applied().features_pub_ns(now - 500'000);
+  s.last_applied().command_pub_ns(now - 100'000);
+  s.last_applied().applied_ns(now);
+  state.write(s);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   runtime::ShutdownSignal shutdown;
   tweezers::common::Cli cli("monitor-test-publisher",
@@ -70,33 +112,9 @@ int main(int argc, char** argv) {
       loop.run([&] { return !shutdown.requested() && monotonic_ns() < end; },
                [&](std::uint64_t now) {
                  ++seq;
-                 msgs::Features f;
-                 f.trace().frame_seq(seq);
-                 f.trace().exposure_ns(now - 300'000);
-                 f.trace().frame_pub_ns(now - 200'000);
-                 f.trace().features_pub_ns(now);
-                 features.write(f);
-                 if (frames) {
-                   // Only the header matters to the monitor; the pixels stay as loaned.
-                   if (msgs::Frame* frame = frames->loan()) {
-                     frame->trace().frame_seq(seq);
-                     frame->trace().exposure_ns(now - 300'000);
-                     frame->trace().frame_pub_ns(now - 200'000);
-                     frame->width(1280);
-                     frame->height(1024);
-                     frames->publish_loan(frame);
-                   }
-                 }
-                 msgs::JointState s;
-                 s.seq(seq);
-                 s.stamp_ns(now);
-                 s.last_applied().frame_seq(seq);
-                 s.last_applied().exposure_ns(now - 800'000);
-                 s.last_applied().frame_pub_ns(now - 700'000);
-                 s.last_applied().features_pub_ns(now - 500'000);
-                 s.last_applied().command_pub_ns(now - 100'000);
-                 s.last_applied().applied_ns(now);
-                 state.write(s);
+                 write_features(features, seq, now);
+                 if (frames) write_frame(*frames, seq, now);
+                 write_state(state, seq, now);
                });
     };
     burst(run_s);
