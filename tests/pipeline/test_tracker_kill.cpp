@@ -30,6 +30,117 @@ double ms_since(std::uint64_t t0, std::uint64_t t) {
   return t == 0 ? -1.0 : static_cast<double>(t - t0) / 1e6;
 }
 
+using TrialWriter = tr::Writer<msgs::TrialControlPubSubType>;
+using CommandReader = tr::Reader<msgs::JointCommandPubSubType>;
+using FeaturesReader = tr::Reader<msgs::FeaturesPubSubType>;
+
+// Trials are started back to back (a plane_slide trial lasts at most 0.8 s), so frames
+// flow whenever the restarted tracker is ready for them.
+struct TrialKeeper {
+  TrialWriter& trial;
+  std::uint64_t trial_id = 100;
+  std::uint64_t trial_started = 0;
+
+  void operator()(std::uint64_t now) {
+    if (trial_started != 0 && now - trial_started < 700'000'000ULL) return;
+    msgs::TrialControl start;
+    start.trial_id(++trial_id);
+    start.command(msgs::TRIAL_START);
+    start.scenario("plane_slide");
+    start.seed(trial_id);
+    trial.write(start);
+    trial_started = now;
+  }
+};
+
+// Velocity commands taken while the trials run, until there are 10 and the tracker is
+// past its startup (killable), or 10 s.
+int velocity_before_kill(TrialKeeper& keep_trials_running, CommandReader& commands,
+                         FeaturesReader& features, std::uint64_t tracker_killable) {
+  msgs::JointCommand c;
+  msgs::Features f;
+  int before = 0;
+  const std::uint64_t t_run = monotonic_ns() + 10'000'000'000ULL;
+  while (monotonic_ns() < t_run && (before < 10 || monotonic_ns() < tracker_killable)) {
+    keep_trials_running(monotonic_ns());
+    commands.wait(5ms);
+    while (commands.take(c)) before += c.mode() == msgs::COMMAND_VELOCITY;
+    while (features.take(f)) {
+    }
+  }
+  return before;
+}
+
+// What the test saw after the kill (a time of 0, a pid of -1: it did not happen).
+struct Recovery {
+  bool held = false;
+  int velocity_while_dead = 0;
+  std::uint64_t t_lost = 0, t_restarted = 0, t_features = 0, t_velocity = 0;
+  pid_t restarted = -1;
+};
+
+// A command taken after the kill at t_kill: a zero hold, a velocity command while no
+// tracker ran, or the first one after the restarted tracker's features.
+void note_command(const msgs::JointCommand& c, std::uint64_t t_kill, Recovery& r) {
+  if (c.mode() == msgs::COMMAND_HOLD) {
+    bool zero = true;
+    for (std::size_t i = 0; i < c.count(); ++i) zero = zero && c.qdot_d()[i] == 0.0;
+    r.held = r.held || zero;
+  } else if (c.mode() == msgs::COMMAND_VELOCITY) {
+    if (r.t_features != 0) {
+      if (r.t_velocity == 0) r.t_velocity = monotonic_ns();
+    } else if (c.trace().command_pub_ns() > t_kill + 20'000'000ULL) {
+      // By the command's own write stamp (the servo's clock is this process's time
+      // base), not by when this test took it: a starved test takes commands written
+      // before the kill late, and older frames' commands may still be in flight.
+      ++r.velocity_while_dead;
+    }
+  }
+}
+
+Recovery watch_recovery(LaunchLog& launch, TrialKeeper& keep_trials_running,
+                        CommandReader& commands, FeaturesReader& features, std::uint64_t t_kill,
+                        std::uint64_t lost_before) {
+  Recovery r;
+  msgs::JointCommand c;
+  msgs::Features f;
+  const std::uint64_t t_give_up = t_kill + 40'000'000'000ULL;
+  // Until the pipeline resumed and the loss of the old writer was seen (a quick restart
+  // can resume it within the lease).
+  while (monotonic_ns() < t_give_up &&
+         (r.t_velocity == 0 || (r.t_lost == 0 && monotonic_ns() - t_kill < 5'000'000'000ULL))) {
+    const std::uint64_t now = monotonic_ns();
+    keep_trials_running(now);
+    commands.wait(2ms);
+    if (r.t_lost == 0 && features.health().liveliness_lost.load() > lost_before) r.t_lost = now;
+    if (r.restarted < 0) {
+      const auto pids = launch.pids_of("tracker");
+      if (pids.size() >= 2) {
+        r.restarted = pids[1];
+        r.t_restarted = monotonic_ns();
+      }
+    }
+    // Features taken before the restart are the killed tracker's last, in flight.
+    while (features.take(f)) {
+      if (r.restarted > 0 && r.t_features == 0) r.t_features = monotonic_ns();
+    }
+    while (commands.take(c)) note_command(c, t_kill, r);
+  }
+  return r;
+}
+
+// The stamp of the monitor's first report of liveliness lost on vision/features; 0 if
+// none came within 5 s.
+std::uint64_t wait_monitor_loss(const std::string& monitor_out) {
+  std::uint64_t t_monitor = 0;
+  const std::uint64_t t_report = monotonic_ns() + 5'000'000'000ULL;
+  while (monotonic_ns() < t_report && t_monitor == 0) {
+    std::this_thread::sleep_for(200ms);
+    t_monitor = monitor_first_stamp(monitor_out, "vision/features", "liveliness_lost", 1);
+  }
+  return t_monitor;
+}
+
 }  // namespace
 
 TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
@@ -64,78 +175,16 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   ASSERT_TRUE(features.wait_for_matched(1, 30s)) << "no tracker matched vision/features";
   std::this_thread::sleep_for(500ms);
 
-  // Trials are started back to back (a plane_slide trial lasts at most 0.8 s), so frames
-  // flow whenever the restarted tracker is ready for them.
-  std::uint64_t trial_id = 100;
-  std::uint64_t trial_started = 0;
-  auto keep_trials_running = [&](std::uint64_t now) {
-    if (trial_started != 0 && now - trial_started < 700'000'000ULL) return;
-    msgs::TrialControl start;
-    start.trial_id(++trial_id);
-    start.command(msgs::TRIAL_START);
-    start.scenario("plane_slide");
-    start.seed(trial_id);
-    trial.write(start);
-    trial_started = now;
-  };
-
-  msgs::JointCommand c;
-  msgs::Features f;
-  int before = 0;
-  const std::uint64_t t_run = monotonic_ns() + 10'000'000'000ULL;
-  while (monotonic_ns() < t_run && (before < 10 || monotonic_ns() < tracker_killable)) {
-    keep_trials_running(monotonic_ns());
-    commands.wait(5ms);
-    while (commands.take(c)) before += c.mode() == msgs::COMMAND_VELOCITY;
-    while (features.take(f)) {
-    }
-  }
+  TrialKeeper keep_trials_running{trial};
+  const int before =
+      velocity_before_kill(keep_trials_running, commands, features, tracker_killable);
   ASSERT_GE(before, 10) << "the servo sent no velocity commands before the kill";
   const std::uint64_t lost_before = features.health().liveliness_lost.load();
 
   const std::uint64_t t_kill = monotonic_ns();
   ASSERT_EQ(kill(tracker, SIGKILL), 0);
-  bool held = false;
-  int velocity_while_dead = 0;
-  std::uint64_t t_lost = 0, t_restarted = 0, t_features = 0, t_velocity = 0;
-  pid_t restarted = -1;
-  const std::uint64_t t_give_up = t_kill + 40'000'000'000ULL;
-  // Until the pipeline resumed and the loss of the old writer was seen (a quick restart
-  // can resume it within the lease).
-  while (monotonic_ns() < t_give_up &&
-         (t_velocity == 0 || (t_lost == 0 && monotonic_ns() - t_kill < 5'000'000'000ULL))) {
-    const std::uint64_t now = monotonic_ns();
-    keep_trials_running(now);
-    commands.wait(2ms);
-    if (t_lost == 0 && features.health().liveliness_lost.load() > lost_before) t_lost = now;
-    if (restarted < 0) {
-      const auto pids = launch.pids_of("tracker");
-      if (pids.size() >= 2) {
-        restarted = pids[1];
-        t_restarted = monotonic_ns();
-      }
-    }
-    // Features taken before the restart are the killed tracker's last, in flight.
-    while (features.take(f)) {
-      if (restarted > 0 && t_features == 0) t_features = monotonic_ns();
-    }
-    while (commands.take(c)) {
-      if (c.mode() == msgs::COMMAND_HOLD) {
-        bool zero = true;
-        for (std::size_t i = 0; i < c.count(); ++i) zero = zero && c.qdot_d()[i] == 0.0;
-        held = held || zero;
-      } else if (c.mode() == msgs::COMMAND_VELOCITY) {
-        if (t_features != 0) {
-          if (t_velocity == 0) t_velocity = monotonic_ns();
-        } else if (c.trace().command_pub_ns() > t_kill + 20'000'000ULL) {
-          // By the command's own write stamp (the servo's clock is this process's time
-          // base), not by when this test took it: a starved test takes commands written
-          // before the kill late, and older frames' commands may still be in flight.
-          ++velocity_while_dead;
-        }
-      }
-    }
-  }
+  const auto [held, velocity_while_dead, t_lost, t_restarted, t_features, t_velocity, restarted] =
+      watch_recovery(launch, keep_trials_running, commands, features, t_kill, lost_before);
   std::printf(
       "kill -> liveliness lost (test reader) %.0f ms, -> tracker restarted %.0f ms, -> first "
       "features %.0f ms, -> first velocity command %.0f ms\n",
@@ -155,12 +204,7 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   EXPECT_LT(ms_since(t_kill, t_velocity), 30000.0);
 
   // The monitor's 1 s reports carry the liveliness loss on vision/features.
-  std::uint64_t t_monitor = 0;
-  const std::uint64_t t_report = monotonic_ns() + 5'000'000'000ULL;
-  while (monotonic_ns() < t_report && t_monitor == 0) {
-    std::this_thread::sleep_for(200ms);
-    t_monitor = monitor_first_stamp(monitor_out, "vision/features", "liveliness_lost", 1);
-  }
+  const std::uint64_t t_monitor = wait_monitor_loss(monitor_out);
   ASSERT_NE(t_monitor, 0u) << "the monitor reported no liveliness lost on vision/features";
   EXPECT_GT(t_monitor, t_kill);
   EXPECT_EQ(launch.count_lines("restart 1 of"), 1) << "only the killed tracker restarts";

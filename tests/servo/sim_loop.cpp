@@ -14,6 +14,58 @@ ServoConfig edited(ServoConfig c, void (*edit)(ServoConfig&)) {
   if (edit != nullptr) edit(c);
   return c;
 }
+
+// The figures of one frame's truth the trial reports (SimTrial's extremes and the
+// moment the grain falls level with the tip).
+void observe(const sim::Truth& t, std::uint64_t frame, SimTrial& out) {
+  out.max_passive = std::max(out.max_passive, std::abs(t.passive_angle));
+  if (std::isnan(out.tip_vz_at_level) && frame > 0 && t.target_vel.z() < 0.0 &&
+      t.target_pos.z() <= t.tip_pos.z()) {
+    out.tip_vz_at_level = t.tip_vel.z();
+    out.grain_vz_at_level = t.target_vel.z();
+  }
+  if ((t.target_pos - t.tip_pos).norm() < 0.008) {
+    const double rel = (t.target_vel - t.tip_vel).norm();
+    if (std::isnan(out.closest_rel_speed) || rel < out.closest_rel_speed) {
+      out.closest_rel_speed = rel;
+    }
+  }
+}
+
+JointStateIn joint_state(const sim::World& world, std::uint64_t frame, std::uint64_t stamp_ns,
+                         int n) {
+  JointStateIn js;
+  js.seq = frame + 1;
+  js.stamp_ns = stamp_ns;
+  js.count = n;
+  for (int i = 0; i < n; ++i) {
+    js.q[static_cast<std::size_t>(i)] = world.q()(i);
+    js.qdot[static_cast<std::size_t>(i)] = world.qdot()(i);
+  }
+  js.grip_opening = world.passive().jaw_opening;
+  js.passive_angle = world.passive().grip_angle;
+  return js;
+}
+
+// One line per frame (LAB_TRACE), with the joints and the command when LAB_Q is set.
+void print_trace(std::FILE* trace, const sim::Truth& t, const StatusOut& status,
+                 const sim::World& world, const CommandOut& cmd, int n) {
+  std::fprintf(trace,
+               "%.4f vis %d g_z %.4f g_vz %.3f g_x %.4f tip_z %.4f tip_vz %.3f tip_x %.4f "
+               "tgt_v %.1f tip_v %.1f eu %.1f ev %.1f pas %.3f sq %.2f gap %.4f %s %s\n",
+               t.t, t.target_visible ? 1 : 0, t.target_pos.z(), t.target_vel.z(), t.target_pos.x(),
+               t.tip_pos.z(), t.tip_vel.z(), t.tip_pos.x(), t.target_uv.y(), t.tip_uv.y(),
+               status.error_u, status.error_v, t.passive_angle, t.squeeze, t.tip_gap,
+               to_string(status.strategy), to_string(status.grasp));
+  if (std::getenv("LAB_Q") != nullptr) {
+    std::fprintf(trace, "   q");
+    for (int i = 0; i < n; ++i) std::fprintf(trace, " %.3f", world.q()(i));
+    std::fprintf(trace, "  cmd");
+    for (int i = 0; i < n; ++i)
+      std::fprintf(trace, " %.2f", cmd.qdot_d[static_cast<std::size_t>(i)]);
+    std::fprintf(trace, "\n");
+  }
+}
 }  // namespace
 
 SimLoop::SimLoop(const SimLoopFiles& files, void (*edit)(ServoConfig&))
@@ -47,18 +99,7 @@ SimTrial SimLoop::run(std::uint64_t seed, double noise_px) {
 
   for (std::uint64_t frame = 0;; ++frame) {
     const sim::Truth& t = world.truth();
-    out.max_passive = std::max(out.max_passive, std::abs(t.passive_angle));
-    if (std::isnan(out.tip_vz_at_level) && frame > 0 && t.target_vel.z() < 0.0 &&
-        t.target_pos.z() <= t.tip_pos.z()) {
-      out.tip_vz_at_level = t.tip_vel.z();
-      out.grain_vz_at_level = t.target_vel.z();
-    }
-    if ((t.target_pos - t.tip_pos).norm() < 0.008) {
-      const double rel = (t.target_vel - t.tip_vel).norm();
-      if (std::isnan(out.closest_rel_speed) || rel < out.closest_rel_speed) {
-        out.closest_rel_speed = rel;
-      }
-    }
+    observe(t, frame, out);
     if (t.outcome != sim::Outcome::kRunning || t.t > scenario_.duration_s) break;
 
     FeaturesIn f;
@@ -83,16 +124,7 @@ SimTrial SimLoop::run(std::uint64_t seed, double noise_px) {
     last_tip = tip;
     have_last = true;
 
-    JointStateIn js;
-    js.seq = frame + 1;
-    js.stamp_ns = f.exposure_ns;
-    js.count = n;
-    for (int i = 0; i < n; ++i) {
-      js.q[static_cast<std::size_t>(i)] = world.q()(i);
-      js.qdot[static_cast<std::size_t>(i)] = world.qdot()(i);
-    }
-    js.grip_opening = world.passive().jaw_opening;
-    js.passive_angle = world.passive().grip_angle;
+    const JointStateIn js = joint_state(world, frame, f.exposure_ns, n);
 
     const bool was_closing = cmd.close;
     ctl.step(f, js, f.exposure_ns, cmd, status);
@@ -101,23 +133,7 @@ SimTrial SimLoop::run(std::uint64_t seed, double noise_px) {
       out.rel_speed = (t.target_vel - t.tip_vel).norm();
     }
     if (status.grasp == GraspState::kFailed) world.servo_gave_up();
-    if (trace != nullptr) {
-      std::fprintf(trace,
-                   "%.4f vis %d g_z %.4f g_vz %.3f g_x %.4f tip_z %.4f tip_vz %.3f tip_x %.4f "
-                   "tgt_v %.1f tip_v %.1f eu %.1f ev %.1f pas %.3f sq %.2f gap %.4f %s %s\n",
-                   t.t, t.target_visible ? 1 : 0, t.target_pos.z(), t.target_vel.z(),
-                   t.target_pos.x(), t.tip_pos.z(), t.tip_vel.z(), t.tip_pos.x(), t.target_uv.y(),
-                   t.tip_uv.y(), status.error_u, status.error_v, t.passive_angle, t.squeeze,
-                   t.tip_gap, to_string(status.strategy), to_string(status.grasp));
-      if (std::getenv("LAB_Q") != nullptr) {
-        std::fprintf(trace, "   q");
-        for (int i = 0; i < n; ++i) std::fprintf(trace, " %.3f", world.q()(i));
-        std::fprintf(trace, "  cmd");
-        for (int i = 0; i < n; ++i)
-          std::fprintf(trace, " %.2f", cmd.qdot_d[static_cast<std::size_t>(i)]);
-        std::fprintf(trace, "\n");
-      }
-    }
+    if (trace != nullptr) print_trace(trace, t, status, world, cmd, n);
     hand.mode =
         cmd.mode == CommandMode::kVelocity ? sim::CommandMode::kVelocity : sim::CommandMode::kHold;
     for (int i = 0; i < n; ++i) hand.qdot_d(i) = cmd.qdot_d[static_cast<std::size_t>(i)];

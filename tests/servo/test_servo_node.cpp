@@ -60,6 +60,55 @@ bool take_within(Reader& r, T& out, std::chrono::milliseconds timeout) {
   return false;
 }
 
+// The servo's status for trial_id, within 20 statuses (false: none came).
+template <class Reader>
+bool status_of_trial(Reader& statuses, std::uint64_t trial_id, msgs::ServoStatus& st) {
+  for (int i = 0; i < 20; ++i) {
+    if (!take_within(statuses, st, 500ms)) return false;
+    if (st.trial_id() == trial_id) return true;
+  }
+  return false;
+}
+
+// A joint state of the robot at home, the grip open.
+msgs::JointState joint_state_of(const model::RobotModel& robot) {
+  msgs::JointState js;
+  js.model_hash(robot.model_hash());
+  js.count(static_cast<std::uint16_t>(robot.num_actuated()));
+  js.grip_opening(0.015);
+  return js;
+}
+
+// Features with the target and the tip both seen, apart in the image.
+msgs::Features target_and_tip() {
+  msgs::Features f;
+  f.target().valid(true);
+  f.target().u(700.0);
+  f.target().v(700.0);
+  f.tip().valid(true);
+  f.tip().u(345.0);
+  f.tip().v(772.0);
+  return f;
+}
+
+// Writes js, then f as frame 1000: whether the servo answers that frame with a hold.
+template <class JointWriter, class FeaturesWriter, class CommandReader>
+bool holds_on(JointWriter& joints, FeaturesWriter& features, CommandReader& commands,
+              msgs::JointState& js, msgs::Features& f, msgs::JointCommand& cmd) {
+  js.stamp_ns(common::monotonic_ns());
+  joints.write(js);
+  std::this_thread::sleep_for(5ms);
+  f.trace().frame_seq(1000);
+  f.trace().exposure_ns(common::monotonic_ns());
+  features.write(f);
+  bool held = false;
+  for (int i = 0; i < 10 && !held; ++i) {
+    if (!take_within(commands, cmd, 500ms)) break;
+    held = cmd.trace().frame_seq() == 1000 && cmd.mode() == msgs::COMMAND_HOLD;
+  }
+  return held;
+}
+
 TEST(ServoNode, ResetsOnTrialStartAndCommandsPerFeatures) {
   const std::string bin = test::bin_path("tweezers-servo");
   const std::string src = test::source_dir();
@@ -98,25 +147,11 @@ TEST(ServoNode, ResetsOnTrialStartAndCommandsPerFeatures) {
   start.scenario("plane_slide");
   ASSERT_TRUE(trials.write(start));
   msgs::ServoStatus st;
-  bool reset_seen = false;
-  for (int i = 0; i < 20 && !reset_seen; ++i) {
-    if (!take_within(statuses, st, 500ms)) break;
-    reset_seen = st.trial_id() == 7;
-  }
-  ASSERT_TRUE(reset_seen);
+  ASSERT_TRUE(status_of_trial(statuses, 7, st));
   EXPECT_EQ(st.grasp(), msgs::GRASP_WAIT);
 
-  msgs::JointState js;
-  js.model_hash(robot.model_hash());
-  js.count(static_cast<std::uint16_t>(robot.num_actuated()));
-  js.grip_opening(0.015);
-  msgs::Features f;
-  f.target().valid(true);
-  f.target().u(700.0);
-  f.target().v(700.0);
-  f.tip().valid(true);
-  f.tip().u(345.0);
-  f.tip().v(772.0);
+  msgs::JointState js = joint_state_of(robot);
+  msgs::Features f = target_and_tip();
   msgs::JointCommand cmd;
   bool velocity = false;
   for (std::uint64_t seq = 1; seq <= 30 && !velocity; ++seq) {
@@ -144,18 +179,7 @@ TEST(ServoNode, ResetsOnTrialStartAndCommandsPerFeatures) {
 
   // A joint state from another robot (wrong model hash) is refused: hold.
   js.model_hash(robot.model_hash() ^ 1u);
-  js.stamp_ns(common::monotonic_ns());
-  joints.write(js);
-  std::this_thread::sleep_for(5ms);
-  f.trace().frame_seq(1000);
-  f.trace().exposure_ns(common::monotonic_ns());
-  features.write(f);
-  bool held = false;
-  for (int i = 0; i < 10 && !held; ++i) {
-    if (!take_within(commands, cmd, 500ms)) break;
-    held = cmd.trace().frame_seq() == 1000 && cmd.mode() == msgs::COMMAND_HOLD;
-  }
-  EXPECT_TRUE(held);
+  EXPECT_TRUE(holds_on(joints, features, commands, js, f, cmd));
   EXPECT_EQ(servo.stop(), 0);
   EXPECT_EQ(std::system("fastdds shm clean > /dev/null 2>&1"), 0);
 }
