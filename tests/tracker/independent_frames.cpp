@@ -9,6 +9,24 @@ namespace tweezers::tracker::testing {
 namespace {
 
 constexpr int kSuper = 8;  // supersamples per pixel side near edges
+
+// The bounds of what the objects cover over an exposure [px] (empty: x1 < x0).
+struct Box {
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+
+  void add(double x, double y) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  void add_disc(double u, double v, double r) {
+    x0 = std::min(x0, u - r);
+    x1 = std::max(x1, u + r);
+    y0 = std::min(y0, v - r);
+    y1 = std::max(y1, v + r);
+  }
+};
 constexpr std::size_t kNoiseTable = 1 << 16;
 
 struct Speck {
@@ -146,6 +164,20 @@ double IndependentSequence::shade_point(double x, double y, double cu, double cv
   return value;
 }
 
+double IndependentSequence::supersample(double x, double y, double cu, double cv, double tu,
+                                        double tv, double base) const {
+  bool covered = false;
+  double sum = 0;
+  for (int sy = 0; sy < kSuper; ++sy) {
+    for (int sx = 0; sx < kSuper; ++sx) {
+      const double px = x - 0.5 + (sx + 0.5) / kSuper;
+      const double py = y - 0.5 + (sy + 0.5) / kSuper;
+      sum += shade_point(px, py, cu, cv, tu, tv, base, covered);
+    }
+  }
+  return sum;
+}
+
 void IndependentSequence::draw_objects(double t0, double t1, std::vector<float>& buf, int& x0,
                                        int& y0, int& x1, int& y1) const {
   const int W = c_.width, H = c_.height;
@@ -155,7 +187,7 @@ void IndependentSequence::draw_objects(double t0, double t1, std::vector<float>&
       std::max(std::hypot(b.u - a.u, b.v - a.v), std::hypot(tb.u - ta.u, tb.v - ta.v));
   const int samples = std::clamp(static_cast<int>(std::ceil(travel / 0.2)) + 1, 1, 48);
   std::vector<double> cu(samples), cv(samples), tu(samples), tv(samples);
-  double bx0 = 1e9, by0 = 1e9, bx1 = -1e9, by1 = -1e9;
+  Box box;
   double ax = 0, ay = 0;
   axis(ax, ay);
   for (int i = 0; i < samples; ++i) {
@@ -165,32 +197,23 @@ void IndependentSequence::draw_objects(double t0, double t1, std::vector<float>&
     cv[i] = d.v;
     tu[i] = p.u;
     tv[i] = p.v;
-    if (c_.disc) {
-      bx0 = std::min(bx0, d.u - c_.radius);
-      bx1 = std::max(bx1, d.u + c_.radius);
-      by0 = std::min(by0, d.v - c_.radius);
-      by1 = std::max(by1, d.v + c_.radius);
-    }
+    if (c_.disc) box.add_disc(d.u, d.v, c_.radius);
     if (c_.tweezers) {
       // The wedge from its apex back to well past the frame's border.
       const double far = 4000.0, nx = -ay, ny = ax, hw = c_.shaft_half_width;
       for (const double sx : {0.0, far}) {
         for (const double sw : {-hw, hw}) {
-          const double x = p.u - ax * sx + nx * sw, y = p.v - ay * sx + ny * sw;
-          bx0 = std::min(bx0, x);
-          bx1 = std::max(bx1, x);
-          by0 = std::min(by0, y);
-          by1 = std::max(by1, y);
+          box.add(p.u - ax * sx + nx * sw, p.v - ay * sx + ny * sw);
         }
       }
     }
   }
   const int margin = 3 + static_cast<int>(std::ceil(3.0 * c_.optics_sigma));
-  x0 = std::clamp(static_cast<int>(std::floor(bx0)) - margin, 0, W - 1);
-  y0 = std::clamp(static_cast<int>(std::floor(by0)) - margin, 0, H - 1);
-  x1 = std::clamp(static_cast<int>(std::ceil(bx1)) + margin, 0, W - 1);
-  y1 = std::clamp(static_cast<int>(std::ceil(by1)) + margin, 0, H - 1);
-  if (bx1 < bx0) {
+  x0 = std::clamp(static_cast<int>(std::floor(box.x0)) - margin, 0, W - 1);
+  y0 = std::clamp(static_cast<int>(std::floor(box.y0)) - margin, 0, H - 1);
+  x1 = std::clamp(static_cast<int>(std::ceil(box.x1)) + margin, 0, W - 1);
+  y1 = std::clamp(static_cast<int>(std::ceil(box.y1)) + margin, 0, H - 1);
+  if (box.x1 < box.x0) {
     x1 = x0 - 1;
     return;
   }
@@ -230,15 +253,7 @@ void IndependentSequence::draw_objects(double t0, double t1, std::vector<float>&
           acc += shade_point(x, y, cu[i], cv[i], tu[i], tv[i], base, covered);
           continue;
         }
-        double sum = 0;
-        for (int sy = 0; sy < kSuper; ++sy) {
-          for (int sx = 0; sx < kSuper; ++sx) {
-            const double px = x - 0.5 + (sx + 0.5) / kSuper;
-            const double py = y - 0.5 + (sy + 0.5) / kSuper;
-            sum += shade_point(px, py, cu[i], cv[i], tu[i], tv[i], base, covered);
-          }
-        }
-        acc += sum / (kSuper * kSuper);
+        acc += supersample(x, y, cu[i], cv[i], tu[i], tv[i], base) / (kSuper * kSuper);
       }
       buf[idx] = static_cast<float>(acc / samples);
     }

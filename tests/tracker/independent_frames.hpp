@@ -104,6 +104,9 @@ class IndependentSequence {
                     int& y1) const;
   double shade_point(double x, double y, double cu, double cv, double tu, double tv, double base,
                      bool& covered) const;
+  // The sum of shade_point over kSuper^2 points spread evenly over pixel (x, y).
+  double supersample(double x, double y, double cu, double cv, double tu, double tv,
+                     double base) const;
 
   SequenceConfig c_;
   double ax_ = 1.0, ay_ = 0.0;        // unit long axis toward the apex

@@ -47,6 +47,23 @@ class Child {
   pid_t pid_ = -1;
 };
 
+// A valid features message of the looping sequence against its truth.
+void expect_truth(const msgs::Features& f) {
+  // Frame k of the looping sequence is seq_(k % 3).png (truth in test_tracker_offline).
+  const auto k = static_cast<double>(f.trace().frame_seq() % 3);
+  EXPECT_NEAR(f.target().u(), 300.37 - 2.0 * k, 0.2);
+  EXPECT_NEAR(f.target().v(), 120.81 + k, 0.2);
+  EXPECT_NEAR(f.tip().u(), 180.62 + 1.5 * k, 0.6);
+  EXPECT_NEAR(f.tip().v(), 190.28, 0.6);
+  EXPECT_NEAR(f.target_radius_px(), 22.4, 1.0);
+  EXPECT_GT(f.target().position_sd_px(), 0.0F);
+  EXPECT_LT(f.target().position_sd_px(), 1.0F);
+  EXPECT_GT(f.processing_ns(), 0U);
+  EXPECT_GT(f.tracker_seq(), 0U);
+  EXPECT_LE(f.trace().exposure_ns(), f.trace().frame_pub_ns());
+  EXPECT_LE(f.trace().frame_pub_ns(), f.trace().features_pub_ns());
+}
+
 TEST(TrackerNode, GrabberToTrackerToFeatures) {
   const std::string bin = test::env_or("TWEEZERS_BIN_DIR", "");
   if (bin.empty()) GTEST_SKIP() << "TWEEZERS_BIN_DIR not set (run through ctest)";
@@ -88,19 +105,7 @@ TEST(TrackerNode, GrabberToTrackerToFeatures) {
     while (features.take(f)) {
       if (!f.target().valid() || !f.tip().valid()) continue;
       ++valid;
-      // Frame k of the looping sequence is seq_(k % 3).png (truth in test_tracker_offline).
-      const auto k = static_cast<double>(f.trace().frame_seq() % 3);
-      EXPECT_NEAR(f.target().u(), 300.37 - 2.0 * k, 0.2);
-      EXPECT_NEAR(f.target().v(), 120.81 + k, 0.2);
-      EXPECT_NEAR(f.tip().u(), 180.62 + 1.5 * k, 0.6);
-      EXPECT_NEAR(f.tip().v(), 190.28, 0.6);
-      EXPECT_NEAR(f.target_radius_px(), 22.4, 1.0);
-      EXPECT_GT(f.target().position_sd_px(), 0.0F);
-      EXPECT_LT(f.target().position_sd_px(), 1.0F);
-      EXPECT_GT(f.processing_ns(), 0U);
-      EXPECT_GT(f.tracker_seq(), 0U);
-      EXPECT_LE(f.trace().exposure_ns(), f.trace().frame_pub_ns());
-      EXPECT_LE(f.trace().frame_pub_ns(), f.trace().features_pub_ns());
+      expect_truth(f);
     }
   }
   EXPECT_GE(valid, 20);
