@@ -77,6 +77,33 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
+// The tracker's and the servo's answers in run.mcap and replayed.mcap, frame by frame
+// (frames: how many the recording holds).
+void compare_answers(const std::string& dir, std::size_t frames) {
+  auto recorded = read_answers(dir + "run.mcap");
+  auto replayed = read_answers(dir + "replayed.mcap");
+  for (const char* topic : {"vision/features", "hand/joint_command"}) {
+    const Keyed& a = recorded[topic];
+    const Keyed& b = replayed[topic];
+    EXPECT_GT(a.size(), 50u) << topic << ": too short a trial to say anything";
+    // Both recorders read best effort (an observer's QoS), so either may lose a sample
+    // on a loaded machine: every pair both hold must be equal, and nearly all must pair.
+    int differ = 0;
+    std::size_t compared = 0;
+    for (const auto& [key, bytes] : a) {
+      const auto it = b.find(key);
+      if (it == b.end()) continue;
+      ++compared;
+      if (it->second != bytes && differ++ < 3) {
+        ADD_FAILURE() << topic << " frame " << key.first << " differs";
+      }
+    }
+    EXPECT_EQ(differ, 0) << topic;
+    EXPECT_GE(compared, frames * 95 / 100) << topic << ": " << a.size() << " recorded, " << b.size()
+                                           << " replayed, " << frames << " frames";
+  }
+}
+
 }  // namespace
 
 TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
@@ -148,27 +175,5 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
   EXPECT_EQ(replay_report["lockstep_misses"].get<int>(), 0) << replay_report.dump();
 
   // 3. The same answers, frame by frame.
-  auto recorded = read_answers(dir + "run.mcap");
-  auto replayed = read_answers(dir + "replayed.mcap");
-  for (const char* topic : {"vision/features", "hand/joint_command"}) {
-    const Keyed& a = recorded[topic];
-    const Keyed& b = replayed[topic];
-    EXPECT_GT(a.size(), 50u) << topic << ": too short a trial to say anything";
-    // Both recorders read best effort (an observer's QoS), so either may lose a sample
-    // on a loaded machine: every pair both hold must be equal, and nearly all must pair.
-    const std::size_t frames = run_report["topics"]["camera/frame"]["taken"].get<std::size_t>();
-    int differ = 0;
-    std::size_t compared = 0;
-    for (const auto& [key, bytes] : a) {
-      const auto it = b.find(key);
-      if (it == b.end()) continue;
-      ++compared;
-      if (it->second != bytes && differ++ < 3) {
-        ADD_FAILURE() << topic << " frame " << key.first << " differs";
-      }
-    }
-    EXPECT_EQ(differ, 0) << topic;
-    EXPECT_GE(compared, frames * 95 / 100) << topic << ": " << a.size() << " recorded, " << b.size()
-                                           << " replayed, " << frames << " frames";
-  }
+  compare_answers(dir, run_report["topics"]["camera/frame"]["taken"].get<std::size_t>());
 }
