@@ -91,6 +91,64 @@ PageCheck check_of(const std::string& dom) {
   return c;
 }
 
+// Up: path answers 200 before end.
+bool wait_for_ok(httplib::Client& http, const char* path,
+                 std::chrono::steady_clock::time_point end) {
+  bool up = false;
+  while (!up && std::chrono::steady_clock::now() < end) {
+    auto r = http.Get(path);
+    up = r && r->status == 200;
+    if (!up) std::this_thread::sleep_for(250ms);
+  }
+  return up;
+}
+
+// One browser's page, first and a few seconds later: the figures moved on, no script
+// error, the camera view as asked for (with_camera: ?camera=1).
+void check_page(const std::string& first, const std::string& later, bool with_camera,
+                tweezers::test::DevTools& browser) {
+  ASSERT_NE(later.find("id=\"selfcheck\""), std::string::npos) << later.substr(0, 2000);
+  const PageCheck c1 = check_of(first), c2 = check_of(later);
+  EXPECT_GE(c1.reports, 2) << first.substr(0, 2000);
+  EXPECT_GT(c2.reports, c1.reports);
+  EXPECT_GT(c2.last_uptime, c1.last_uptime + 2.0);
+  EXPECT_NE(c2.samples, c1.samples);
+  if (with_camera) {
+    EXPECT_GT(c2.camera, c1.camera) << "the camera view did not refresh";
+  } else {
+    EXPECT_EQ(c2.camera, 0) << "the camera view is off by default, yet pictures came";
+    EXPECT_EQ(dom_text(later, "camera-info"), "off");
+  }
+  EXPECT_EQ(c2.errors, 0) << dom_text(later, "script-errors");
+  EXPECT_EQ(browser.script_errors(), "");
+  EXPECT_NE(later.find(">camera/frame<"), std::string::npos);
+  // Misses come with their causes, and the figure of real lateness with the timer floor
+  // it is checked against.
+  EXPECT_EQ(later.find("not attributed"), std::string::npos);
+  EXPECT_NE(dom_text(later, "timer-floor"), "–") << "no timer floor on the page";
+  EXPECT_NE(dom_text(later, "misses-real"), "");
+  EXPECT_NE(dom_text(later, "strategy"), "–") << "no servo/status on the page";
+}
+
+// The screenshot kept in the build tree, and the live /metrics text through promtool.
+void check_screenshot_and_metrics(tweezers::test::DevTools& a, const fs::path& dir) {
+  const fs::path artifacts = DASHBOARD_ARTIFACT_DIR;
+  fs::create_directories(artifacts);
+  const fs::path shot = artifacts / "dashboard.png";
+  fs::remove(shot);
+  a.screenshot(shot);
+  ASSERT_TRUE(fs::exists(shot));
+  EXPECT_GT(fs::file_size(shot), 20000u);
+  std::printf("screenshot: %s\n", shot.c_str());
+
+  if (std::system("command -v promtool > /dev/null 2>&1") == 0) {
+    const std::string cmd = "promtool check metrics < " + (dir / "metrics.prom").string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << "the live /metrics text fails promtool";
+  } else {
+    std::printf("promtool missing: the live /metrics text was not linted\n");
+  }
+}
+
 }  // namespace
 
 TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
@@ -119,23 +177,12 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
   // Up, then trials under way (the sim renders frames in a trial), and frames flowing
   // into the camera view (a request for it is what starts the copies).
   const auto end = std::chrono::steady_clock::now() + 60s;
-  bool up = false;
-  while (!up && std::chrono::steady_clock::now() < end) {
-    auto r = http.Get("/metrics");
-    up = r && r->status == 200;
-    if (!up) std::this_thread::sleep_for(250ms);
-  }
-  ASSERT_TRUE(up) << "no monitor:\n" << tweezers::test::slurp(launch.path());
+  ASSERT_TRUE(wait_for_ok(http, "/metrics", end)) << "no monitor:\n"
+                                                  << tweezers::test::slurp(launch.path());
   Trials trials(domain, dir);
-  bool camera = false;
-  while (!camera && std::chrono::steady_clock::now() < end) {
-    auto r = http.Get("/camera.jpg");
-    camera = r && r->status == 200;
-    if (!camera) std::this_thread::sleep_for(250ms);
-  }
-  ASSERT_TRUE(camera) << "no camera view from the monitor:\n"
-                      << tweezers::test::slurp(launch.path())
-                      << tweezers::test::slurp(dir / "trials.log");
+  ASSERT_TRUE(wait_for_ok(http, "/camera.jpg", end))
+      << "no camera view from the monitor:\n"
+      << tweezers::test::slurp(launch.path()) << tweezers::test::slurp(dir / "trials.log");
   std::this_thread::sleep_for(2s);  // a trial under way
 
   const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
@@ -168,43 +215,8 @@ TEST(DashboardBrowser, ShowsTheLivePipelineInTwoBrowsersWithoutScriptErrors) {
   run_both(4s);  // a few seconds later: the figures moved on
   const std::string a2 = a.dom(), b2 = b.dom();
 
-  for (const auto& [first, later, browser] : {std::tuple{&a1, &a2, &a}, std::tuple{&b1, &b2, &b}}) {
-    ASSERT_NE(later->find("id=\"selfcheck\""), std::string::npos) << later->substr(0, 2000);
-    const PageCheck c1 = check_of(*first), c2 = check_of(*later);
-    EXPECT_GE(c1.reports, 2) << first->substr(0, 2000);
-    EXPECT_GT(c2.reports, c1.reports);
-    EXPECT_GT(c2.last_uptime, c1.last_uptime + 2.0);
-    EXPECT_NE(c2.samples, c1.samples);
-    if (browser == &a) {
-      EXPECT_GT(c2.camera, c1.camera) << "the camera view did not refresh";
-    } else {
-      EXPECT_EQ(c2.camera, 0) << "the camera view is off by default, yet pictures came";
-      EXPECT_EQ(dom_text(*later, "camera-info"), "off");
-    }
-    EXPECT_EQ(c2.errors, 0) << dom_text(*later, "script-errors");
-    EXPECT_EQ(browser->script_errors(), "");
-    EXPECT_NE(later->find(">camera/frame<"), std::string::npos);
-    // Misses come with their causes, and the figure of real lateness with the timer floor
-    // it is checked against.
-    EXPECT_EQ(later->find("not attributed"), std::string::npos);
-    EXPECT_NE(dom_text(*later, "timer-floor"), "–") << "no timer floor on the page";
-    EXPECT_NE(dom_text(*later, "misses-real"), "");
-    EXPECT_NE(dom_text(*later, "strategy"), "–") << "no servo/status on the page";
-  }
+  ASSERT_NO_FATAL_FAILURE(check_page(a1, a2, true, a));
+  ASSERT_NO_FATAL_FAILURE(check_page(b1, b2, false, b));
 
-  const fs::path artifacts = DASHBOARD_ARTIFACT_DIR;
-  fs::create_directories(artifacts);
-  const fs::path shot = artifacts / "dashboard.png";
-  fs::remove(shot);
-  a.screenshot(shot);
-  ASSERT_TRUE(fs::exists(shot));
-  EXPECT_GT(fs::file_size(shot), 20000u);
-  std::printf("screenshot: %s\n", shot.c_str());
-
-  if (std::system("command -v promtool > /dev/null 2>&1") == 0) {
-    const std::string cmd = "promtool check metrics < " + (dir / "metrics.prom").string();
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << "the live /metrics text fails promtool";
-  } else {
-    std::printf("promtool missing: the live /metrics text was not linted\n");
-  }
+  check_screenshot_and_metrics(a, dir);
 }
