@@ -23,17 +23,7 @@ ProcessSpec parse_group_process(const common::ConfigMap& m) {
   p.executable = m.string_or("executable", "tweezers-container");
   if (p.executable.empty()) m.fail("executable", "must not be empty");
   p.dds = false;  // each node's own arguments carry --domain and --qos
-  p.restart = m.choice_or("restart", "never", {"never", "on-failure"}) == "never"
-                  ? RestartPolicy::kNever
-                  : RestartPolicy::kOnFailure;
-  p.max_restarts = static_cast<int>(m.integer_or("max_restarts", 3, {.min = 0, .max = 1000}));
-  p.restart_backoff_s = m.number_or("restart_backoff_s", 0.5, {.min = 0.0, .max = 600.0});
-  p.start_delay_s = m.number_or("start_delay_s", 0.0, {.min = 0.0, .max = 600.0});
-  p.ready_pattern = m.string_or("ready_pattern", "");
-  p.ready_timeout_s =
-      m.number_or("ready_timeout_s", 10.0, {.min = 0.0, .max = 600.0, .min_exclusive = true});
-  p.required = m.boolean_or("required", false);
-  p.enabled = m.boolean_or("enabled", true);
+  read_supervision(m, p);
   return p;
 }
 

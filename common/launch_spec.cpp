@@ -82,17 +82,7 @@ ProcessSpec parse_process(const common::ConfigMap& m, const std::string& dir) {
   p.config = relative_to(dir, m.string_or("config", ""));
   p.config_where = m.where("config");
   p.dds = m.boolean_or("dds", true);
-  p.restart = m.choice_or("restart", "never", {"never", "on-failure"}) == "never"
-                  ? RestartPolicy::kNever
-                  : RestartPolicy::kOnFailure;
-  p.max_restarts = static_cast<int>(m.integer_or("max_restarts", 3, {.min = 0, .max = 1000}));
-  p.restart_backoff_s = m.number_or("restart_backoff_s", 0.5, {.min = 0.0, .max = 600.0});
-  p.start_delay_s = m.number_or("start_delay_s", 0.0, {.min = 0.0, .max = 600.0});
-  p.ready_pattern = m.string_or("ready_pattern", "");
-  p.ready_timeout_s =
-      m.number_or("ready_timeout_s", 10.0, {.min = 0.0, .max = 600.0, .min_exclusive = true});
-  p.required = m.boolean_or("required", false);
-  p.enabled = m.boolean_or("enabled", true);
+  read_supervision(m, p);
   p.rt_priority = static_cast<int>(m.integer_or("rt_priority", 0, {.min = 0, .max = 99}));
   if (m.has("cpus")) {
     for (const double c : m.numbers("cpus", 0, {.min = 0.0, .max = 1023.0})) {
@@ -110,6 +100,20 @@ ProcessSpec parse_process(const common::ConfigMap& m, const std::string& dir) {
 }
 
 }  // namespace
+
+void read_supervision(const common::ConfigMap& m, ProcessSpec& p) {
+  p.restart = m.choice_or("restart", "never", {"never", "on-failure"}) == "never"
+                  ? RestartPolicy::kNever
+                  : RestartPolicy::kOnFailure;
+  p.max_restarts = static_cast<int>(m.integer_or("max_restarts", 3, {.min = 0, .max = 1000}));
+  p.restart_backoff_s = m.number_or("restart_backoff_s", 0.5, {.min = 0.0, .max = 600.0});
+  p.start_delay_s = m.number_or("start_delay_s", 0.0, {.min = 0.0, .max = 600.0});
+  p.ready_pattern = m.string_or("ready_pattern", "");
+  p.ready_timeout_s =
+      m.number_or("ready_timeout_s", 10.0, {.min = 0.0, .max = 600.0, .min_exclusive = true});
+  p.required = m.boolean_or("required", false);
+  p.enabled = m.boolean_or("enabled", true);
+}
 
 LaunchSpec load_launch_file(const std::string& path) {
   return parse_launch(common::ConfigMap::load_file(path));

@@ -58,6 +58,10 @@ struct LaunchSpec {
 
 // Throws common::ConfigError ("FILE:LINE: key 'processes[1].restart': ...").
 LaunchSpec load_launch_file(const std::string& path);
+// Reads the keys the launcher supervises a process by (restart, max_restarts,
+// restart_backoff_s, start_delay_s, ready_pattern, ready_timeout_s, required, enabled)
+// into p, for a process entry and a composed group alike; throws at the offending key.
+void read_supervision(const common::ConfigMap& m, ProcessSpec& p);
 LaunchSpec parse_launch(const common::ConfigMap& root);
 
 // Applies "NAME.KEY=VALUE" (KEY: executable, config, args, arg (appends one), restart,

@@ -89,10 +89,13 @@ void note_command(const msgs::JointCommand& c, std::uint64_t t_kill, Recovery& r
   } else if (c.mode() == msgs::COMMAND_VELOCITY) {
     if (r.t_features != 0) {
       if (r.t_velocity == 0) r.t_velocity = monotonic_ns();
-    } else if (c.trace().command_pub_ns() > t_kill + 20'000'000ULL) {
-      // By the command's own write stamp (the servo's clock is this process's time
-      // base), not by when this test took it: a starved test takes commands written
-      // before the kill late, and older frames' commands may still be in flight.
+    } else if (c.trace().command_pub_ns() > t_kill + 20'000'000ULL &&
+               c.trace().features_pub_ns() <= t_kill) {
+      // By the command's own stamps (the servo's clock is this process's time base), not
+      // by when this test took it: a starved test takes commands written before the kill
+      // late, and older frames' commands may still be in flight. Features written after
+      // the kill are the restarted tracker's, which the servo may see before this test's
+      // reader matches that tracker: answering them is no command without a tracker.
       ++r.velocity_while_dead;
     }
   }
