@@ -77,6 +77,22 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
+// The recorded pipeline's QoS with 32 frames in the frame writer's data-sharing pool
+// instead of 4: the recorder's best-effort frame reader then has slack enough never to
+// lose a lockstep frame on a 2-core machine (docs/known-limits.md), which replay needs.
+// "" when the profile is not where the project's file keeps it.
+std::string deep_frame_pool_qos(const std::string& qos, const std::string& dir) {
+  std::string xml = slurp(qos);
+  const std::string four = "<depth>4</depth>";
+  const std::size_t at = xml.find("\"frames_writer\"");
+  const std::size_t depth = at == std::string::npos ? at : xml.find(four, at);
+  if (depth == std::string::npos) return "";
+  xml.replace(depth, four.size(), "<depth>32</depth>");
+  const std::string path = dir + "qos_deep_frame_pool.xml";
+  std::ofstream(path) << xml;
+  return path;
+}
+
 // The tracker's and the servo's answers in run.mcap and replayed.mcap, frame by frame
 // (frames: how many the recording holds).
 void compare_answers(const std::string& dir, std::size_t frames) {
@@ -111,6 +127,8 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
   [[maybe_unused]] int rc = std::system(("mkdir -p " + dir).c_str());
   const int rec_domain = tt::test_domain(), play_domain = tt::test_domain() + 1;
   const std::string qos = tt::source_path("config/qos/tweezers.xml");
+  const std::string recorded_qos = deep_frame_pool_qos(qos, dir);
+  ASSERT_FALSE(recorded_qos.empty()) << qos << ": no frames_writer profile with a depth of 4";
 
   // 1. A lockstep trial, recorded.
   const pid_t recorder = tt::start_process(
@@ -126,7 +144,7 @@ TEST(Replay, LockstepReplayGivesBackTheRecordedFeaturesAndCommands) {
   const pid_t trials = tt::start_process(
       {tt::bin_path("tweezers-trials"), "--scenario", "plane_slide", "--trials", "1", "--seed", "3",
        "--json", "--domain", std::to_string(rec_domain), "--out", dir + "trials", "--launch",
-       tt::source_path("config/launch/sim.yaml"), "--qos", qos},
+       tt::source_path("config/launch/sim.yaml"), "--qos", recorded_qos},
       dir + "trials.json");
   ASSERT_EQ(tt::wait_exit(trials, 240s), 0) << slurp(dir + "trials.json");
   ::kill(recorder, SIGINT);
