@@ -2,8 +2,8 @@
 // A camera source's SourceHealth as the node's diagnostics counters (grabber.camera_*),
 // and the moments its fault goes up or down, which the node publishes at once rather
 // than at the next 1 Hz diagnostics sample.
-#include "services/frame_grabber/frame_source.hpp"
 #include "runtime/node.hpp"
+#include "services/frame_grabber/frame_source.hpp"
 
 namespace tweezers::frame_grabber {
 

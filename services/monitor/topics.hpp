@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "runtime/node.hpp"
 #include "services/monitor/config.hpp"
 #include "services/monitor/miss_log.hpp"
 #include "services/monitor/report.hpp"
 #include "services/monitor/stages.hpp"
 #include "services/monitor/taps.hpp"
-#include "runtime/node.hpp"
 
 namespace tweezers::monitor {
 

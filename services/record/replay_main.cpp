@@ -16,13 +16,13 @@
 #include "common/json.hpp"
 #include "common/log.hpp"
 #include "common/run_main.hpp"
+#include "runtime/options.hpp"
+#include "runtime/shutdown.hpp"
 #include "services/record/catalog.hpp"
 #include "services/record/lockstep_queue.hpp"
 #include "services/record/mcap_reader.hpp"
 #include "services/record/record_options.hpp"
 #include "services/record/replay_out.hpp"
-#include "runtime/options.hpp"
-#include "runtime/shutdown.hpp"
 
 namespace {
 

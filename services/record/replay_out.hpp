@@ -4,9 +4,9 @@
 // kept for the purpose), with the recorded stamps unchanged.
 #include <memory>
 
+#include "runtime/node.hpp"
 #include "services/record/catalog.hpp"
 #include "services/record/cdr.hpp"
-#include "runtime/node.hpp"
 
 namespace tweezers::record {
 

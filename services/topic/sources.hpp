@@ -8,12 +8,12 @@
 #include <string>
 
 #include "common/clock.hpp"
-#include "services/record/catalog.hpp"
-#include "services/record/cdr.hpp"
-#include "services/record/mcap_reader.hpp"
 #include "runtime/node.hpp"
 #include "runtime/observer.hpp"
 #include "runtime/shutdown.hpp"
+#include "services/record/catalog.hpp"
+#include "services/record/cdr.hpp"
+#include "services/record/mcap_reader.hpp"
 
 namespace tweezers::topic {
 

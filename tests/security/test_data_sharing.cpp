@@ -17,8 +17,8 @@
 #include <gtest/gtest.h>
 
 #include "msgs/tweezersPubSubTypes.h"
-#include "security_dirs.hpp"
 #include "runtime/node.hpp"
+#include "security_dirs.hpp"
 
 namespace tr = tweezers::runtime;
 namespace msgs = tweezers::msgs;

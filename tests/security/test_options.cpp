@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "security_dirs.hpp"
 #include "runtime/node.hpp"
 #include "runtime/security.hpp"
 #include "runtime/security_check.hpp"
+#include "security_dirs.hpp"
 
 namespace tr = tweezers::runtime;
 namespace fs = std::filesystem;
