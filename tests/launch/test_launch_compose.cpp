@@ -10,6 +10,7 @@
 #include "common/config.hpp"
 #include "common/launch_compose.hpp"
 #include "common/launch_spec.hpp"
+#include "parse_text.hpp"
 
 namespace launch = tweezers::launch;
 using tweezers::common::ComponentRun;
@@ -18,18 +19,8 @@ using tweezers::common::ConfigMap;
 
 namespace {
 
-launch::LaunchSpec parse(const std::string& text) {
-  return launch::parse_launch(ConfigMap::load_string(text, "test.yaml"));
-}
-
-std::string parse_error(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using launch::testing::parse;
+using launch::testing::parse_error;
 
 const char* kProcesses = R"(processes:
   - name: monitor
