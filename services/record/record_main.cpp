@@ -184,13 +184,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   // --rt-priority: the readers' delivery threads (created below, after the writer thread)
   // run SCHED_FIFO, so a pipeline at real-time priority does not starve the copy out of
   // the loan past the frame writer's four-frame pool; the writer thread stays normal.
-  // The transports' receive threads take that priority too (--dds-threads receive): a
-  // frame that comes by the shared-memory transport rather than by data-sharing waits in
-  // them, and in lockstep a normal thread there loses frames to the pipeline's.
-  if (o.rt_priority > 0) {
-    rt::apply_realtime({.fifo_priority = o.rt_priority}, log);
-    node_options.realtime_receive_threads = true;
-  }
+  if (o.rt_priority > 0) rt::apply_realtime({.fifo_priority = o.rt_priority}, log);
   rt::Node node(node_options, log);
   Recording r;
   for (const auto& [topic, channel] : channel_ids) {
