@@ -141,17 +141,12 @@ void ServoNode::configure(rt::Node& node) {
       node.make_reader<msgs::FeaturesPubSubType>(rt::topics::kFeatures, rt::Role::kFeatures));
   joints_.emplace(
       node.make_reader<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState));
-  // The command's deadline is one frame period: the bridge holds when it is missed. With
-  // deadlines off (lockstep simulation) it has none either. The period comes from the
-  // node's camera rate, the one rate every node derives its deadlines from, so the
-  // bridge's requested deadline (3 periods) always matches.
-  rt::EntityOverrides command_qos;
-  if (options_.deadlines.camera_rate_hz > 0.0) {
-    command_qos.deadline = std::chrono::nanoseconds(
-        static_cast<std::int64_t>(1e9 / options_.deadlines.camera_rate_hz));
-  }
-  commands_.emplace(node.make_writer<msgs::JointCommandPubSubType>(
-      rt::topics::kJointCommand, rt::Role::kCommand, command_qos));
+  // The command writer offers the deadline its readers request (the runtime's policy,
+  // three frame periods): offering one period made Fast DDS's timer fire, and the
+  // listener count a miss, on nearly every command's ordinary jitter. The bridge's own
+  // hold on a late command is its supervisor's (safety.command_deadline_ms), not this.
+  commands_.emplace(node.make_writer<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
+                                                                   rt::Role::kCommand));
   statuses_.emplace(node.make_writer<msgs::ServoStatusPubSubType>(
       rt::topics::kServoStatus, rt::Role::kStatus, {.depth = rt::kTrialHistoryDepth}));
   stale_ = &node.counter("stale_features");
