@@ -82,7 +82,7 @@ int run_components(const std::vector<common::ComponentRun>& runs, runtime::Shutd
     const Component* component = find_component(run.component);
     threads.emplace_back([&, component] {
       apply_scheduling(run, log);
-      std::vector<std::string> strings{run.component, "--composed"};
+      std::vector<std::string> strings{run.component};
       strings.insert(strings.end(), run.args.begin(), run.args.end());
       std::vector<char*> argv;
       for (auto& s : strings) argv.push_back(s.data());

@@ -17,6 +17,7 @@ int LifecycleHost::run(LifecycleNode& node) {
     LifecycleHost& host;
     ~Stop() {
       host.callbacks_.clear();
+      host.answers_.clear();
       host.current_ = nullptr;
     }
   } stop{*this};
@@ -39,9 +40,26 @@ void LifecycleHost::loop(LifecycleNode& node) {
           std::chrono::duration_cast<std::chrono::nanoseconds>(kLongestWait).count());
       trials_->wait(std::chrono::nanoseconds(std::min(next, longest)));
     }
-    std::unique_lock lock(mutex_);
+    StateLock lock(mutex_);
     take_trials();
     next = node.tick(lock, common::monotonic_ns());
+    if (!lock.owns_lock()) lock.lock();
+    drain_deferred();
+  }
+}
+
+void LifecycleHost::drain_deferred() {
+  while (!deferred_.empty()) {
+    if (shutdown_.requested()) {
+      // Stopping: what a loop inside the process still had to answer goes with it.
+      for (Answer* a : deferred_) a->queued = false;
+      deferred_.clear();
+      return;
+    }
+    Answer* a = deferred_.front();
+    deferred_.erase(deferred_.begin());
+    a->queued = false;
+    a->answer_pending();
   }
 }
 

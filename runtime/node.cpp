@@ -206,9 +206,6 @@ DataWriterQos Node::writer_qos(Role role, const EntityOverrides& o) {
     throw RuntimeError("QoS profiles have no data_writer profile '" + writer_profile(role) + "'");
   }
   apply_overrides(qos, o);
-  if (options_.composed && role == Role::kFrames && options_.deadlines.camera_rate_hz == 0.0) {
-    qos.publish_mode().kind = eprosima::fastdds::dds::ASYNCHRONOUS_PUBLISH_MODE;
-  }
   apply_fault_writer_qos(options_.fault, qos);
   if (!options_.shared_memory) qos.data_sharing().off();
   return qos;

@@ -73,15 +73,6 @@ struct NodeOptions {
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
   bool shared_memory = true;
-  // --composed (tweezers-container sets it): the node shares its process with others, so
-  // a sample to a reader there is delivered by Fast DDS's intra-process path, in the
-  // writing thread: in real time a frame's features, command and its application all run
-  // inside the sim's frame write, with no wake-up. In lockstep (camera rate 0) each
-  // command makes the sim write the next frame from its command callback, so the loop
-  // sim -> tracker -> servo -> sim would re-enter the frame writer inside its own write
-  // (under the sim's lock, and one stack frame deeper per frame): there the frame writer
-  // publishes asynchronously, one wake-up per frame (docs/design/composition.md).
-  bool composed = false;
   // --poll-reader TOPIC@CPU / $TWEEZERS_POLL_READERS: these topics' readers deliver by a
   // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
   // reads, checked when it starts its diagnostics (check_poll_readers).

@@ -40,9 +40,6 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
              "stall or abort this node",
              shared_memory ? "yes" : "no");
-  cli.flag("composed",
-           "set by tweezers-container: the node shares its process with other nodes "
-           "(its command writer publishes asynchronously; docs/design/composition.md)");
   cli.option("sample-timers", "dds|off",
              "dds: deadlines and liveliness by Fast DDS's timers, restarted on every sample; "
              "off: no DDS deadline, deadline misses counted from reception gaps, readers track "
@@ -133,7 +130,6 @@ NodeOptions node_options(const common::Cli& cli) {
   }
   o.sample_timers = timers != "off";
   o.fault = fault_options_from_env();
-  o.composed = cli.has("composed");
   return o;
 }
 

@@ -5,7 +5,9 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 
+#include <array>
 #include <chrono>
+#include <cstring>
 #include <memory>
 #include <thread>
 
@@ -80,6 +82,23 @@ class Writer {
     writer_->discard_loan(p);
   }
 
+  // Touches every sample of the loan pool once and gives it back, so the first frames
+  // do not page-fault their shared memory in: a 1.31 MB frame's first write faults in
+  // 320 pages, a few milliseconds on a VM guest, each time a fresh pool slot comes up
+  // (a joint-state deadline miss per slot at the start of the first trial). Call it
+  // before the writer publishes; returns the samples touched (0: not a loaning writer).
+  int prefault_loans() noexcept {
+    std::array<void*, kMaxPrefault> held{};
+    int n = 0;
+    while (n < kMaxPrefault && writer_->loan_sample(held[static_cast<std::size_t>(n)]) ==
+                                   eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      std::memset(held[static_cast<std::size_t>(n)], 0, sizeof(Sample));
+      ++n;
+    }
+    for (int i = 0; i < n; ++i) writer_->discard_loan(held[static_cast<std::size_t>(i)]);
+    return n;
+  }
+
   // Tells the readers this writer is alive without publishing. A topic whose liveliness is
   // manual (vision/features, config/qos/tweezers.xml) is asserted by each write; a writer
   // with nothing to publish for a while calls this, or its readers report it lost. False
@@ -97,6 +116,7 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* native() noexcept { return writer_; }
 
  private:
+  static constexpr int kMaxPrefault = 64;  // more than any pool's depth here
   void reset() noexcept {
     if (writer_ != nullptr) {
       writer_->set_listener(nullptr);

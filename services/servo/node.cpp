@@ -85,7 +85,7 @@ class ServoNode final : public rt::LifecycleNode {
   void configure(rt::Node& node) override;
   void activate(rt::LifecycleHost& host) override;
   void reset(const msgs::TrialControl& trial) override;
-  std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t now_ns) override;
+  std::uint64_t tick(runtime::StateLock& lock, std::uint64_t now_ns) override;
   void deactivate() override { node_->publish_diagnostics(); }
 
  private:
@@ -256,7 +256,7 @@ void ServoNode::answer_waiting(std::uint64_t now_ns) {
   waiting_.reset();
 }
 
-std::uint64_t ServoNode::tick(std::unique_lock<std::mutex>&, std::uint64_t now) {
+std::uint64_t ServoNode::tick(runtime::StateLock&, std::uint64_t now) {
   take_joints();
   answer_waiting(now);
   // While features wait for their state, the host's thread looks again every millisecond.

@@ -80,7 +80,7 @@ class TrackerNode final : public rt::LifecycleNode {
               trial.command() == msgs::TRIAL_START ? "start" : "stop");
   }
 
-  std::uint64_t tick(std::unique_lock<std::mutex>&, std::uint64_t now_ns) override {
+  std::uint64_t tick(runtime::StateLock&, std::uint64_t now_ns) override {
     // vision/features' liveliness is manual (config/qos/tweezers.xml): writes assert it,
     // and this does while no frames come, so an idle tracker is not reported lost.
     if (now_ns - last_frame_ns_ > kIdleNs) features_->assert_liveliness();

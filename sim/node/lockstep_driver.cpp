@@ -23,7 +23,7 @@ void LockstepDriver::start() {
 
 // Wakes for a trial message, else when the frame waited for would time out (at most every
 // 50 ms, for shutdown): the frames' own pace is the command callback's.
-std::uint64_t LockstepDriver::tick(std::unique_lock<std::mutex>& lock, std::uint64_t) {
+std::uint64_t LockstepDriver::tick(runtime::StateLock& lock, std::uint64_t) {
   begin_trial(lock);
   if (cell_.running && publish_first_frame_) {
     publish_first_frame_ = false;
@@ -41,7 +41,7 @@ std::uint64_t LockstepDriver::tick(std::unique_lock<std::mutex>& lock, std::uint
 // during the wait are handled after it: a stop cancels the start, a newer start waits
 // again. Frame 0 is stamped when it is sent, after the (variable) wait, so the first
 // frames are not behind the grid (which would move it up at a load-dependent frame).
-void LockstepDriver::begin_trial(std::unique_lock<std::mutex>& lock) {
+void LockstepDriver::begin_trial(runtime::StateLock& lock) {
   while (pending_start_ && !host_.shutdown().requested()) {
     const std::uint64_t waited_for = clock_.trial_id();
     lock.unlock();

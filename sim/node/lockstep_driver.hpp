@@ -27,10 +27,10 @@ class LockstepDriver final : public SimDriver {
   void start() override;
   void stop() override { pending_start_ = false; }
   void on_command(const msgs::JointCommand& c) override;
-  std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t now_ns) override;
+  std::uint64_t tick(runtime::StateLock& lock, std::uint64_t now_ns) override;
 
  private:
-  void begin_trial(std::unique_lock<std::mutex>& lock);
+  void begin_trial(runtime::StateLock& lock);
   void wait_for_servo();
   void publish();
   void advance();

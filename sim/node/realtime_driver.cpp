@@ -58,7 +58,7 @@ bool RealtimeDriver::servo_ready_now() {
   return true;
 }
 
-std::uint64_t RealtimeDriver::tick(std::unique_lock<std::mutex>& lock, std::uint64_t) {
+std::uint64_t RealtimeDriver::tick(runtime::StateLock& lock, std::uint64_t) {
   if (starting_ && servo_ready_now()) {
     starting_ = false;
     cell_.running = true;

@@ -44,7 +44,7 @@ class RealtimeDriver final : public SimDriver {
   void start() override;
   void stop() override { starting_ = false; }
   void on_command(const msgs::JointCommand& c) override;
-  std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t now_ns) override;
+  std::uint64_t tick(runtime::StateLock& lock, std::uint64_t now_ns) override;
 
  private:
   bool servo_ready_now();

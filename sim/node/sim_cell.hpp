@@ -3,12 +3,12 @@
 // and the hand command, the trial, the tick's builder and publisher, the servo's status,
 // the counters. The drivers (lockstep_driver.hpp, realtime_driver.hpp) act on it.
 #include <cstdint>
-#include <mutex>
 
 #include "common/log.hpp"
 #include "model/robot_model.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "runtime/node.hpp"
+#include "runtime/state_mutex.hpp"
 #include "sim/node/sim_config.hpp"
 #include "sim/node/tick.hpp"
 #include "sim/node/tick_publisher.hpp"
@@ -74,7 +74,7 @@ class SimDriver {
   virtual void stop() = 0;   // system/trial stop, or a start that failed
   virtual void on_command(const msgs::JointCommand& c) = 0;  // under the lock
   // The host's thread, under the lock: see runtime::LifecycleNode::tick.
-  virtual std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t now_ns) = 0;
+  virtual std::uint64_t tick(runtime::StateLock& lock, std::uint64_t now_ns) = 0;
 };
 
 }  // namespace tweezers::sim

@@ -47,6 +47,7 @@ class SimNode final : public rt::LifecycleNode {
   void configure(rt::Node& node) override {
     node_ = &node;
     out_.emplace(node);
+    log_.info("frame pool: %d samples touched before the first frame", out_->prefault_frames());
     commands_.emplace(node.make_reader<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                      rt::Role::kCommand));
     status_.emplace(
@@ -92,7 +93,7 @@ class SimNode final : public rt::LifecycleNode {
     driver_->start();
   }
 
-  std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t now_ns) override {
+  std::uint64_t tick(runtime::StateLock& lock, std::uint64_t now_ns) override {
     return driver_->tick(lock, now_ns);
   }
 

@@ -3,6 +3,7 @@
 // thread under the host's lock, each Take mode, both paces, and a hook that throws.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -47,7 +48,7 @@ class Recorder final : public rt::LifecycleNode {
   void reset(const msgs::TrialControl& t) override {
     events.push_back("reset " + std::to_string(t.trial_id()));
   }
-  std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t) override {
+  std::uint64_t tick(rt::StateLock& lock, std::uint64_t) override {
     EXPECT_TRUE(lock.owns_lock());
     ++ticks;
     return 5'000'000;  // 5 ms
@@ -171,7 +172,7 @@ class Metronome final : public rt::LifecycleNode {
   void configure(rt::Node&) override {}
   void activate(rt::LifecycleHost&) override {}
   void reset(const msgs::TrialControl&) override {}
-  std::uint64_t tick(std::unique_lock<std::mutex>& lock, std::uint64_t now) override {
+  std::uint64_t tick(rt::StateLock& lock, std::uint64_t now) override {
     lock.unlock();  // a tick may return without the lock
     if (first_ == 0) first_ = next_ = now;
     if (++ticks == 20) shutdown_.request();
@@ -202,12 +203,92 @@ TEST(Lifecycle, APeriodicHostTicksAtTheTimesTheNodeAsks) {
   EXPECT_LT(m.last_ - m.first_, 1'000'000'000u);
 }
 
+// A node whose own writes come back to its own answered reader in-process, in the
+// writing thread, as composed nodes close the lockstep loop: tick() writes sample 1
+// under the lock, and each answer writes the next. The host answers them after the hook
+// that wrote them returns, in its thread, one at a time: never nested, never locking the
+// state lock twice (which would deadlock, or with priority inheritance abort).
+class Echo final : public rt::LifecycleNode {
+ public:
+  Echo(rt::ShutdownSignal& shutdown, int chain) : shutdown_(shutdown), chain_(chain) {}
+  void configure(rt::Node& node) override {
+    states_.emplace(
+        node.make_reader<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState));
+    writer_.emplace(
+        node.make_writer<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState));
+  }
+  void activate(rt::LifecycleHost& host) override {
+    host_thread_ = std::this_thread::get_id();
+    host.answer<rt::Take::kEach>(*states_, [this](const msgs::JointState& s) { on_sample(s); });
+  }
+  void reset(const msgs::TrialControl&) override {}
+  std::uint64_t tick(rt::StateLock& lock, std::uint64_t) override {
+    EXPECT_TRUE(lock.owns_lock());
+    if (!started_ && writer_->matched() > 0) {
+      started_ = true;
+      write(1);
+    }
+    return 5'000'000;
+  }
+  std::vector<std::uint64_t> seqs;
+  int deepest = 0;
+  int in_host_thread = 0;
+
+ private:
+  void write(std::uint64_t seq) {
+    msgs::JointState s;
+    s.seq(seq);
+    ++depth_;
+    writer_->write(s);
+    --depth_;
+  }
+  void on_sample(const msgs::JointState& s) {
+    deepest = std::max(deepest, depth_);
+    if (std::this_thread::get_id() == host_thread_) ++in_host_thread;
+    seqs.push_back(s.seq());
+    if (static_cast<int>(s.seq()) >= chain_) {
+      shutdown_.request();
+      return;
+    }
+    write(s.seq() + 1);
+  }
+  rt::ShutdownSignal& shutdown_;
+  int chain_;
+  bool started_ = false;
+  int depth_ = 0;
+  std::thread::id host_thread_;
+  std::optional<rt::Reader<msgs::JointStatePubSubType>> states_;
+  std::optional<rt::Writer<msgs::JointStatePubSubType>> writer_;
+};
+
+TEST(Lifecycle, ASampleItsOwnWriteDeliversInProcessIsAnsweredAfterTheWriteNotInsideIt) {
+  tweezers::common::Logger log("lifecycle-test", tweezers::common::LogLevel::kWarn);
+  rt::ShutdownSignal shutdown;
+  // The project's profiles ($FASTRTPS_DEFAULT_PROFILES_FILE in the suite): intra-process
+  // delivery of user data (USER_DATA_ONLY).
+  rt::LifecycleHost host({.name = "lifecycle_echo", .domain_id = tweezers::test::test_domain()},
+                         log, shutdown, {.first_wait = 10ms});
+  constexpr int kChain = 300;
+  Echo echo(shutdown, kChain);
+  std::thread watchdog([&] {
+    for (int i = 0; i < 300 && !shutdown.requested(); ++i) std::this_thread::sleep_for(100ms);
+    shutdown.request();
+  });
+  EXPECT_EQ(host.run(echo), 0);
+  watchdog.join();
+  ASSERT_EQ(echo.seqs.size(), static_cast<std::size_t>(kChain)) << "the chain stopped";
+  for (int i = 0; i < kChain; ++i) EXPECT_EQ(echo.seqs[static_cast<std::size_t>(i)], i + 1u);
+  // In-process delivery ran every answer in the host's thread, none inside a write.
+  EXPECT_EQ(echo.in_host_thread, kChain);
+  EXPECT_EQ(echo.deepest, 0);
+}
+
 class Thrower final : public rt::LifecycleNode {
  public:
   void configure(rt::Node&) override {}
   void activate(rt::LifecycleHost&) override { throw std::runtime_error("activate failed"); }
   void reset(const msgs::TrialControl&) override {}
-  std::uint64_t tick(std::unique_lock<std::mutex>&, std::uint64_t) override { return 0; }
+  std::uint64_t tick(rt::StateLock&, std::uint64_t) override { return 0; }
   void deactivate() override { deactivated = true; }
   bool deactivated = false;
 };
