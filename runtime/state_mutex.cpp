@@ -13,7 +13,9 @@ StateMutex::StateMutex() noexcept {
   pthread_mutexattr_destroy(&attr);
 }
 
-StateMutex::~StateMutex() { pthread_mutex_destroy(&mutex_); }
+StateMutex::~StateMutex() {
+  pthread_mutex_destroy(&mutex_);
+}
 
 // A process-private, non-robust lock fails only on misuse (a destroyed lock, or the
 // kernel refusing a priority-inheriting wait): a bug, not a state to go on in. A thread

@@ -7,7 +7,7 @@
 //
 //   bench_record --out /dev/shm/bench.mcap --fps 500 --seconds 5 [--compression lz4]
 //                [--content sim|noise] [--queue-frames 64] [--crc]
-//                [--writer-priority auto|idle|nice:N|normal] [--json]
+//                [--writer-priority auto|idle|nice:N|normal] [--io direct|buffered] [--json]
 //
 // CPU is also split by thread: the offering thread (its copy into the slot stands for
 // the delivery thread's) and the writer thread (chunks, writev, the kernel's copy).
@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
       .option("queue-frames", "N", "queue slots for frames", "64")
       .option("writer-priority", "P", "the writer thread's: auto, idle, nice:N or normal", "auto")
       .flag("crc", "compute the chunk and data section CRCs")
+      .option("io", "direct|buffered", "O_DIRECT or the page cache (tweezers-record --io)",
+              "direct")
       .flag("keep", "keep the file")
       .flag("json", "print JSON");
   if (auto rc = cli.parse(argc, argv)) return *rc;
@@ -106,6 +108,11 @@ int main(int argc, char** argv) {
   rec::WriterOptions wo;
   wo.compression = rec::parse_compression(cli.get("compression"));
   wo.crc = cli.has("crc");
+  if (cli.get("io") != "direct" && cli.get("io") != "buffered") {
+    std::fprintf(stderr, "--io must be direct or buffered\n");
+    return 2;
+  }
+  wo.io = cli.get("io") == "direct" ? rec::FileIo::kDirect : rec::FileIo::kBuffered;
   const auto queue_frames = static_cast<std::size_t>(cli.get_int("queue-frames"));
   wo.max_borrowed = std::max<std::size_t>(1, queue_frames / 2);
   rec::McapWriter writer(cli.get("out"), wo);
@@ -143,6 +150,7 @@ int main(int argc, char** argv) {
   j.key("cpu_us_per_frame").value(per_frame(cpu));
   j.key("offer_cpu_us_per_frame").value(per_frame(offer_cpu));
   j.key("writer_cpu_us_per_frame").value(per_frame(cpu - offer_cpu));
+  j.key("io").value(rec::file_io_name(writer.io()));
   j.key("crc").value(wo.crc).key("writer_priority").value(cli.get("writer-priority"));
   j.key("priority_error").value(sink.priority_error());
   j.key("priority_raises").value(sink.priority_raises());

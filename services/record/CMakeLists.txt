@@ -6,7 +6,7 @@ pkg_check_modules(TWEEZERS_LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
 
 tweezers_add_library(NAME mcap
-  SOURCES mcap_bytes.cpp compression.cpp mcap_chunk.cpp mcap_writer.cpp mcap_reader.cpp
+  SOURCES mcap_bytes.cpp compression.cpp file_out.cpp mcap_chunk.cpp mcap_writer.cpp mcap_reader.cpp
           record_queue.cpp record_sink.cpp thread_priority.cpp
   PUBLIC_DEPS Threads::Threads
   PRIVATE_DEPS PkgConfig::TWEEZERS_ZSTD PkgConfig::TWEEZERS_LZ4 ZLIB::ZLIB)

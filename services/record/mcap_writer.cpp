@@ -17,9 +17,8 @@ namespace tweezers::record {
 McapWriter::McapWriter(const std::string& path, WriterOptions options)
     : path_(path),
       options_(std::move(options)),
+      out_(path, options_.io),
       compressor_(options_.compression, options_.zstd_level) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw McapError("cannot create " + path + ": " + std::strerror(errno));
   chunk_.reserve(options_.chunk_size + (2u << 20), options_.max_borrowed + 1);
   std::vector<std::uint8_t> rec;
   ByteWriter w(rec);
@@ -32,26 +31,19 @@ McapWriter::McapWriter(const std::string& path, WriterOptions options)
 }
 
 McapWriter::~McapWriter() {
-  if (fd_ < 0) return;
+  if (closed_) return;
   try {
     close();
   } catch (const McapError&) {
-    ::close(fd_);
-    fd_ = -1;
+    // The file stays as far as it got; out_ closes it.
   }
 }
 
 void McapWriter::write_out(const void* data, std::size_t n) {
   const auto* p = static_cast<const std::uint8_t*>(data);
   if (options_.crc) data_crc_ = crc32_update(data_crc_, p, n);
-  while (n > 0) {
-    const ssize_t r = ::write(fd_, p, n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) throw McapError("cannot write " + path_ + ": " + std::strerror(errno));
-    p += r;
-    n -= static_cast<std::size_t>(r);
-    pos_ += static_cast<std::uint64_t>(r);
-  }
+  out_.write(p, n);
+  pos_ += n;
   stats_.bytes = pos_;
 }
 
@@ -164,20 +156,8 @@ void McapWriter::write_borrowed(std::uint16_t channel_id, std::uint32_t sequence
 }
 
 void McapWriter::writev_all(iovec* iov, std::size_t count) {
-  std::size_t first = 0;
-  while (first < count) {
-    const auto n = static_cast<int>(std::min<std::size_t>(count - first, IOV_MAX));
-    const ssize_t r = ::writev(fd_, iov + first, n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) throw McapError("cannot write " + path_ + ": " + std::strerror(errno));
-    auto done = static_cast<std::size_t>(r);
-    pos_ += done;
-    while (first < count && done >= iov[first].iov_len) done -= iov[first++].iov_len;
-    if (first < count) {
-      iov[first].iov_base = static_cast<std::uint8_t*>(iov[first].iov_base) + done;
-      iov[first].iov_len -= done;
-    }
-  }
+  out_.writev(iov, count);
+  pos_ = out_.size();
   stats_.bytes = pos_;
 }
 
@@ -262,6 +242,7 @@ void McapWriter::write_chunk(const std::uint8_t* compressed, std::size_t compres
   }
   iov_.push_back({tail_.data(), tail_.size()});
   writev_all(iov_.data(), iov_.size());
+  out_.settle();  // the chunk whole in the file, whatever comes after
   add_chunk_index(chunk_offset, chunk_length, body_n, compression);
   stats_.uncompressed_bytes += records_n;
   ++stats_.chunks;
@@ -349,7 +330,8 @@ void McapWriter::write_summary() {
 }
 
 void McapWriter::close() {
-  if (fd_ < 0) return;
+  if (closed_) return;
+  closed_ = true;
   flush_chunk();
   std::vector<std::uint8_t> rec;
   ByteWriter w(rec);
@@ -358,8 +340,7 @@ void McapWriter::close() {
   w.end_record(at);
   write_out(rec.data(), rec.size());
   write_summary();
-  const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0) throw McapError("cannot close " + path_ + ": " + std::strerror(errno));
+  out_.close();
 }
 
 }  // namespace tweezers::record

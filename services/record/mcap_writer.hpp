@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "services/record/compression.hpp"
+#include "services/record/file_out.hpp"
 #include "services/record/mcap_chunk.hpp"
 
 namespace tweezers::record {
@@ -39,6 +40,8 @@ struct WriterOptions {
   std::size_t chunk_size = 8u << 20;
   // The chunk and data section CRCs (0 in the file without).
   bool crc = false;
+  // Through the page cache, or O_DIRECT (file_out.hpp; buffered where refused).
+  FileIo io = FileIo::kBuffered;
   // A chunk also closes once it borrows this many payloads (the caller's slots they pin).
   std::size_t max_borrowed = 16;
   std::string profile;  // Header.profile: "" (no well-known profile fits DDS CDR + IDL)
@@ -94,6 +97,9 @@ class McapWriter {
   // Finishes the file. Throws McapError on a write failure.
   void close();
   const WriterStats& stats() const noexcept { return stats_; }
+  // How the file is written, and why not directly when that was asked for.
+  FileIo io() const noexcept { return out_.mode(); }
+  const std::string& io_fallback() const noexcept { return out_.fallback_reason(); }
 
  private:
   void write_out(const void* data, std::size_t n);
@@ -112,7 +118,8 @@ class McapWriter {
 
   std::string path_;
   WriterOptions options_;
-  int fd_ = -1;
+  FileOut out_;
+  bool closed_ = false;
   std::uint64_t pos_ = 0;
   std::uint32_t data_crc_ = 0;
   Compressor compressor_;

@@ -70,6 +70,11 @@ record::RecordOptions read_options(const common::Cli& cli) {
   if (prio < 0 || prio > 99) throw common::CliError("--rt-priority must be 0..99");
   o.rt_priority = static_cast<int>(prio);
   o.crc = cli.has("crc");
+  const std::string io = cli.get("io");
+  if (io != "direct" && io != "buffered") {
+    throw common::CliError("--io must be direct or buffered, not '" + io + "'");
+  }
+  o.direct_io = io == "direct";
   o.writer_priority = cli.get("writer-priority");
   try {
     record::parse_thread_priority(o.writer_priority);
@@ -118,6 +123,8 @@ void print_report(const record::RecordOptions& o, const Recording& r, const reco
                   static_cast<unsigned long long>(t->counters.skipped.load()),
                   static_cast<unsigned long long>(t->counters.lost.load()));
     }
+    std::printf("file written %s%s%s\n", record::file_io_name(w.io()),
+                w.io_fallback().empty() ? "" : ": ", w.io_fallback().c_str());
     if (!sink.error().empty()) std::printf("write error: %s\n", sink.error().c_str());
     return;
   }
@@ -135,6 +142,8 @@ void print_report(const record::RecordOptions& o, const Recording& r, const reco
   j.key("queue_peak_small").value(static_cast<std::uint64_t>(qs.max_in_use_small));
   j.key("write_error").value(sink.error());
   j.key("crc").value(o.crc);
+  j.key("io").value(record::file_io_name(w.io()));
+  j.key("io_fallback").value(w.io_fallback());
   j.key("writer_priority").value(o.writer_priority);
   j.key("priority_error").value(sink.priority_error());
   j.key("priority_raises").value(sink.priority_raises());
@@ -162,6 +171,7 @@ int run(const common::Cli& cli, common::Logger& log, rt::ShutdownSignal& shutdow
   wo.compression = o.compression;
   wo.chunk_size = o.chunk_bytes;
   wo.crc = o.crc;
+  wo.io = o.direct_io ? record::FileIo::kDirect : record::FileIo::kBuffered;
   // A chunk lends at most half the frame slots, so the takers always find free ones.
   wo.max_borrowed = std::max<std::size_t>(1, o.queue_frames / 2);
   record::McapWriter writer(o.out, wo);
@@ -245,6 +255,11 @@ int main(int argc, char** argv) {
               "up), idle (SCHED_IDLE), nice:N or normal",
               "auto")
       .flag("crc", "compute the chunk and data section CRC-32s (default: 0, not computed)")
+      .option("io", "direct|buffered",
+              "direct: O_DIRECT from an aligned staging buffer, no page cache (buffered where "
+              "the file system refuses it; the report says which ran); buffered: through the "
+              "page cache",
+              "direct")
       .option("ready-file", "FILE", "created once every reader exists (for scripts)")
       .flag("json", "print the report as JSON")
       .epilog(

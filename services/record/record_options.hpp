@@ -21,6 +21,7 @@ struct RecordOptions {
   int rt_priority = 0;  // SCHED_FIFO of the delivery threads; 0 = normal
   bool crc = false;     // chunk and data section CRC-32s (0 in the file: not computed)
   std::string writer_priority = "auto";  // the writer thread's (thread_priority.hpp)
+  bool direct_io = true;                 // O_DIRECT where the file system takes it (file_out.hpp)
 };
 
 // "all" -> 1, "none" -> 0, "every:N" (N >= 1) -> N; throws common::CliError naming --frames.

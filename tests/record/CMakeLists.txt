@@ -1,6 +1,9 @@
 find_package(ZLIB REQUIRED)
 tweezers_add_test(NAME test_mcap SOURCES test_mcap.cpp test_mcap_malformed.cpp test_mcap_borrowed.cpp
   DEPS tweezers::mcap LABELS unit)
+# Both ways of writing the file, through the page cache and O_DIRECT.
+tweezers_add_test(NAME test_record_file_out SOURCES test_file_out.cpp
+  DEPS tweezers::mcap LABELS unit)
 
 # Files from the reference writer (@mcap/core under node: js/write.js; skipped, saying so,
 # without node_modules) read by the reader, tweezers-topic and tweezers-replay.
