@@ -12,6 +12,9 @@
 #   frame -> cmd   frame published -> command applied (e2e_us - sim_us of every traced frame)
 #   exp -> cmd     exposure -> command applied (e2e_us: the sim's render inside)
 #   misses         deadline misses over frames published, every reader (report.json)
+#   monitor's      the monitor's own readers' miss events / those a machine stall covers /
+#                  the cell's (beyond the timer floor, no stall: deadline_misses_cell),
+#                  and the last over frames published
 #   unexplained    misses the monitor could not attribute to a stage (its last report's
 #                  readers[].causes.unexplained; the monitor writes it with --json-out)
 # and per launch file, lockstep trials per second (scenario all). Run it on an idle
@@ -76,15 +79,28 @@ try:
 except Exception as e:
     miss = "no report (%s)" % type(e).__name__
 unexplained = "-"
+monitor_misses = "-"
+published = 0
+try:
+    published = sum(s["frames_published"] for s in json.load(open(report_path))["scenarios"])
+except Exception:
+    pass
 try:
     last = [l for l in open(monitor_path) if l.strip()][-1]
-    unexplained = str(sum(r["causes"].get("unexplained", 0) for r in json.loads(last)["readers"]))
+    mon = json.loads(last)
+    unexplained = str(sum(r["causes"].get("unexplained", 0) for r in mon["readers"]))
+    events = sum(sum(t["events"].values()) for t in mon["misses"]["topics"])
+    stalls = sum(t.get("machine_stall", 0) for t in mon["misses"]["topics"])
+    cell = mon.get("deadline_misses_cell", "-")
+    monitor_misses = "%d / %d / %s" % (events, stalls, cell)
+    if published and cell != "-":
+        monitor_misses += " (%.3f%%)" % (100.0 * cell / published)
 except Exception:
     pass
 layout = "composed" if "composed" in name else "separate"
-print("| %s | %s | %s | %.0f / %.0f | %.0f / %.0f | %s | %s | %d |" % (
+print("| %s | %s | %s | %.0f / %.0f | %.0f / %.0f | %s | %s | %s | %d |" % (
     layout, sec, rate, pct(frame, .5), pct(frame, .99), pct(exposure, .5), pct(exposure, .99),
-    miss, unexplained, len(frame)))
+    miss, monitor_misses, unexplained, len(frame)))
 PY
 }
 
@@ -110,8 +126,8 @@ PY
 
 echo "Real time, ${seconds} s per row, scenario all (frame -> cmd: frame published -> command applied; exp -> cmd: exposure -> command applied)"
 echo
-echo "| layout | DDS | fps | frame -> cmd p50 / p99 [us] | exp -> cmd p50 / p99 [us] | deadline misses | unexplained | frames traced |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| layout | DDS | fps | frame -> cmd p50 / p99 [us] | exp -> cmd p50 / p99 [us] | deadline misses | monitor's misses / machine stalls / cell (over frames) | unexplained | frames traced |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for rate in $rates; do
   for sec in plain secure; do
     for name in sim sim-composed; do realtime_row "$name" "$rate" "$sec"; done

@@ -82,6 +82,20 @@ std::uint64_t offer_frames(rec::RecordQueue& queue, const std::vector<std::uint8
   return dropped;
 }
 
+int usage_error(const char* what) {
+  std::fprintf(stderr, "bench_record: %s\n", what);
+  return 2;
+}
+
+rec::WriterOptions writer_options(const tweezers::common::Cli& cli, std::size_t queue_frames) {
+  rec::WriterOptions wo;
+  wo.compression = rec::parse_compression(cli.get("compression"));
+  wo.crc = cli.has("crc");
+  wo.io = cli.get("io") == "direct" ? rec::FileIo::kDirect : rec::FileIo::kBuffered;
+  wo.max_borrowed = std::max<std::size_t>(1, queue_frames / 2);
+  return wo;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -100,21 +114,13 @@ int main(int argc, char** argv) {
       .flag("json", "print JSON");
   if (auto rc = cli.parse(argc, argv)) return *rc;
   const double fps = cli.get_double("fps"), seconds = cli.get_double("seconds");
-  if (!(fps > 0 && seconds > 0)) {
-    std::fprintf(stderr, "bench_record: --fps and --seconds must be positive\n");
-    return 2;
-  }
+  if (!(fps > 0 && seconds > 0)) return usage_error("--fps and --seconds must be positive");
   const std::vector<std::uint8_t> frame = make_frame(cli.get("content"));
-  rec::WriterOptions wo;
-  wo.compression = rec::parse_compression(cli.get("compression"));
-  wo.crc = cli.has("crc");
-  if (cli.get("io") != "direct" && cli.get("io") != "buffered") {
-    std::fprintf(stderr, "--io must be direct or buffered\n");
-    return 2;
+  if (const std::string io = cli.get("io"); io != "direct" && io != "buffered") {
+    return usage_error("--io must be direct or buffered");
   }
-  wo.io = cli.get("io") == "direct" ? rec::FileIo::kDirect : rec::FileIo::kBuffered;
   const auto queue_frames = static_cast<std::size_t>(cli.get_int("queue-frames"));
-  wo.max_borrowed = std::max<std::size_t>(1, queue_frames / 2);
+  const rec::WriterOptions wo = writer_options(cli, queue_frames);
   rec::McapWriter writer(cli.get("out"), wo);
   const auto schema = writer.add_schema("tweezers::msgs::Frame", "omgidl", "struct Frame {};");
   const auto channel = writer.add_channel(schema, "camera/frame", "cdr");

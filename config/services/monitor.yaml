@@ -9,6 +9,12 @@ state_rate_hz: 1000
 deadline_factor: 3
 report_period_s: 1.0
 reader_depth: 32      # samples queued per topic for the monitor, so bursts are not lost to it
+# One thread per CPU at this SCHED_FIFO priority wakes every 1 ms; a wake-up later than
+# threshold_us is the machine not running that CPU, and a deadline miss such a stall
+# covers is flagged machine_stall (services/monitor/stall_witness.hpp). 0: no witness.
+stall_witness:
+  priority: 99
+  threshold_us: 500
 outputs:
   json_out: ""        # JSON lines file (--json-out); "" = none
   metrics_port: 0     # HTTP port: dashboard at /, Prometheus at /metrics (--http-port); 0 = off

@@ -25,6 +25,7 @@ tweezers_add_library(NAME monitor
   SOURCES histogram.cpp stages.cpp deadline.cpp config.cpp report.cpp prometheus.cpp
           dashboard_state.cpp camera_view.cpp web_server.cpp liveliness_log.cpp miss_cause.cpp
           miss_log.cpp miss_json.cpp reader_misses.cpp timer_floor.cpp background_thread.cpp
+          stall_log.cpp stall_witness.cpp
           ${web_assets_cpp}
   PUBLIC_DEPS tweezers::common Threads::Threads
   PRIVATE_DEPS PkgConfig::CPPHTTPLIB opencv_core opencv_imgproc opencv_imgcodecs)

@@ -23,6 +23,11 @@ MonitorConfig MonitorConfig::parse(const common::ConfigMap& root) {
   c.deadline_factor = root.number_or("deadline_factor", 3.0, {.min = 1.0, .max = 1000.0});
   c.report_period_s = root.number_or("report_period_s", 1.0, {.min = 0.05, .max = 3600.0});
   c.reader_depth = static_cast<int>(root.integer_or("reader_depth", 32, {.min = 1, .max = 1000}));
+  if (auto w = root.map_if("stall_witness")) {
+    c.stall_witness_priority =
+        static_cast<int>(w->integer_or("priority", 99, {.min = 0, .max = 99}));
+    c.stall_threshold_us = w->number_or("threshold_us", 500.0, {.min = 50.0, .max = 1e6});
+  }
   for (const auto& topic : monitored_topics()) c.topics.push_back({topic, 0});
   if (auto out = root.map_if("outputs")) {
     c.json_out = out->string_or("json_out", "");

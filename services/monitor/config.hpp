@@ -24,6 +24,10 @@ struct MonitorConfig {
   double deadline_factor = 3.0;  // a miss is this many nominal periods without a sample
   double report_period_s = 1.0;
   int reader_depth = 32;  // the monitor's history per topic, so bursts are not lost to it
+  // The per-CPU stall witness (stall_witness.hpp): its SCHED_FIFO priority (0: none) and
+  // the lateness of its 1 ms wake-ups taken for the machine stopped.
+  int stall_witness_priority = 99;
+  double stall_threshold_us = 500.0;
   std::vector<TopicDeadline> topics;  // every topic the monitor reads, in report order
   std::string json_out;               // JSON lines file; "" = none
   int metrics_port = 0;               // 0 = no HTTP endpoint

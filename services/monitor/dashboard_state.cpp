@@ -48,6 +48,7 @@ std::string render_report(const Report& r) {
   j.key("misses");
   write_miss_summary(j, r.misses, 20);
   j.key("misses_beyond_timer_floor").value(misses_beyond_timer_floor(r.misses));
+  j.key("misses_cell").value(cell_misses(r.misses));
   j.key("stages").begin_array();
   for (const auto& s : r.stages) {
     j.begin_object().key("stage").value(s.stage);

@@ -28,6 +28,7 @@
 #include "services/monitor/prometheus.hpp"
 #include "services/monitor/reader_misses.hpp"
 #include "services/monitor/report.hpp"
+#include "services/monitor/stall_witness.hpp"
 #include "services/monitor/timer_floor.hpp"
 #include "services/monitor/topics.hpp"
 
@@ -161,7 +162,18 @@ int run(const Settings& s, common::Logger& log, runtime::ShutdownSignal& shutdow
   log.info("timer floor: wake-up lateness p50 %.0f us, p99 %.0f us, max %.0f us",
            static_cast<double>(floor.p50_ns) / 1e3, static_cast<double>(floor.p99_ns) / 1e3,
            static_cast<double>(floor.max_ns) / 1e3);
-  monitor::MissLog misses(monitor::monitored_topics(), floor.p99_ns);
+  const monitor::StallWitness witness(
+      {.priority = config.stall_witness_priority,
+       .threshold =
+           std::chrono::nanoseconds(static_cast<std::int64_t>(config.stall_threshold_us * 1e3))});
+  if (witness.running()) {
+    log.info("stall witness: %d CPUs at SCHED_FIFO %d, a wake-up %.0f us late is a stall",
+             witness.cpus(), config.stall_witness_priority, config.stall_threshold_us);
+  } else if (config.stall_witness_priority > 0) {
+    log.warn("stall witness not running: %s; no deadline miss is taken for the machine's",
+             witness.error().c_str());
+  }
+  monitor::MissLog misses(monitor::monitored_topics(), floor.p99_ns, 64, &witness.logs());
   monitor::ReaderMissTable reader_misses;
 
   runtime::Node node(s.node_options, log);

@@ -21,6 +21,7 @@ void write_event(common::JsonWriter& j, const MissSummary& m, const MissEvent& e
   j.key("cause").value(miss_cause_name(e.cause));
   j.key("gap_ms").value(e.gap_ms).key("periods").value(e.periods);
   j.key("excess_us").value(e.excess_us).key("within_timer_floor").value(e.within_timer_floor);
+  j.key("machine_stall").value(e.machine_stall).key("stalled_us").value(e.stalled_us);
   j.key("trial_id").value(e.trial_id).key("in_trial").value(e.in_trial);
   j.key("since_trial_start_ms").value(e.since_start_ms);
   j.key("since_trial_stop_ms").value(e.since_stop_ms);
@@ -31,6 +32,9 @@ void write_event(common::JsonWriter& j, const MissSummary& m, const MissEvent& e
 
 void write_miss_summary(common::JsonWriter& j, const MissSummary& m, std::size_t recent_max) {
   j.begin_object().key("reader").value(m.reader).key("timer_floor_us").value(m.timer_floor_us);
+  j.key("stall_witness").begin_object().key("running").value(m.stalls_watched);
+  j.key("error").value(m.stall_witness).key("stalls").value(m.stalls);
+  j.key("longest_ms").value(m.longest_stall_ms).end_object();
   j.key("events").value(m.events_total);
   j.key("topics").begin_array();
   for (const auto& t : m.topics) {
@@ -39,6 +43,7 @@ void write_miss_summary(common::JsonWriter& j, const MissSummary& m, std::size_t
     j.key("periods");
     write_by_cause(j, t.periods);
     j.key("within_timer_floor").value(t.within_timer_floor).key("in_trial").value(t.in_trial);
+    j.key("machine_stall").value(t.machine_stall).key("cell").value(t.cell);
     j.key("longest");
     if (t.longest.periods > 0) {
       write_event(j, m, t.longest);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "services/monitor/miss_cause.hpp"
+#include "services/monitor/stall_log.hpp"
 
 namespace tweezers::monitor {
 
@@ -25,6 +26,10 @@ struct MissEvent {
   std::uint64_t periods = 0;
   double excess_us = 0.0;
   bool within_timer_floor = false;
+  // The stall witness saw a CPU stopped for at least the lateness within the gap: the
+  // machine, not the pipeline (stall_witness.hpp). stalled_us: the longest one CPU was.
+  bool machine_stall = false;
+  double stalled_us = 0.0;
   std::uint64_t trial_id = 0;    // the trial running or last started (0: none yet)
   bool in_trial = false;         // between that trial's start and its stop
   double since_start_ms = -1.0;  // since that trial's start (-1: no trial yet)
@@ -36,13 +41,19 @@ struct TopicMisses {
   std::array<std::uint64_t, kMissCauseCount> events{};   // gaps longer than the deadline
   std::array<std::uint64_t, kMissCauseCount> periods{};  // deadline periods in them
   std::uint64_t within_timer_floor = 0;                  // events late by no more than it
-  std::uint64_t in_trial = 0;                            // events while a trial ran
+  std::uint64_t machine_stall = 0;                       // events the machine's stalls cover
+  std::uint64_t cell = 0;      // events beyond the timer floor and not a machine stall
+  std::uint64_t in_trial = 0;  // events while a trial ran
   MissEvent longest;  // the longest gap so far (periods 0: none), kept past the recent ones
 };
 
 struct MissSummary {
   std::string reader = "monitor";
   double timer_floor_us = 0.0;  // what the monitor's own timers resolve (p99 lateness)
+  bool stalls_watched = false;  // the stall witness ran
+  std::string stall_witness;    // why not, when it did not
+  std::uint64_t stalls = 0;     // stalls it saw (all CPUs)
+  double longest_stall_ms = 0.0;
   std::vector<TopicMisses> topics;
   std::vector<MissEvent> recent;  // oldest first
   std::uint64_t events_total = 0;
@@ -50,8 +61,10 @@ struct MissSummary {
 
 class MissLog {
  public:
+  // stalls: the stall witness's (may be null or not running: no miss is then taken for
+  // the machine's); must outlive the log.
   MissLog(std::vector<std::string> topics, std::uint64_t timer_floor_ns,
-          std::size_t recent_capacity = 64);
+          std::size_t recent_capacity = 64, const StallLogs* stalls = nullptr);
 
   // sim/ground_truth's delivery thread: a trial is running (outcome still open) or has
   // its outcome. No allocation.
@@ -65,6 +78,7 @@ class MissLog {
 
  private:
   const std::uint64_t timer_floor_ns_;
+  const StallLogs* stalls_;
   mutable std::mutex mutex_;
   std::vector<TopicMisses> topics_;
   std::vector<MissEvent> ring_;  // allocated once

@@ -123,6 +123,20 @@ void write_deadline_misses(Writer& w, const Report& r) {
     w.sample("tweezers_deadline_miss_events_within_timer_floor_total", label("topic", t.topic),
              t.within_timer_floor);
   }
+  w.family("tweezers_deadline_miss_events_machine_stall_total", "counter",
+           "Of those, gaps the stall witness saw a CPU stopped for at least as long as late.");
+  for (const auto& t : r.misses.topics) {
+    w.sample("tweezers_deadline_miss_events_machine_stall_total", label("topic", t.topic),
+             t.machine_stall);
+  }
+  w.family("tweezers_deadline_miss_events_cell_total", "counter",
+           "Of those, gaps beyond the timer floor and not a machine stall: the cell's lateness.");
+  for (const auto& t : r.misses.topics) {
+    w.sample("tweezers_deadline_miss_events_cell_total", label("topic", t.topic), t.cell);
+  }
+  w.family("tweezers_machine_stalls_total", "counter",
+           "Wake-ups of the monitor's per-CPU stall witness late by more than its threshold.");
+  w.sample("tweezers_machine_stalls_total", "", r.misses.stalls);
   w.family("tweezers_monitor_timer_floor_seconds", "gauge",
            "p99 wake-up lateness of the monitor's timers, measured at its start.");
   w.sample("tweezers_monitor_timer_floor_seconds", "", r.misses.timer_floor_us / 1e6);

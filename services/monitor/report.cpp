@@ -30,6 +30,12 @@ std::uint64_t misses_beyond_timer_floor(const MissSummary& m) noexcept {
   return n;
 }
 
+std::uint64_t cell_misses(const MissSummary& m) noexcept {
+  std::uint64_t n = 0;
+  for (const auto& t : m.topics) n += t.cell;
+  return n;
+}
+
 NodeTopicHealth split_endpoint(const std::string& name) {
   NodeTopicHealth t;
   if (name.size() > 2 && (name[0] == 'r' || name[0] == 'w') && name[1] == ':') {
@@ -157,6 +163,7 @@ std::string to_json(const Report& r) {
   // The latest misses one by one: the last 16 per line, and every one the log keeps in
   // the final report.
   j.key("deadline_misses_beyond_timer_floor").value(misses_beyond_timer_floor(r.misses));
+  j.key("deadline_misses_cell").value(cell_misses(r.misses));
   j.key("misses");
   write_miss_summary(j, r.misses, r.final ? r.misses.recent.size() : 16);
   j.key("readers");

@@ -115,6 +115,9 @@ struct Report {
 
 // Misses late by more than the timer floor, over all topics: the figure of real lateness.
 std::uint64_t misses_beyond_timer_floor(const MissSummary& m) noexcept;
+// The figure a user watches: miss events beyond the timer floor that no machine stall
+// covers, the cell's own lateness.
+std::uint64_t cell_misses(const MissSummary& m) noexcept;
 
 class ReportBuilder {
  public:

@@ -2,6 +2,8 @@ tweezers_add_test(NAME test_monitor_stats SOURCES test_monitor_stats.cpp test_li
   DEPS tweezers::monitor LABELS unit)
 tweezers_add_test(NAME test_miss_attribution SOURCES test_miss_attribution.cpp
   DEPS tweezers::monitor LABELS unit)
+tweezers_add_test(NAME test_stall_witness SOURCES test_stall_witness.cpp
+  DEPS tweezers::monitor LABELS unit)
 tweezers_add_test(NAME test_monitor_metrics SOURCES test_monitor_metrics.cpp
   DEPS tweezers::monitor nlohmann_json::nlohmann_json LABELS unit)
 

@@ -227,6 +227,7 @@ function renderMisses() {
   if (!m) return;
   setText('timer-floor', fmt(m.timer_floor_us, 0));
   setText('misses-real', String(view.report.misses_beyond_timer_floor));
+  setText('misses-cell', String(view.report.misses_cell));
   const when = e => {
     if (e.in_trial) return 'trial ' + e.trial_id + ' +' + fmt(e.since_trial_start_ms, 1) + ' ms';
     if (e.since_trial_stop_ms >= 0) return 'after trial ' + e.trial_id + ' stop +' + fmt(e.since_trial_stop_ms, 1) + ' ms';
