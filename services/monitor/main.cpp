@@ -157,11 +157,8 @@ int run(const Settings& s, common::Logger& log, runtime::ShutdownSignal& shutdow
 
   // A miss late by no more than the timer floor is the OS's resolution, not the cell's
   // lateness: measured here, before the monitor's own threads run, as a node's loop
-  // sleeps (300 wake-ups at 1 ms).
-  const monitor::TimerFloor floor = monitor::measure_timer_floor(std::chrono::milliseconds(1), 300);
-  log.info("timer floor: wake-up lateness p50 %.0f us, p99 %.0f us, max %.0f us",
-           static_cast<double>(floor.p50_ns) / 1e3, static_cast<double>(floor.p99_ns) / 1e3,
-           static_cast<double>(floor.max_ns) / 1e3);
+  // sleeps (300 wake-ups at 1 ms), at the stall witness's priority so that the pipeline
+  // starting beside it is not what is measured.
   const monitor::StallWitness witness(
       {.priority = config.stall_witness_priority,
        .threshold =
@@ -173,6 +170,12 @@ int run(const Settings& s, common::Logger& log, runtime::ShutdownSignal& shutdow
     log.warn("stall witness not running: %s; no deadline miss is taken for the machine's",
              witness.error().c_str());
   }
+  const monitor::TimerFloor floor = monitor::measure_timer_floor(
+      std::chrono::milliseconds(1), 300, witness.running() ? config.stall_witness_priority : 0);
+  log.info("timer floor (%s): wake-up lateness p50 %.0f us, p99 %.0f us, max %.0f us",
+           floor.fifo_priority > 0 ? "SCHED_FIFO" : "normal priority",
+           static_cast<double>(floor.p50_ns) / 1e3, static_cast<double>(floor.p99_ns) / 1e3,
+           static_cast<double>(floor.max_ns) / 1e3);
   monitor::MissLog misses(monitor::monitored_topics(), floor.p99_ns, 64, &witness.logs());
   monitor::ReaderMissTable reader_misses;
 

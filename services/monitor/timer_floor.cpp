@@ -1,7 +1,12 @@
 #include "services/monitor/timer_floor.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "common/clock.hpp"
@@ -27,6 +32,26 @@ TimerFloor measure_timer_floor(std::chrono::nanoseconds period, int samples) {
   f.p50_ns = late[late.size() / 2];
   f.p99_ns = late[std::min(late.size() - 1, late.size() * 99 / 100)];
   f.max_ns = late.back();
+  return f;
+}
+
+TimerFloor measure_timer_floor(std::chrono::nanoseconds period, int samples, int fifo_priority) {
+  TimerFloor f;
+  std::exception_ptr error;
+  std::thread t([&] {
+    sched_param p{};
+    p.sched_priority = fifo_priority;
+    const bool fifo =
+        fifo_priority > 0 && pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+    try {
+      f = measure_timer_floor(period, samples);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    f.fifo_priority = fifo ? fifo_priority : 0;
+  });
+  t.join();
+  if (error) std::rethrow_exception(error);
   return f;
 }
 
