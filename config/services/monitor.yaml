@@ -9,11 +9,14 @@ state_rate_hz: 1000
 deadline_factor: 3
 report_period_s: 1.0
 reader_depth: 32      # samples queued per topic for the monitor, so bursts are not lost to it
-# One thread per CPU at this SCHED_FIFO priority wakes every 1 ms; a wake-up later than
-# threshold_us is the machine not running that CPU, and a deadline miss such a stall
+# One thread per CPU at this SCHED_FIFO priority wakes every period_ms; a wake-up later
+# than threshold_us is the machine not running that CPU, and a deadline miss such a stall
 # covers is flagged machine_stall (services/monitor/stall_witness.hpp). 0: no witness.
+# Each wake-up costs ~20 us on a VM guest (~1% of a core per CPU at 2 ms), a few on bare
+# metal; a stall is seen from the first wake-up it delays, so up to a period of it is not.
 stall_witness:
   priority: 99
+  period_ms: 2
   threshold_us: 500
 outputs:
   json_out: ""        # JSON lines file (--json-out); "" = none

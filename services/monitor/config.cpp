@@ -26,6 +26,7 @@ MonitorConfig MonitorConfig::parse(const common::ConfigMap& root) {
   if (auto w = root.map_if("stall_witness")) {
     c.stall_witness_priority =
         static_cast<int>(w->integer_or("priority", 99, {.min = 0, .max = 99}));
+    c.stall_period_ms = w->number_or("period_ms", 2.0, {.min = 0.1, .max = 1000.0});
     c.stall_threshold_us = w->number_or("threshold_us", 500.0, {.min = 50.0, .max = 1e6});
   }
   for (const auto& topic : monitored_topics()) c.topics.push_back({topic, 0});

@@ -27,6 +27,7 @@ struct MonitorConfig {
   // The per-CPU stall witness (stall_witness.hpp): its SCHED_FIFO priority (0: none) and
   // the lateness of its 1 ms wake-ups taken for the machine stopped.
   int stall_witness_priority = 99;
+  double stall_period_ms = 2.0;
   double stall_threshold_us = 500.0;
   std::vector<TopicDeadline> topics;  // every topic the monitor reads, in report order
   std::string json_out;               // JSON lines file; "" = none

@@ -161,11 +161,15 @@ int run(const Settings& s, common::Logger& log, runtime::ShutdownSignal& shutdow
   // starting beside it is not what is measured.
   const monitor::StallWitness witness(
       {.priority = config.stall_witness_priority,
+       .period = std::chrono::nanoseconds(static_cast<std::int64_t>(config.stall_period_ms * 1e6)),
        .threshold =
            std::chrono::nanoseconds(static_cast<std::int64_t>(config.stall_threshold_us * 1e3))});
   if (witness.running()) {
-    log.info("stall witness: %d CPUs at SCHED_FIFO %d, a wake-up %.0f us late is a stall",
-             witness.cpus(), config.stall_witness_priority, config.stall_threshold_us);
+    log.info(
+        "stall witness: %d CPUs at SCHED_FIFO %d every %.1f ms, a wake-up %.0f us late "
+        "is a stall",
+        witness.cpus(), config.stall_witness_priority, config.stall_period_ms,
+        config.stall_threshold_us);
   } else if (config.stall_witness_priority > 0) {
     log.warn("stall witness not running: %s; no deadline miss is taken for the machine's",
              witness.error().c_str());

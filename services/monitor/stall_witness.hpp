@@ -7,7 +7,10 @@
 // A miss whose lateness such a stall covers is the machine's, not the pipeline's
 // (miss_log.hpp); it still counts, flagged.
 //
-// The cost: per CPU, 1000 wake-ups a second of a few microseconds each.
+// The cost: per CPU, a wake-up per period (2 ms by default), about 20 us each on this VM
+// guest (1% of a core), a few on bare metal. A stall is seen from the first wake-up it
+// delays: up to one period of it goes unseen, so a miss is taken for the machine's less
+// often, never more.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -22,7 +25,7 @@ namespace tweezers::monitor {
 
 struct StallWitnessOptions {
   int priority = 99;  // SCHED_FIFO; 0: no witness
-  std::chrono::nanoseconds period{std::chrono::milliseconds(1)};
+  std::chrono::nanoseconds period{std::chrono::milliseconds(2)};
   std::chrono::nanoseconds threshold{std::chrono::microseconds(500)};  // a later wake is a stall
 };
 

@@ -223,6 +223,23 @@ TEST(MonitorConfig, BadFilesNameFileLineAndKey) {
             std::string::npos);
 }
 
+TEST(MonitorConfig, TheStallWitnessDefaultsOnAndIsBounded) {
+  const auto d = m::MonitorConfig::parse(ConfigMap::load_string("camera_rate_hz: 500\n", "m.yaml"));
+  EXPECT_EQ(d.stall_witness_priority, 99);
+  EXPECT_DOUBLE_EQ(d.stall_period_ms, 2.0);
+  EXPECT_DOUBLE_EQ(d.stall_threshold_us, 500.0);
+  const auto off = m::MonitorConfig::parse(ConfigMap::load_string(
+      "camera_rate_hz: 500\nstall_witness:\n  priority: 0\n  period_ms: 5\n", "m.yaml"));
+  EXPECT_EQ(off.stall_witness_priority, 0);
+  EXPECT_DOUBLE_EQ(off.stall_period_ms, 5.0);
+  EXPECT_NE(config_error("camera_rate_hz: 500\nstall_witness:\n  priority: 120\n")
+                .find("monitor.yaml:3: key 'stall_witness.priority'"),
+            std::string::npos);
+  EXPECT_NE(config_error("camera_rate_hz: 500\nstall_witness:\n  threshold: 5\n")
+                .find("key 'stall_witness.threshold': unknown key"),
+            std::string::npos);
+}
+
 TEST(ReportBuilder, PeriodFiguresFromRunningCounters) {
   auto c = m::MonitorConfig::parse(ConfigMap::load_string(kConfig, "monitor.yaml"));
   c.set_deadline("vision/features", 4'000'000);
