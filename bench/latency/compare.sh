@@ -14,7 +14,8 @@
 #   misses         deadline misses over frames published, every reader (report.json)
 #   monitor's      the monitor's own readers' miss events / those a machine stall covers /
 #                  the cell's (beyond the timer floor, no stall: deadline_misses_cell),
-#                  and the last over frames published
+#                  and the last over frames published; then every reader's misses (the
+#                  monitor's last report's readers[]) less those during a machine stall
 #   unexplained    misses the monitor could not attribute to a stage (its last report's
 #                  readers[].causes.unexplained; the monitor writes it with --json-out)
 # and per launch file, lockstep trials per second (scenario all). Run it on an idle
@@ -95,6 +96,12 @@ try:
     monitor_misses = "%d / %d / %s" % (events, stalls, cell)
     if published and cell != "-":
         monitor_misses += " (%.3f%%)" % (100.0 * cell / published)
+    # Every reader (the monitor's in periods, the nodes' DDS counts), less those during a
+    # machine stall.
+    rest = sum(r["missed"] - r.get("machine_stall", 0) for r in mon["readers"])
+    monitor_misses += "; all readers outside stalls %d" % rest
+    if published:
+        monitor_misses += " (%.3f%%)" % (100.0 * rest / published)
 except Exception:
     pass
 layout = "composed" if "composed" in name else "separate"

@@ -62,7 +62,7 @@ void write_reader_misses(common::JsonWriter& j, const std::vector<ReaderMisses>&
   j.begin_array();
   for (const auto& r : readers) {
     j.begin_object().key("topic").value(r.topic).key("reader").value(r.reader);
-    j.key("missed").value(r.missed).key("causes");
+    j.key("missed").value(r.missed).key("machine_stall").value(r.machine_stall).key("causes");
     write_by_cause(j, r.by_cause);
     j.end_object();
   }

@@ -65,7 +65,10 @@ void MissLog::record(std::size_t topic, const GapMiss& miss) noexcept {
   if (e.within_timer_floor) ++t.within_timer_floor;
   e.stalled_us = static_cast<double>(stalled) / 1e3;
   e.machine_stall = stalled > 0 && stalled >= miss.excess_ns;
-  if (e.machine_stall) ++t.machine_stall;
+  if (e.machine_stall) {
+    ++t.machine_stall;
+    t.machine_stall_periods += miss.periods;
+  }
   if (!e.within_timer_floor && !e.machine_stall) ++t.cell;
   e.trial_id = trial_id_;
   e.in_trial = trial_running_ && miss.expired_ns >= trial_start_ns_;

@@ -42,6 +42,7 @@ struct TopicMisses {
   std::array<std::uint64_t, kMissCauseCount> periods{};  // deadline periods in them
   std::uint64_t within_timer_floor = 0;                  // events late by no more than it
   std::uint64_t machine_stall = 0;                       // events the machine's stalls cover
+  std::uint64_t machine_stall_periods = 0;               // deadline periods in them
   std::uint64_t cell = 0;      // events beyond the timer floor and not a machine stall
   std::uint64_t in_trial = 0;  // events while a trial ran
   MissEvent longest;  // the longest gap so far (periods 0: none), kept past the recent ones

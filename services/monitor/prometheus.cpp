@@ -108,6 +108,13 @@ void write_deadline_misses(Writer& w, const Report& r) {
                where + label("cause", miss_cause_name(static_cast<MissCause>(c))), m.by_cause[c]);
     }
   }
+  w.family("tweezers_deadline_misses_machine_stall_total", "counter",
+           "Of tweezers_deadline_misses_total, per topic and reader, those during a machine stall "
+           "(the monitor's stall witness; a node's matched against the monitor's).");
+  for (const auto& m : r.readers) {
+    w.sample("tweezers_deadline_misses_machine_stall_total",
+             label("topic", m.topic) + "," + label("reader", m.reader), m.machine_stall);
+  }
   w.family("tweezers_deadline_miss_events_total", "counter",
            "Arrival gaps longer than the deadline at the monitor's readers, per topic and cause.");
   for (const auto& t : r.misses.topics) {

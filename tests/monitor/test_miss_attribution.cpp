@@ -3,6 +3,8 @@
 // against the writer's lateness the monitor saw (reader_misses.hpp).
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "services/monitor/miss_cause.hpp"
 #include "services/monitor/miss_log.hpp"
 #include "services/monitor/reader_misses.hpp"
@@ -226,4 +228,27 @@ TEST(ReaderMissTable, MatchesANodesMissesAgainstTheWriterLatenessTheMonitorSaw) 
   // A restarted servo counts from 0 again.
   rows = table.update(log.summary(), {servo_with(1)});
   EXPECT_EQ(rows[1].missed, 6u);
+  EXPECT_EQ(rows[1].machine_stall, 0u);  // no stall witness: none is the machine's
+}
+
+TEST(ReaderMissTable, MatchesANodesMissesAgainstTheMachineStallsTheMonitorSaw) {
+  m::StallLogs stalls;
+  stalls.per_cpu.push_back(std::make_unique<m::StallLog>());
+  stalls.running = true;
+  stalls.per_cpu[0]->add(kT0 - 2 * kMs, kT0 + 10 * kMs);  // covers the first miss below
+  m::MissLog log({"hand/joint_state"}, 0, 8, &stalls);
+  m::ReaderMissTable table;
+  table.update(log.summary(), {servo_with(0)});
+  // Two misses at the monitor, one in the stall; the servo counts three.
+  log.record(0, miss_at(kT0, MissCause::kDeliveryLate));
+  log.record(0, miss_at(kT0 + 100 * kMs, MissCause::kDeliveryLate));
+  auto rows = table.update(log.summary(), {servo_with(3)});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].machine_stall, 1u);
+  EXPECT_EQ(rows[0].missed, 2u);
+  EXPECT_EQ(rows[1].machine_stall, 1u);  // as many as the monitor's stalled periods
+  EXPECT_EQ(rows[1].missed, 3u);
+  // The credit is spent: a later miss with no stall is not the machine's.
+  rows = table.update(log.summary(), {servo_with(4)});
+  EXPECT_EQ(rows[1].machine_stall, 1u);
 }
