@@ -132,7 +132,9 @@ TEST(CameraView, CopiesOnlyWhenWatchedAndAtMostTenTimesASecond) {
   EXPECT_FALSE(view.offer(f, now + 50'000'000)) << "within 100 ms of the last copy";
   ASSERT_TRUE(wait_until([&] { return view.frames_encoded() == 1; }, 5s));
   view.on_features({true, 320.0, 240.0, 10.0f, true, 100.0, 100.0, 11});
-  EXPECT_TRUE(view.offer(f, now + 150'000'000));
+  // The worker counts a frame encoded a moment before it lets the frame go; an offer in
+  // that moment is skipped (the worker busy), so the next one is offered until taken.
+  EXPECT_TRUE(wait_until([&] { return view.offer(f, now + 150'000'000); }, 5s));
   ASSERT_TRUE(wait_until([&] { return view.frames_encoded() == 2; }, 5s));
   const auto image = view.latest(monotonic_ns());
   ASSERT_NE(image, nullptr);
