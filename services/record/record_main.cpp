@@ -256,7 +256,7 @@ int main(int argc, char** argv) {
               "auto")
       .flag("crc", "compute the chunk and data section CRC-32s (default: 0, not computed)")
       .option("io", "direct|buffered",
-              "direct: O_DIRECT from an aligned staging buffer, no page cache (buffered where "
+              "direct: O_DIRECT from aligned staging buffers, no page cache (buffered where "
               "the file system refuses it; the report says which ran); buffered: through the "
               "page cache",
               "direct")
