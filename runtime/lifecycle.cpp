@@ -43,6 +43,9 @@ void LifecycleHost::loop(LifecycleNode& node) {
     StateLock lock(mutex_);
     take_trials();
     next = node.tick(lock, common::monotonic_ns());
+    // A tick that let the lock go (the real-time sim, every millisecond) takes it back only
+    // when something waits to be answered.
+    if (!lock.owns_lock() && !any_deferred_.load(std::memory_order_relaxed)) continue;
     if (!lock.owns_lock()) lock.lock();
     drain_deferred();
   }
@@ -54,6 +57,7 @@ void LifecycleHost::drain_deferred() {
       // Stopping: what a loop inside the process still had to answer goes with it.
       for (Answer* a : deferred_) a->queued = false;
       deferred_.clear();
+      any_deferred_.store(false, std::memory_order_relaxed);
       return;
     }
     Answer* a = deferred_.front();
@@ -61,6 +65,7 @@ void LifecycleHost::drain_deferred() {
     a->queued = false;
     a->answer_pending();
   }
+  any_deferred_.store(false, std::memory_order_relaxed);
 }
 
 bool LifecycleHost::take_trials() {

@@ -16,6 +16,7 @@
 // before it locks, and a hook holding the lock must not call into an answered reader.
 // Nothing waits in a delivery thread: a hook that needs a sample not yet there keeps what
 // it has and finishes when that sample is delivered, or in tick().
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -120,6 +121,7 @@ class LifecycleHost {
         if (next < pending.size() && !queued) {
           queued = true;
           host.deferred_.push_back(this);
+          host.any_deferred_.store(true, std::memory_order_relaxed);
         }
         return;
       }
@@ -181,6 +183,9 @@ class LifecycleHost {
   // Guards the node's state between the delivery threads and the host's thread.
   StateMutex mutex_;
   std::vector<Answer*> deferred_;  // under mutex_
+  // deferred_ is not empty. Read without the lock by the host's thread after tick(): only a
+  // thread holding the lock defers, and any other such thread drains before it lets go.
+  std::atomic<bool> any_deferred_{false};
   std::vector<std::unique_ptr<Answer>> answers_;
   std::vector<DataCallback> callbacks_;  // after answers_: they go first
 };

@@ -128,7 +128,14 @@ class Node {
                          "' with profile " + writer_profile(role) +
                          " (incompatible QoS or data-sharing unavailable)");
     }
-    return Writer<PubSubType>(publisher_, w, std::move(listener), health);
+    Writer<PubSubType> writer(publisher_, w, std::move(listener), health);
+    // A frame writer's loan pool is touched once here, before its first frame
+    // (Writer::prefault_loans), by every process that writes frames.
+    if (role == Role::kFrames) {
+      log_.info("'%s': %d loan pool samples touched before the first write", topic.c_str(),
+                writer.prefault_loans());
+    }
+    return writer;
   }
 
   template <class PubSubType>

@@ -7,9 +7,10 @@ namespace tweezers::runtime {
 StateMutex::StateMutex() noexcept {
   pthread_mutexattr_t attr;
   pthread_mutexattr_init(&attr);
-  inherits_ = pthread_mutexattr_setprotocol(&attr, PTHREAD_PRIO_INHERIT) == 0 &&
-              pthread_mutex_init(&mutex_, &attr) == 0;
-  if (!inherits_) pthread_mutex_init(&mutex_, nullptr);
+  // Where the system refuses priority inheritance the lock is a plain one.
+  const bool inherits = pthread_mutexattr_setprotocol(&attr, PTHREAD_PRIO_INHERIT) == 0 &&
+                        pthread_mutex_init(&mutex_, &attr) == 0;
+  if (!inherits) pthread_mutex_init(&mutex_, nullptr);
   pthread_mutexattr_destroy(&attr);
 }
 

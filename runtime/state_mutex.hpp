@@ -30,13 +30,10 @@ class StateMutex {
   bool held_by_this_thread() const noexcept {
     return owner_.load(std::memory_order_relaxed) == std::this_thread::get_id();
   }
-  // False where the system refused PTHREAD_PRIO_INHERIT (the lock is then a plain one).
-  bool inherits_priority() const noexcept { return inherits_; }
 
  private:
   pthread_mutex_t mutex_;
   std::atomic<std::thread::id> owner_{};
-  bool inherits_ = false;
 };
 
 using StateLock = std::unique_lock<StateMutex>;

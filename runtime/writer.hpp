@@ -82,11 +82,10 @@ class Writer {
     writer_->discard_loan(p);
   }
 
-  // Touches every sample of the loan pool once and gives it back, so the first frames
-  // do not page-fault their shared memory in: a 1.31 MB frame's first write faults in
-  // 320 pages, a few milliseconds on a VM guest, each time a fresh pool slot comes up
-  // (a joint-state deadline miss per slot at the start of the first trial). Call it
-  // before the writer publishes; returns the samples touched (0: not a loaning writer).
+  // Touches every sample of the loan pool once and gives it back, so that no frame in a
+  // running cell page-faults a fresh pool slot's shared memory in (hundreds of pages per
+  // frame, under the writer's real-time thread). Node::make_writer calls it for frame
+  // writers; returns the samples touched (0: not a loaning writer).
   int prefault_loans() noexcept {
     std::array<void*, kMaxPrefault> held{};
     int n = 0;

@@ -72,6 +72,7 @@ for path in glob.glob(out + "/trace_*.csv"):
         except (KeyError, ValueError):
             continue
         exposure.append(e2e); frame.append(e2e - sim)
+published = 0
 try:
     report = json.load(open(report_path))
     misses = sum(s["deadline_misses"] for s in report["scenarios"])
@@ -81,11 +82,6 @@ except Exception as e:
     miss = "no report (%s)" % type(e).__name__
 unexplained = "-"
 monitor_misses = "-"
-published = 0
-try:
-    published = sum(s["frames_published"] for s in json.load(open(report_path))["scenarios"])
-except Exception:
-    pass
 try:
     last = [l for l in open(monitor_path) if l.strip()][-1]
     mon = json.loads(last)

@@ -12,8 +12,8 @@ reader_depth: 32      # samples queued per topic for the monitor, so bursts are 
 # One thread per CPU at this SCHED_FIFO priority wakes every period_ms; a wake-up later
 # than threshold_us is the machine not running that CPU, and a deadline miss such a stall
 # covers is flagged machine_stall (services/monitor/stall_witness.hpp). 0: no witness.
-# Each wake-up costs ~20 us on a VM guest (~1% of a core per CPU at 2 ms), a few on bare
-# metal; a stall is seen from the first wake-up it delays, so up to a period of it is not.
+# A shorter period sees more of each stall and costs more wake-ups (bench/README.md: CPU
+# per frame); a stall is seen from the first wake-up it delays, so up to a period is not.
 stall_witness:
   priority: 99
   period_ms: 2

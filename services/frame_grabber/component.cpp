@@ -240,7 +240,6 @@ int frame_grabber::frame_grabber_component(int argc, char** argv,
           config.rate_hz, camera_rate);
     auto writer =
         node.make_writer<msgs::FramePubSubType>(runtime::topics::kFrame, runtime::Role::kFrames);
-    log.info("frame pool: %d samples touched before the first frame", writer.prefault_loans());
     std::optional<frame_grabber::GrabStats> stats;
     if (cli.has("stats")) stats.emplace(count > 0 ? static_cast<std::size_t>(count) : 1U << 20);
     Loop loop{config, *source, node, writer, shutdown, count, stats ? &*stats : nullptr};

@@ -7,8 +7,8 @@
 // A miss whose lateness such a stall covers is the machine's, not the pipeline's
 // (miss_log.hpp); it still counts, flagged.
 //
-// The cost: per CPU, a wake-up per period (2 ms by default), about 20 us each on this VM
-// guest (1% of a core), a few on bare metal. A stall is seen from the first wake-up it
+// The cost: per CPU, a wake-up per period (2 ms by default), dearer on a VM guest than on
+// bare metal (bench/README.md has the figure). A stall is seen from the first wake-up it
 // delays: up to one period of it goes unseen, so a miss is taken for the machine's less
 // often, never more.
 #include <atomic>

@@ -8,7 +8,7 @@
 // pipeline runs on. With O_DIRECT the device reads the staging buffer itself: the
 // recorder copies each byte once into it, and the kernel copies none. A thread of its
 // own issues the writes, in order, so the device works while the next buffer fills
-// (one synchronous O_DIRECT write at a time left the disk idle half the time).
+// instead of waiting for each write to finish.
 //
 // O_DIRECT needs the offset, the length and the buffer aligned. The staging buffers are;
 // settle() sends what is staged with an unaligned tail as a zero-padded block, cuts the

@@ -142,9 +142,9 @@ void ServoNode::configure(rt::Node& node) {
   joints_.emplace(
       node.make_reader<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState));
   // The command writer offers the deadline its readers request (the runtime's policy,
-  // three frame periods): offering one period made Fast DDS's timer fire, and the
-  // listener count a miss, on nearly every command's ordinary jitter. The bridge's own
-  // hold on a late command is its supervisor's (safety.command_deadline_ms), not this.
+  // three frame periods), as every writer does: an offer of one period would count a miss
+  // at each command's ordinary jitter. The bridge's own hold on a late command is its
+  // supervisor's (safety.command_deadline_ms), not this.
   commands_.emplace(node.make_writer<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                    rt::Role::kCommand));
   statuses_.emplace(node.make_writer<msgs::ServoStatusPubSubType>(

@@ -47,7 +47,6 @@ class SimNode final : public rt::LifecycleNode {
   void configure(rt::Node& node) override {
     node_ = &node;
     out_.emplace(node);
-    log_.info("frame pool: %d samples touched before the first frame", out_->prefault_frames());
     commands_.emplace(node.make_reader<msgs::JointCommandPubSubType>(rt::topics::kJointCommand,
                                                                      rt::Role::kCommand));
     status_.emplace(

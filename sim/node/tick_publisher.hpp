@@ -22,8 +22,6 @@ class TickPublisher {
   void send(const Tick& t, sim_render::Renderer& renderer, std::uint32_t exposure_us);
   void write_truth(const msgs::GroundTruth& g) { truth_.write(g); }
   int frame_readers() const noexcept { return frames_.matched(); }
-  // Before the first frame: see runtime::Writer::prefault_loans.
-  int prefault_frames() noexcept { return frames_.prefault_loans(); }
 
  private:
   runtime::Writer<msgs::FramePubSubType> frames_;

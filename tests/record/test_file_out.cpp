@@ -1,8 +1,8 @@
-// FileOut, both ways of writing: after every settle() the file holds exactly the bytes
-// written so far, whatever the pieces' sizes and alignment (O_DIRECT's padded tail block
-// is cut back and rewritten in full); a large file through the I/O thread's buffers comes
-// out byte for byte; an MCAP file written directly reads back whole; bad paths are
-// refused naming the path.
+// FileOut, both ways of writing: the file comes out byte for byte whatever the pieces'
+// sizes and alignment and wherever settle() falls (O_DIRECT's padded tail block is cut
+// back and rewritten in full), and buffered it holds exactly the bytes so far after every
+// settle (direct, settled bytes may still be in flight until close); an MCAP file written directly
+// reads back whole; bad paths are refused naming the path.
 #include <gtest/gtest.h>
 #include <sys/uio.h>
 
@@ -31,8 +31,9 @@ std::vector<std::uint8_t> slurp(const std::string& path) {
 class FileOutBoth : public ::testing::TestWithParam<rec::FileIo> {};
 
 // Pieces from 1 byte to 3 MiB, by write() and writev(), settled at random points: the
-// file on disk, read by another descriptor, equals what was written each time.
-TEST_P(FileOutBoth, AfterEverySettleTheFileHoldsExactlyWhatWasWritten) {
+// file on disk, read by another descriptor, equals what was written (buffered: at each
+// settle; both: once closed).
+TEST_P(FileOutBoth, ComesOutByteForByteWhateverThePiecesAndTheSettles) {
   tweezers::test::TempDir dir("file_out");
   const std::string path = dir.path() / "out.bin";
   rec::FileOut out(path, GetParam());
