@@ -1,6 +1,7 @@
 #pragma once
-// What a pipeline test watches from outside the pipeline: the latest system/diagnostics
-// of each node (named counters), and the monitor's JSON-lines reports.
+// What a pipeline test drives and watches from outside the pipeline: its own node writing
+// system/trial and reading every hand/joint_command, the latest system/diagnostics of each
+// node (named counters), and the monitor's JSON-lines reports.
 #include <cstdint>
 #include <fstream>
 #include <map>
@@ -8,8 +9,30 @@
 #include <optional>
 #include <string>
 
+#include "common/log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
 #include "runtime/node.hpp"
+#include "tests/support/test_env.hpp"
+
+// The test's node on the pipeline's domain, with the project's QoS: it starts trials and
+// sees every command the servo sends.
+struct PipelineDriver {
+  PipelineDriver(const std::string& name, int domain)
+      : log("test"),
+        node({.name = name,
+              .domain_id = domain,
+              .qos_file = tweezers::test::source_path("config/qos/tweezers.xml")},
+             log),
+        trial(node.make_writer<tweezers::msgs::TrialControlPubSubType>(
+            tweezers::runtime::topics::kTrial, tweezers::runtime::Role::kEvents)),
+        commands(node.make_reader<tweezers::msgs::JointCommandPubSubType>(
+            tweezers::runtime::topics::kJointCommand, tweezers::runtime::Role::kCommand,
+            {.depth = 4096})) {}
+  tweezers::common::Logger log;
+  tweezers::runtime::Node node;
+  tweezers::runtime::Writer<tweezers::msgs::TrialControlPubSubType> trial;
+  tweezers::runtime::Reader<tweezers::msgs::JointCommandPubSubType> commands;
+};
 
 class DiagnosticsProbe {
  public:

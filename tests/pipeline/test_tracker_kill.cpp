@@ -160,15 +160,10 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   // and a SCHED_FIFO pipeline can reach it well within that second.
   const std::uint64_t tracker_killable = monotonic_ns() + 1'500'000'000ULL;
 
-  tweezers::common::Logger log("test");
-  tr::Node node({.name = "kill-test",
-                 .domain_id = domain,
-                 .qos_file = source_path("config/qos/tweezers.xml")},
-                log);
-  auto trial =
-      node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents);
-  auto commands = node.make_reader<msgs::JointCommandPubSubType>(
-      tr::topics::kJointCommand, tr::Role::kCommand, {.depth = 4096});
+  PipelineDriver driver("kill-test", domain);
+  tr::Node& node = driver.node;
+  TrialWriter& trial = driver.trial;
+  CommandReader& commands = driver.commands;
   // No requested deadline: this reader only watches, whatever rate the pipeline runs at.
   auto features = node.make_reader<msgs::FeaturesPubSubType>(
       tr::topics::kFeatures, tr::Role::kFeatures, {.deadline = 0ns, .depth = 64});

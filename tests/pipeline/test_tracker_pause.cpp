@@ -11,6 +11,7 @@
 #include "common/clock.hpp"
 #include "launch_log.hpp"
 #include "msgs/tweezersPubSubTypes.h"
+#include "pipeline_probe.hpp"
 #include "run_tool.hpp"
 #include "runtime/node.hpp"
 
@@ -29,15 +30,9 @@ TEST(Pipeline, PausedTrackerIsCountedAndTheServoHolds) {
   const pid_t tracker = launch.pid_of("tracker", 20s);
   ASSERT_GT(tracker, 0) << "no tracker in the launch log";
 
-  tweezers::common::Logger log("test");
-  tr::Node node({.name = "pause-test",
-                 .domain_id = domain,
-                 .qos_file = source_path("config/qos/tweezers.xml")},
-                log);
-  auto trial =
-      node.make_writer<msgs::TrialControlPubSubType>(tr::topics::kTrial, tr::Role::kEvents);
-  auto commands = node.make_reader<msgs::JointCommandPubSubType>(
-      tr::topics::kJointCommand, tr::Role::kCommand, {.depth = 4096});
+  PipelineDriver driver("pause-test", domain);
+  auto& trial = driver.trial;
+  auto& commands = driver.commands;
   ASSERT_TRUE(trial.wait_for_matched(2, 60s)) << "sim and servo did not come up";
   ASSERT_TRUE(commands.wait_for_matched(1, 30s));
   std::this_thread::sleep_for(500ms);
