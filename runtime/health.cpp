@@ -1,5 +1,6 @@
 #include "runtime/health.hpp"
 
+#include <algorithm>
 #include <thread>
 
 namespace tweezers::runtime {
@@ -11,6 +12,27 @@ bool wait_until_matched(const TopicHealth& health, int n, std::chrono::milliseco
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return true;
+}
+
+std::int64_t gap_clock_ns() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::uint64_t TopicHealth::deadline_missed_at(std::int64_t now_ns) const noexcept {
+  const std::int64_t last = last_sample_ns.load(std::memory_order_relaxed);
+  std::uint64_t missed = deadline_missed.load(std::memory_order_relaxed);
+  if (gap_deadline_ns > 0 && last > 0 && now_ns - last > gap_deadline_ns) {
+    missed += static_cast<std::uint64_t>((now_ns - last) / gap_deadline_ns);
+  }
+  // A gap that ends counts at least what its silence showed: keeping the highest is exact
+  // once it ends, and never decreasing before.
+  std::uint64_t reported = deadline_missed_reported.load(std::memory_order_relaxed);
+  while (missed > reported && !deadline_missed_reported.compare_exchange_weak(
+                                  reported, missed, std::memory_order_relaxed)) {
+  }
+  return std::max(missed, reported);
 }
 
 TopicHealth& HealthRegistry::add_topic(const std::string& topic, bool is_writer) {
@@ -35,8 +57,9 @@ std::vector<TopicHealthSnapshot> HealthRegistry::topics() const {
   std::lock_guard lock(mutex_);
   std::vector<TopicHealthSnapshot> out;
   out.reserve(topics_.size());
+  const std::int64_t now = gap_clock_ns();
   for (const auto& h : topics_) {
-    out.push_back({h.topic, h.is_writer, h.samples.load(), h.deadline_missed.load(),
+    out.push_back({h.topic, h.is_writer, h.samples.load(), h.deadline_missed_at(now),
                    h.liveliness_lost.load(), h.liveliness_changes.load(), h.samples_lost.load(),
                    h.malformed.load(), h.alive_writers.load(), h.matched.load()});
   }

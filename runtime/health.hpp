@@ -24,7 +24,33 @@ struct TopicHealth {
   std::atomic<std::uint64_t> incompatible_qos{0};  // remote endpoints refused for their QoS
   std::atomic<std::int32_t> alive_writers{0};      // reader: writers currently alive
   std::atomic<std::int32_t> matched{0};            // matched remote endpoints
+
+  // Deadline misses from the gaps between samples, where no DDS timer counts them
+  // (NodeOptions::sample_timers off): a gap of g is floor(g / gap_deadline_ns) misses in
+  // deadline_missed, counted when the gap ends. Set gap_deadline_ns before the first sample;
+  // 0 counts nothing. t_ns is a system-clock time (a reader's reception time, a writer's
+  // write), the clock Fast DDS stamps receptions with.
+  std::int64_t gap_deadline_ns = 0;
+  void count_gap(std::int64_t t_ns) noexcept {
+    if (gap_deadline_ns <= 0) return;
+    const std::int64_t prev = last_sample_ns.exchange(t_ns, std::memory_order_relaxed);
+    if (prev > 0 && t_ns - prev > gap_deadline_ns) {
+      deadline_missed.fetch_add(static_cast<std::uint64_t>((t_ns - prev) / gap_deadline_ns),
+                                std::memory_order_relaxed);
+    }
+  }
+  // deadline_missed with a silence still going on at now_ns counted too, as a DDS deadline
+  // timer would have counted it by now: a writer that stopped for good shows its misses
+  // in the diagnostics while it is silent, not only once it writes again.
+  std::uint64_t deadline_missed_at(std::int64_t now_ns) const noexcept;
+  std::atomic<std::int64_t> last_sample_ns{0};
+  // The highest deadline_missed_at reported, so that a gap ending between the two loads
+  // above never makes the reported count go back.
+  mutable std::atomic<std::uint64_t> deadline_missed_reported{0};
 };
+
+// The clock of TopicHealth::count_gap, in ns.
+std::int64_t gap_clock_ns() noexcept;
 
 // Polls until the entity has at least n matched remote endpoints; false on timeout.
 bool wait_until_matched(const TopicHealth& health, int n, std::chrono::milliseconds timeout);

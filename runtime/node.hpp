@@ -77,15 +77,16 @@ struct NodeOptions {
   // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
   // reads, checked when it starts its diagnostics (check_poll_readers).
   std::map<std::string, int> poll_readers;
-  // --sample-timers / $TWEEZERS_SAMPLE_TIMERS: true (dds, the default) leaves deadlines and
+  // --sample-timers / $TWEEZERS_SAMPLE_TIMERS: false (off, the default) sets no DDS
+  // deadline on any writer or reader: each counts its deadline misses from the gaps between
+  // its samples instead (TopicHealth::count_gap, a silence still going on included in the
+  // diagnostics), and readers track liveliness only when they ask
+  // (EntityOverrides::track_liveliness, the monitor). True (dds) leaves deadlines and
   // liveliness to Fast DDS, whose timers restart on every sample written and taken and wake
-  // the participant's timer thread ~3.6 times a sample (docs/design/cpu-cost.md); false
-  // (off) sets no DDS deadline on any writer or reader, counts each reader's deadline
-  // misses from its samples' reception gaps instead (Reader::count_gaps), and has readers
-  // track liveliness only when they ask (EntityOverrides::track_liveliness, the monitor).
+  // the participant's timer thread several times a sample (docs/design/cpu-cost.md).
   // Every process of a cell must agree: a reader asking a deadline of a writer offering
   // none is refused (incompatible_qos).
-  bool sample_timers = true;
+  bool sample_timers = false;
 };
 
 // Per-entity changes on top of the role's XML profile.
@@ -117,9 +118,12 @@ class Node {
   Writer<PubSubType> make_writer(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
-    if (!options_.sample_timers) o.deadline = std::chrono::nanoseconds(0);
-    auto qos = writer_qos(role, o);
     TopicHealth& health = health_.add_topic(topic, true);
+    if (!options_.sample_timers) {
+      health.gap_deadline_ns = o.deadline->count();
+      o.deadline = std::chrono::nanoseconds(0);
+    }
+    auto qos = writer_qos(role, o);
     auto listener = std::make_unique<WriterHealthListener>(health, log_);
     auto* w = publisher_->create_datawriter(t, qos, listener.get(),
                                             eprosima::fastdds::dds::StatusMask::all());

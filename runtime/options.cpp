@@ -41,10 +41,10 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "stall or abort this node",
              shared_memory ? "yes" : "no");
   cli.option("sample-timers", "dds|off",
-             "dds: deadlines and liveliness by Fast DDS's timers, restarted on every sample; "
-             "off: no DDS deadline, deadline misses counted from reception gaps, readers track "
-             "liveliness only where the node asks (every process of a cell the same; default: "
-             "$TWEEZERS_SAMPLE_TIMERS, else dds)");
+             "off: no DDS deadline, deadline misses counted from the gaps between samples, "
+             "readers track liveliness only where the node asks; dds: deadlines and "
+             "liveliness by Fast DDS's timers, restarted on every sample (every process of a "
+             "cell the same; default: $TWEEZERS_SAMPLE_TIMERS, else off)");
   cli.multi("poll-reader", "TOPIC@CPU",
             "deliver TOPIC's samples by a thread spinning on CPU instead of the delivery "
             "thread's callback, for a cell that gives that core to the hop: costs the whole "
@@ -128,7 +128,7 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError(std::string(from_env ? "$TWEEZERS_SAMPLE_TIMERS" : "--sample-timers") +
                            " '" + timers + "' is not dds or off");
   }
-  o.sample_timers = timers != "off";
+  o.sample_timers = timers == "dds";
   o.fault = fault_options_from_env();
   return o;
 }

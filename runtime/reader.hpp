@@ -77,8 +77,6 @@ class Reader {
     health_ = other.health_;
     waitset_ = std::move(other.waitset_);
     poll_cpu_ = other.poll_cpu_;
-    gap_deadline_ns_ = other.gap_deadline_ns_;
-    last_reception_ns_ = std::move(other.last_reception_ns_);
     other.reader_ = nullptr;
     return *this;
   }
@@ -201,10 +199,10 @@ class Reader {
   }
 
   // Counts deadline misses from the samples' reception times instead of Fast DDS's
-  // deadline timer (NodeOptions::sample_timers off): a gap of g between two samples taken
-  // is floor(g / deadline) misses, in health().deadline_missed. 0 turns it off.
+  // deadline timer (NodeOptions::sample_timers off): TopicHealth::count_gap. Before the
+  // first take; 0 turns it off.
   void count_gaps(std::chrono::nanoseconds deadline) noexcept {
-    gap_deadline_ns_ = deadline.count();
+    health_->gap_deadline_ns = deadline.count();
   }
 
   // Makes on_data spin on cpu instead of using the listener (Node::make_reader does this
@@ -229,13 +227,7 @@ class Reader {
     reader.set_listener(&listener, mask);
   }
   void count_gap(const eprosima::fastdds::dds::SampleInfo& info) noexcept {
-    if (gap_deadline_ns_ <= 0) return;
-    const std::int64_t t = info.reception_timestamp.to_ns();
-    const std::int64_t prev = last_reception_ns_->exchange(t, std::memory_order_relaxed);
-    if (prev > 0 && t - prev > gap_deadline_ns_) {
-      health_->deadline_missed.fetch_add(static_cast<std::uint64_t>((t - prev) / gap_deadline_ns_),
-                                         std::memory_order_relaxed);
-    }
+    health_->count_gap(info.reception_timestamp.to_ns());
   }
   void reset() noexcept {
     if (reader_ != nullptr) {
@@ -252,10 +244,6 @@ class Reader {
   TopicHealth* health_ = nullptr;
   std::unique_ptr<eprosima::fastdds::dds::WaitSet> waitset_;
   int poll_cpu_ = -1;
-  std::int64_t gap_deadline_ns_ = 0;
-  // Shared by the threads that take (a node's and the delivery thread), and movable.
-  std::unique_ptr<std::atomic<std::int64_t>> last_reception_ns_ =
-      std::make_unique<std::atomic<std::int64_t>>(0);
 };
 
 }  // namespace tweezers::runtime

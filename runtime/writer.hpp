@@ -50,7 +50,7 @@ class Writer {
       // writer's process (uncaught, a SIGKILLed servo would abort the bridge here).
       return false;
     }
-    if (ok) health_->samples.fetch_add(1, std::memory_order_relaxed);
+    if (ok) counted_write();
     return ok;
   }
 
@@ -71,7 +71,7 @@ class Writer {
       // As in write(): a dead reader's port, not ours to die of.
     }
     if (ok) {
-      health_->samples.fetch_add(1, std::memory_order_relaxed);
+      counted_write();
       return true;
     }
     writer_->discard_loan(reinterpret_cast<void*&>(sample));
@@ -116,6 +116,12 @@ class Writer {
 
  private:
   static constexpr int kMaxPrefault = 64;  // more than any pool's depth here
+  // The writer's offered-deadline misses where no DDS timer counts them (sample_timers off):
+  // the gaps between its writes, TopicHealth::count_gap.
+  void counted_write() noexcept {
+    health_->samples.fetch_add(1, std::memory_order_relaxed);
+    if (health_->gap_deadline_ns > 0) health_->count_gap(gap_clock_ns());
+  }
   void reset() noexcept {
     if (writer_ != nullptr) {
       writer_->set_listener(nullptr);

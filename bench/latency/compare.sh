@@ -6,7 +6,8 @@
 #   bench/latency/compare.sh [SECONDS] [RATES] [LOCKSTEP_TRIALS]
 #   (defaults: 30 s of real time per configuration, rates "500 1000", 20 lockstep trials
 #    per scenario; build dir: $BUILD_DIR or ./build; DDS domain: $TWEEZERS_DOMAIN or 90;
-#    extra tweezers-trials options, e.g. --idle-poll: $TRIALS_ARGS)
+#    extra tweezers-trials options, e.g. --idle-poll: $TRIALS_ARGS; a subset of the rows:
+#    $LAYOUTS, default "sim sim-composed", and $SECURITY, default "plain secure")
 #
 # Per real-time configuration, from tweezers-trials --trace --json (services/trials):
 #   frame -> cmd   frame published -> command applied (e2e_us - sim_us of every traced frame)
@@ -132,8 +133,8 @@ echo
 echo "| layout | DDS | fps | frame -> cmd p50 / p99 [us] | exp -> cmd p50 / p99 [us] | deadline misses | monitor's misses / machine stalls / cell (over frames) | unexplained | frames traced |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for rate in $rates; do
-  for sec in plain secure; do
-    for name in sim sim-composed; do realtime_row "$name" "$rate" "$sec"; done
+  for sec in ${SECURITY:-plain secure}; do
+    for name in ${LAYOUTS:-sim sim-composed}; do realtime_row "$name" "$rate" "$sec"; done
   done
 done
 echo
@@ -141,4 +142,4 @@ echo "Lockstep, $lockstep_trials trials per scenario, scenario all"
 echo
 echo "| layout | trials | trials/s | grasped |"
 echo "|---|---|---|---|"
-for name in sim sim-composed; do lockstep_row "$name"; done
+for name in ${LAYOUTS:-sim sim-composed}; do lockstep_row "$name"; done

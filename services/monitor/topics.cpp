@@ -195,7 +195,7 @@ std::vector<TopicInput> TopicWatchers::topics() {
     in.topic = w->topic;
     const runtime::TopicHealth& h = *w->health;
     in.counters.samples = h.samples.load();
-    in.counters.deadline_missed = h.deadline_missed.load();
+    in.counters.deadline_missed = h.deadline_missed_at(runtime::gap_clock_ns());
     in.counters.liveliness_lost = h.liveliness_lost.load();
     in.counters.liveliness_changes = h.liveliness_changes.load();
     in.counters.samples_lost = h.samples_lost.load();

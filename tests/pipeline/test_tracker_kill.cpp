@@ -164,9 +164,11 @@ TEST(Pipeline, KilledTrackerIsReportedRestartedAndTheServoHolds) {
   tr::Node& node = driver.node;
   TrialWriter& trial = driver.trial;
   CommandReader& commands = driver.commands;
-  // No requested deadline: this reader only watches, whatever rate the pipeline runs at.
+  // No requested deadline: this reader only watches, whatever rate the pipeline runs at;
+  // it tracks the tracker's liveliness, as the monitor's readers do.
   auto features = node.make_reader<msgs::FeaturesPubSubType>(
-      tr::topics::kFeatures, tr::Role::kFeatures, {.deadline = 0ns, .depth = 64});
+      tr::topics::kFeatures, tr::Role::kFeatures,
+      {.deadline = 0ns, .depth = 64, .track_liveliness = true});
   DiagnosticsProbe diag(node);
   ASSERT_TRUE(trial.wait_for_matched(2, 60s)) << "sim and servo did not come up";
   ASSERT_TRUE(commands.wait_for_matched(1, 30s));

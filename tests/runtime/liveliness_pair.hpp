@@ -33,8 +33,12 @@ inline std::uint64_t liveliness_losses_after_one_sample(const std::string& qos_f
                        log);
   auto writer = writer_node.make_writer<msgs::FeaturesPubSubType>(rt::topics::kFeatures,
                                                                   rt::Role::kFeatures, overrides);
-  auto reader = reader_node.make_reader<msgs::FeaturesPubSubType>(rt::topics::kFeatures,
-                                                                  rt::Role::kFeatures, overrides);
+  // The reader asks to track liveliness, as the monitor's do (no reader tracks it unless
+  // it asks, NodeOptions::sample_timers).
+  runtime::EntityOverrides reader_overrides = overrides;
+  if (!reader_overrides.track_liveliness) reader_overrides.track_liveliness = true;
+  auto reader = reader_node.make_reader<msgs::FeaturesPubSubType>(
+      rt::topics::kFeatures, rt::Role::kFeatures, reader_overrides);
   EXPECT_TRUE(writer.wait_for_matched(1, 10s)) << "the reader did not match";
   EXPECT_TRUE(writer.write(msgs::Features{}));
   const auto alive_by = std::chrono::steady_clock::now() + 10s;

@@ -15,8 +15,8 @@ namespace msgs = tweezers::msgs;
 TEST(EntityOverrides, ReaderWithoutLivelinessTrackingRequestsAnInfiniteLease) {
   tweezers::common::Logger log("overrides-test");
   rt::Node node({.name = "overrides", .domain_id = tweezers::test::test_domain()}, log);
-  auto tracked =
-      node.make_reader<msgs::JointStatePubSubType>(rt::topics::kJointState, rt::Role::kState);
+  auto tracked = node.make_reader<msgs::JointStatePubSubType>(
+      rt::topics::kJointState, rt::Role::kState, {.track_liveliness = true});
   auto untracked = node.make_reader<msgs::GroundTruthPubSubType>(
       rt::topics::kGroundTruth, rt::Role::kStatus, {.track_liveliness = false});
   EXPECT_NE(tracked.native()->get_qos().liveliness().lease_duration,

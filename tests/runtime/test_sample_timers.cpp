@@ -58,21 +58,50 @@ TEST(SampleTimers, OffSetsNoDdsTimerAndCountsMissesFromReceptionGaps) {
   };
   write_for(50);
   const auto before = in.health().deadline_missed.load();
+  const auto written_before = out.health().deadline_missed.load();
   const auto samples_before = in.health().samples.load();
   ASSERT_GT(samples_before, 0u) << "nothing reached the reader before the gap";
   std::this_thread::sleep_for(25ms);  // 8 deadlines of 3 ms
+  // While the writer is silent the misses are not counted yet, but the diagnostics show
+  // them, as a DDS timer would have counted them by now.
+  const auto silent = in.health().deadline_missed_at(tr::gap_clock_ns()) - before;
+  EXPECT_GE(silent, 8u) << "a silence of 25 ms shows as 8 misses of 3 ms while it lasts";
   write_for(5);
+  EXPECT_GE(out.health().deadline_missed.load() - written_before, 8u)
+      << "the writer counts the gap between its writes";
   const auto missed = in.health().deadline_missed.load() - before;
   ASSERT_GT(in.health().samples.load(), samples_before) << "nothing reached it after the gap";
   EXPECT_GE(missed, 8u) << "a 25 ms gap is at least 8 misses of 3 ms";
   EXPECT_LT(missed, 40u);
 }
 
+TEST(SampleTimers, GapCountsAndTheOngoingSilenceNeverGoBack) {
+  tr::TopicHealth h;
+  h.count_gap(1'000'000);  // no deadline: nothing counted
+  EXPECT_EQ(h.deadline_missed_at(100'000'000), 0u);
+  h.gap_deadline_ns = 3'000'000;
+  h.count_gap(10'000'000);
+  EXPECT_EQ(h.deadline_missed_at(12'000'000), 0u) << "within the deadline";
+  EXPECT_EQ(h.deadline_missed_at(20'000'000), 3u) << "10 ms of silence so far: 3 misses";
+  EXPECT_EQ(h.deadline_missed.load(), 0u) << "not counted until the gap ends";
+  h.count_gap(21'000'000);  // the gap ends: 11 ms, 3 misses
+  EXPECT_EQ(h.deadline_missed.load(), 3u);
+  EXPECT_EQ(h.deadline_missed_at(22'000'000), 3u);
+  // A gap that ended between the two loads of a snapshot would read as fewer: the
+  // snapshot keeps the highest it gave.
+  h.last_sample_ns.store(21'000'000);
+  EXPECT_EQ(h.deadline_missed_at(40'000'000), 9u);
+  h.deadline_missed.store(3);
+  h.last_sample_ns.store(40'000'000);
+  EXPECT_EQ(h.deadline_missed_at(40'000'001), 9u);
+}
+
 TEST(SampleTimers, DdsKeepsTheDeadlineOnBothSides) {
   tweezers::common::Logger log("test");
   tr::Node node({.name = "timers-dds",
                  .domain_id = tweezers::test::test_domain() + 6,
-                 .deadlines = {.camera_rate_hz = 500.0}},
+                 .deadlines = {.camera_rate_hz = 500.0},
+                 .sample_timers = true},
                 log);
   auto out =
       node.make_writer<msgs::JointStatePubSubType>(tr::topics::kJointState, tr::Role::kState);
@@ -89,13 +118,13 @@ TEST(SampleTimers, OptionAndEnvironment) {
     cli.parse_or_throw(static_cast<int>(argv.size()), argv.data());
     return tr::node_options(cli);
   };
-  EXPECT_TRUE(parse({"t"}).sample_timers);
+  EXPECT_FALSE(parse({"t"}).sample_timers) << "off is the default";
   EXPECT_FALSE(parse({"t", "--sample-timers", "off"}).sample_timers);
   EXPECT_TRUE(parse({"t", "--sample-timers", "dds"}).sample_timers);
   EXPECT_THROW(parse({"t", "--sample-timers", "no"}), tweezers::common::CliError);
-  setenv("TWEEZERS_SAMPLE_TIMERS", "off", 1);
-  EXPECT_FALSE(parse({"t"}).sample_timers);
-  EXPECT_TRUE(parse({"t", "--sample-timers", "dds"}).sample_timers) << "the option wins";
+  setenv("TWEEZERS_SAMPLE_TIMERS", "dds", 1);
+  EXPECT_TRUE(parse({"t"}).sample_timers);
+  EXPECT_FALSE(parse({"t", "--sample-timers", "off"}).sample_timers) << "the option wins";
   setenv("TWEEZERS_SAMPLE_TIMERS", "none", 1);
   try {
     parse({"t"});

@@ -105,7 +105,7 @@ TEST(TwoProcess, SilentWriterIsADeadlineMissCountedInDiagnostics) {
     if (received > 0 && monotonic_ns() - last_rx > 400'000'000ULL) break;  // writer went silent
   }
   ASSERT_GT(received, 30);
-  const std::uint64_t misses_before = in.health().deadline_missed.load();
+  const std::uint64_t misses_before = in.health().deadline_missed_at(tr::gap_clock_ns());
   // Misses during the burst would mean the deadline is too tight for this machine;
   // the silence after it must be seen as a miss within two periods.
   std::uint64_t first_miss_ns = 0;
@@ -115,7 +115,7 @@ TEST(TwoProcess, SilentWriterIsADeadlineMissCountedInDiagnostics) {
   EXPECT_GE(misses_before, 1u) << "no deadline miss after the writer went silent";
   const std::uint64_t t0 = monotonic_ns();
   while (monotonic_ns() - t0 < 2'000'000'000ULL) {
-    if (in.health().deadline_missed.load() > misses_before) {
+    if (in.health().deadline_missed_at(tr::gap_clock_ns()) > misses_before) {
       first_miss_ns = monotonic_ns() - t0;
       break;
     }

@@ -26,8 +26,8 @@ TEST(WriterLiveliness, AssertingWithoutWritingKeepsTheWriterAlive) {
   rt::Node reader_node({.name = "liveliness_reader", .domain_id = domain}, log);
   auto writer =
       writer_node.make_writer<msgs::FeaturesPubSubType>(rt::topics::kFeatures, rt::Role::kFeatures);
-  auto reader =
-      reader_node.make_reader<msgs::FeaturesPubSubType>(rt::topics::kFeatures, rt::Role::kFeatures);
+  auto reader = reader_node.make_reader<msgs::FeaturesPubSubType>(
+      rt::topics::kFeatures, rt::Role::kFeatures, {.track_liveliness = true});
   ASSERT_TRUE(writer.wait_for_matched(1, 10s)) << "the reader did not match";
 
   // Two leases and more of asserting, every 100 ms, and no sample.
