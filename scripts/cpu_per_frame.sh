@@ -5,7 +5,8 @@
 #
 #   scripts/cpu_per_frame.sh [BUILD_DIR] [DOMAIN] [WINDOW_S] [FPS] [-- TRIALS_ARGS...]
 #   scripts/cpu_per_frame.sh build 86 10 500
-#   TWEEZERS_SAMPLE_TIMERS=off scripts/cpu_per_frame.sh build 86 10 500   # no DDS timers
+#   TWEEZERS_SAMPLE_TIMERS=dds scripts/cpu_per_frame.sh build 86 10 500   # Fast DDS's timers
+#   scripts/cpu_per_frame.sh build 86 10 500 -- --launch config/launch/sim-composed.yaml
 #
 # Target (docs/design/cpu-cost.md): each node's total at most 3x its algorithm's time per
 # frame plus 30 us. STACKS=1 names Fast DDS's threads from gdb stacks first (stops each
@@ -34,9 +35,14 @@ runner=$!
 trap 'kill "$runner" 2>/dev/null || true; wait "$runner" 2>/dev/null || true' EXIT
 sleep "$settle"
 pids=()
+# A composed launch file (-- --launch config/launch/sim-composed.yaml) runs its nodes in
+# one tweezers-container, measured as one process; its threads carry the nodes' work.
+container=$(pgrep -f "bin/tweezers-container .*--domain $domain( |$)" | head -1 || true)
+[[ -n $container ]] && pids+=("$container")
 for name in sim tracker servo monitor; do
   p=$(pgrep -f "bin/tweezers-$name .*--domain $domain( |$)" | head -1 || true)
-  [[ -n $p ]] && pids+=("$p") || echo "no tweezers-$name on domain $domain yet" >&2
+  [[ -n $p ]] && pids+=("$p") || [[ -n $container ]] ||
+    echo "no tweezers-$name on domain $domain yet" >&2
 done
 pids+=("$runner")
 scripts/thread_cpu.sh --seconds "$window" --fps "$fps" "${stacks[@]}" "${pids[@]}"
