@@ -3,7 +3,7 @@ tweezers_add_library(NAME runtime
     receive_threads.cpp polled_reader.cpp
     observer.cpp
     shutdown.cpp options.cpp
-    fault_transport.cpp security.cpp security_check.cpp shared_memory.cpp
+    fault_transport.cpp security.cpp security_check.cpp shared_memory.cpp shm_first_udp.cpp
     participant_log.cpp
     lifecycle.cpp lockstep_clock.cpp state_mutex.cpp
   PUBLIC_DEPS tweezers::msgs tweezers::common fastrtps fastcdr Threads::Threads
