@@ -62,19 +62,23 @@ void launch(std::optional<PipelineProcess>& pipeline, const Options& o,
 
 // A secured pipeline can come up with two participants whose authentication handshake
 // never ends (Fast DDS 2.9.1, docs/design/security-model.md): their link stays unmatched
-// on both sides. A launched pipeline that is not ready in time is started once more, with
-// a warning naming what was not up.
+// on both sides, and a loaded machine can meet it twice in a row. A launched pipeline
+// that is not ready in time is started again, up to --start-attempts starts, each time
+// with a warning naming what was not up.
 void wait_ready(Runner& runner, std::optional<PipelineProcess>& pipeline, const Options& o,
                 const std::vector<std::string>& args, tweezers::common::Logger& log) {
-  try {
-    runner.wait_ready(pipeline ? &*pipeline : nullptr);
-  } catch (const NotReady& e) {
-    if (!pipeline) throw;
-    log.warn("%s; starting the pipeline once more", e.what());
-    pipeline.reset();
-    runner.forget_nodes();
-    pipeline.emplace(args, o.out_dir + "/pipeline.log");
-    runner.wait_ready(&*pipeline);
+  for (int start = 1;; ++start) {
+    try {
+      runner.wait_ready(pipeline ? &*pipeline : nullptr);
+      return;
+    } catch (const NotReady& e) {
+      if (!pipeline || start >= o.start_attempts) throw;
+      log.warn("%s; starting the pipeline again (start %d of at most %d)", e.what(), start + 1,
+               o.start_attempts);
+      pipeline.reset();
+      runner.forget_nodes();
+      pipeline.emplace(args, o.out_dir + "/pipeline.log");
+    }
   }
 }
 

@@ -35,6 +35,10 @@ void declare_run_options(common::Cli& cli) {
   cli.option("out", "DIR", "where the JSON report, plots and pipeline log go", "out/trials");
   cli.option("trial-timeout", "S", "wall-clock limit of one trial", "30");
   cli.option("ready-timeout", "S", "wall-clock limit for the pipeline to come up", "60");
+  cli.option("start-attempts", "N",
+             "start a launched pipeline that is not up within --ready-timeout again, up to N "
+             "starts in all (a secured handshake of Fast DDS 2.9.1 can hang for good)",
+             "3");
   cli.flag("attach", "use an already running pipeline instead of launching one");
   cli.flag("trace",
            "write a CSV per trial (ground truth, features, servo status per frame) to --out");
@@ -128,6 +132,12 @@ Options read_options(const common::Cli& cli) {
   read_realtime(cli, o);
   o.trial_timeout_s = cli.get_double("trial-timeout");
   o.ready_timeout_s = cli.get_double("ready-timeout");
+  if (!(o.trial_timeout_s > 0.0) || !(o.ready_timeout_s > 0.0)) {
+    throw CliError("--trial-timeout and --ready-timeout must be positive seconds");
+  }
+  const std::int64_t attempts = cli.get_int("start-attempts");
+  if (attempts < 1 || attempts > 10) throw CliError("--start-attempts must be 1..10");
+  o.start_attempts = static_cast<int>(attempts);
   o.domain = static_cast<int>(cli.get_int("domain"));
   o.qos = cli.get_or("qos", "");
   return o;

@@ -26,6 +26,7 @@ struct Options {
   std::string out_dir;
   double trial_timeout_s = 30.0;
   double ready_timeout_s = 60.0;
+  int start_attempts = 3;            // launched pipeline starts before giving up (--start-attempts)
   double duration_s = 0.0;           // > 0: wall time per scenario instead of a trial count
   double camera_rate_hz = 0.0;       // > 0: real time at this rate instead of the launch file's
   int floor_priority = 0;            // SCHED_FIFO of the timer-floor loop; 0 = normal

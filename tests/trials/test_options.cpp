@@ -48,6 +48,16 @@ TEST(TrialsOptions, DefaultsAreTenLockstepTrialsOfEveryScenario) {
   EXPECT_EQ(o.qos, "");
 }
 
+TEST(TrialsOptions, StartAttemptsAndTimeoutsAreBounded) {
+  EXPECT_EQ(parse({}).start_attempts, 3);
+  EXPECT_EQ(parse({"--start-attempts", "1"}).start_attempts, 1);
+  EXPECT_NE(refusal({"--start-attempts", "0"}).find("--start-attempts must be 1..10"),
+            std::string::npos);
+  EXPECT_NE(refusal({"--start-attempts", "11"}).find("--start-attempts"), std::string::npos);
+  EXPECT_NE(refusal({"--ready-timeout", "0"}).find("must be positive"), std::string::npos);
+  EXPECT_NE(refusal({"--trial-timeout", "-1"}).find("must be positive"), std::string::npos);
+}
+
 TEST(TrialsOptions, OneScenarioOrAllAndNothingElse) {
   EXPECT_EQ(parse({"--scenario", "upward"}).scenarios, std::vector<std::string>{"upward"});
   EXPECT_EQ(parse_scenarios("all"), kScenarios);
