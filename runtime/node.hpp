@@ -73,6 +73,13 @@ struct NodeOptions {
   // --shared-memory no: the node shares no memory with other processes, so no peer's
   // death can stall or abort it (shared_memory.hpp); its samples go by loopback UDP.
   bool shared_memory = true;
+  // --frame-data-sharing off: frame writers publish without data-sharing. Fast DDS 2.9.1
+  // copies a data-sharing writer's frame into every reader of the same process; a writer
+  // without data-sharing shares its payload pool with them (one pool per topic), so a
+  // composed tracker takes the frame in place, and readers in other processes get it by
+  // the shared-memory transport, copied once, after the in-process readers
+  // (docs/design/composition.md).
+  bool frame_data_sharing = true;
   // --poll-reader TOPIC@CPU / $TWEEZERS_POLL_READERS: these topics' readers deliver by a
   // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
   // reads, checked when it starts its diagnostics (check_poll_readers).
@@ -118,6 +125,9 @@ class Node {
   Writer<PubSubType> make_writer(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
+    if (role == Role::kFrames && !options_.frame_data_sharing && !o.data_sharing) {
+      o.data_sharing = false;
+    }
     TopicHealth& health = health_.add_topic(topic, true);
     if (!options_.sample_timers) {
       health.gap_deadline_ns = o.deadline->count();

@@ -40,6 +40,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "only, so a peer killed while holding one of Fast DDS's shared-memory locks cannot "
              "stall or abort this node",
              shared_memory ? "yes" : "no");
+  cli.option("frame-data-sharing", "on|off",
+             "off: this node's frame writers publish without data-sharing, so readers in "
+             "the same process (a composed tracker) take each frame without a copy and "
+             "readers in other processes get it copied once by the shared-memory transport",
+             "on");
   cli.option("sample-timers", "dds|off",
              "off: no DDS deadline, deadline misses counted from the gaps between samples, "
              "readers track liveliness only where the node asks; dds: deadlines and "
@@ -110,6 +115,11 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--shared-memory '" + shm + "' is not yes or no");
   }
   o.shared_memory = shm == "yes";
+  const std::string frame_ds = cli.get("frame-data-sharing");
+  if (frame_ds != "on" && frame_ds != "off") {
+    throw common::CliError("--frame-data-sharing '" + frame_ds + "' is not on or off");
+  }
+  o.frame_data_sharing = frame_ds == "on";
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
     o.deadlines.camera_rate_hz = cli.get_double("camera-rate");

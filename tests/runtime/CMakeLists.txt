@@ -15,7 +15,7 @@ target_compile_definitions(test_runtime_two_process PRIVATE
 add_dependencies(test_runtime_two_process runtime_peer)
 
 tweezers_add_test(NAME test_runtime_node_qos DDS SOURCES test_dds_threads.cpp test_entity_overrides.cpp
-  test_sample_timers.cpp
+  test_sample_timers.cpp test_frame_data_sharing.cpp
   test_shared_memory_off.cpp
   test_writer_liveliness.cpp
   DEPS tweezers::runtime LABELS integration)

@@ -122,6 +122,9 @@ TEST(SampleTimers, OptionAndEnvironment) {
   EXPECT_FALSE(parse({"t", "--sample-timers", "off"}).sample_timers);
   EXPECT_TRUE(parse({"t", "--sample-timers", "dds"}).sample_timers);
   EXPECT_THROW(parse({"t", "--sample-timers", "no"}), tweezers::common::CliError);
+  EXPECT_TRUE(parse({"t"}).frame_data_sharing);
+  EXPECT_FALSE(parse({"t", "--frame-data-sharing", "off"}).frame_data_sharing);
+  EXPECT_THROW(parse({"t", "--frame-data-sharing", "no"}), tweezers::common::CliError);
   setenv("TWEEZERS_SAMPLE_TIMERS", "dds", 1);
   EXPECT_TRUE(parse({"t"}).sample_timers);
   EXPECT_FALSE(parse({"t", "--sample-timers", "off"}).sample_timers) << "the option wins";
