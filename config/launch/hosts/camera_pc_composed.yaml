@@ -22,6 +22,9 @@ processes:
     executable: tweezers-frame-grabber
     rt_priority: 90  # its thread's SCHED_FIFO, as its systemd unit
     config: ../../services/frame_grabber.yaml
+    # args: ["--frame-data-sharing", "off"] hands the composed tracker each frame without
+    # a copy; the monitor here then copies it out of shared memory instead (measured in
+    # docs/design/composition.md).
     required: true
   - name: tracker
     executable: tweezers-tracker
