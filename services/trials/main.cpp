@@ -16,6 +16,7 @@
 #include "runtime/options.hpp"
 #include "runtime/security_check.hpp"
 #include "runtime/shutdown.hpp"
+#include "runtime/teardown_deadline.hpp"
 #include "services/trials/options.hpp"
 #include "services/trials/run_configs.hpp"
 #include "services/trials/run_output.hpp"
@@ -143,10 +144,13 @@ int main(int argc, char** argv) {
     // Before the runner's own participant, so the whole run, start-up included, is polled.
     std::optional<tweezers::common::IdlePoller> idle_poller;
     if (o.idle_poll) idle_poller.emplace(log);
+    // The runner's result must not wait on a teardown that Fast DDS can hang in.
+    tr::TeardownDeadline teardown(std::chrono::seconds(15), log);
     tr::Node node({.name = "trials", .domain_id = o.domain, .qos_file = qos}, log);
     Runner runner(o, node, shutdown);
     std::optional<VideoTap> video;
     if (video_options.enabled()) video.emplace(node.options(), video_options, log);
+    tr::ArmTeardown arm_teardown(teardown, 1);
     if (!o.json) std::fprintf(stderr, "waiting for the pipeline (domain %d)...\n", o.domain);
     wait_ready(runner, pipeline, o, args, log);
     std::optional<TimerFloor> floor;
@@ -158,6 +162,8 @@ int main(int argc, char** argv) {
     if (floor) floor->stop();
     const RunInfo info = run_info(o, results, floor ? &*floor : nullptr, qos);
     const bool decided = report(o, results, info, pipeline, shutdown, log);
-    return decided && video_ok && !shutdown.requested() ? 0 : 1;
+    const int rc = decided && video_ok && !shutdown.requested() ? 0 : 1;
+    arm_teardown.result(rc);
+    return rc;
   });
 }

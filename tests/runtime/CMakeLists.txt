@@ -1,5 +1,5 @@
 tweezers_add_test(NAME test_runtime_unit SOURCES test_loop.cpp test_shutdown.cpp test_msgs_types.cpp
-  test_shm_first_udp.cpp
+  test_shm_first_udp.cpp test_teardown_deadline.cpp
   test_housekeeping.cpp test_observer.cpp
   DEPS tweezers::runtime LABELS unit)
 
