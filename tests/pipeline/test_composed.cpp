@@ -22,9 +22,10 @@ std::string read_text(const std::string& path) {
 }
 
 // The shipped file, its paths made absolute, with the monitor writing its reports to
-// monitor_out: what a test can read of what the monitor saw.
-std::string composed_launch_file(const tweezers::test::TempDir& dir,
-                                 const std::string& monitor_out) {
+// monitor_out (what a test can read of what the monitor saw) and sim_args, a YAML list's
+// items, given to the sim when not empty.
+std::string composed_launch_file(const tweezers::test::TempDir& dir, const std::string& monitor_out,
+                                 const std::string& sim_args = "") {
   std::string text = read_text(source_path("config/launch/sim-composed.yaml"));
   EXPECT_FALSE(text.empty()) << "no config/launch/sim-composed.yaml";
   for (std::size_t at = 0; (at = text.find("../", at)) != std::string::npos;) {
@@ -34,6 +35,12 @@ std::string composed_launch_file(const tweezers::test::TempDir& dir,
   const auto at = text.find(monitor);
   EXPECT_NE(at, std::string::npos);
   text.insert(at + monitor.size(), "    args: [\"--json-out\", \"" + monitor_out + "\"]\n");
+  if (!sim_args.empty()) {
+    const std::string sim = "executable: tweezers-sim\n";
+    const auto sim_at = text.find(sim);
+    EXPECT_NE(sim_at, std::string::npos);
+    text.insert(sim_at + sim.size(), "    args: [" + sim_args + "]\n");
+  }
   return dir.write("sim-composed.yaml", text);
 }
 
@@ -96,6 +103,29 @@ TEST(Composed, LockstepTrialsMatchTheGoldenFileAndTheMonitorSeesEveryTopic) {
   ASSERT_EQ(trials.size(), golden.size());
   // Lockstep repeats per seed, bit for bit: composed, the same outcomes and times as
   // separate processes.
+  for (std::size_t i = 0; i < golden.size(); ++i) {
+    for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
+      EXPECT_EQ(trials[i][key], golden[i][key]) << "trial " << i << ": " << key;
+    }
+  }
+  expect_composed_and_clean(dir.file("out"));
+  expect_monitor_saw_every_topic(monitor_out);
+}
+
+// The tracker takes each frame in the writer's own payload (--frame-data-sharing off): the
+// frame it tracks is still the one written, trial by trial, and the monitor in its own
+// process still gets every topic, the frames by the shared-memory transport.
+TEST(Composed, FramesInPlaceGiveTheSameLockstepTrials) {
+  const tweezers::test::TempDir dir("composed_in_place");
+  const std::string monitor_out = dir.file("monitor.jsonl");
+  const std::string launch =
+      composed_launch_file(dir, monitor_out, "\"--frame-data-sharing\", \"off\"");
+  const auto golden =
+      nlohmann::json::parse(read_text(source_path("tests/pipeline/data/lockstep_seed7.json")));
+  const auto report = run_trials(launch, dir.file("out"), "--scenario all --trials 3 --seed 7");
+  ASSERT_TRUE(report.contains("trials"));
+  const auto& trials = report["trials"];
+  ASSERT_EQ(trials.size(), golden.size());
   for (std::size_t i = 0; i < golden.size(); ++i) {
     for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
       EXPECT_EQ(trials[i][key], golden[i][key]) << "trial " << i << ": " << key;
