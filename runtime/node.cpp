@@ -131,7 +131,7 @@ Node::Node(NodeOptions options, common::Logger& log)
   }
   pqos.name(options_.name);
   if (!options_.shared_memory) drop_shared_memory_transport(pqos);
-  prefer_shared_memory_over_udp(pqos);
+  if (!options_.same_host_udp) prefer_shared_memory_over_udp(pqos);
   apply_fault_transport(options_.fault, options_.name, pqos, log_);
   apply_security(pqos, options_.security, options_.name, log_);
   const std::vector<pid_t> threads_before = thread_ids();

@@ -80,6 +80,12 @@ struct NodeOptions {
   // the shared-memory transport, copied once, after the in-process readers
   // (docs/design/composition.md).
   bool frame_data_sharing = true;
+  // --same-host-udp no: readers that shared memory reaches on this host get no datagram
+  // beside it (ShmFirstUdpTransport, shm_first_udp.hpp), which halves the wake-ups of the
+  // observers' transport readers. Not the default: the datagram is also the path that
+  // still works when a peer SIGKILLed inside a shared-memory port's lock has wedged that
+  // port (docs/design/cpu-cost.md).
+  bool same_host_udp = true;
   // --poll-reader TOPIC@CPU / $TWEEZERS_POLL_READERS: these topics' readers deliver by a
   // thread spinning on that CPU (polled_reader.hpp). Every topic must be one the node
   // reads, checked when it starts its diagnostics (check_poll_readers).

@@ -45,6 +45,11 @@ void add_node_options(common::Cli& cli, const std::string& default_name,
              "the same process (a composed tracker) take each frame without a copy and "
              "readers in other processes get it copied once by the shared-memory transport",
              "on");
+  cli.option("same-host-udp", "yes|no",
+             "no: a reader on this host that shared memory reaches gets no datagram as well "
+             "(fewer wake-ups), but a peer killed inside that reader's shared-memory port "
+             "lock then cuts it off",
+             "yes");
   cli.option("sample-timers", "dds|off",
              "off: no DDS deadline, deadline misses counted from the gaps between samples, "
              "readers track liveliness only where the node asks; dds: deadlines and "
@@ -120,6 +125,11 @@ NodeOptions node_options(const common::Cli& cli) {
     throw common::CliError("--frame-data-sharing '" + frame_ds + "' is not on or off");
   }
   o.frame_data_sharing = frame_ds == "on";
+  const std::string same_host_udp = cli.get("same-host-udp");
+  if (same_host_udp != "yes" && same_host_udp != "no") {
+    throw common::CliError("--same-host-udp '" + same_host_udp + "' is not yes or no");
+  }
+  o.same_host_udp = same_host_udp == "yes";
   o.deadlines.camera_rate_hz = 1000.0;
   if (cli.has("camera-rate")) {
     o.deadlines.camera_rate_hz = cli.get_double("camera-rate");

@@ -24,7 +24,10 @@ void ShmFirstUdpTransport::select_locators(frtps::LocatorSelector& selector) con
   auto& entries = selector.transport_starts();
   std::vector<frtps::LocatorSelectorEntry*> served;
   for (frtps::LocatorSelectorEntry* e : entries) {
-    if (e->enabled && !e->state.unicast.empty()) {
+    // Discovery and liveliness keep both paths: a peer SIGKILLed while holding a lock of
+    // a participant's shared-memory port leaves that port unusable until its owner goes
+    // (runtime/shared_memory.hpp), and a restarted peer must still discover the owner.
+    if (e->enabled && !e->state.unicast.empty() && !e->remote_guid.is_builtin()) {
       e->enabled = false;
       served.push_back(e);
     }

@@ -10,7 +10,9 @@
 // wrapper does the same at selection time: it runs after the shared-memory transport
 // (registered before it), and skips every reader that transport already chose a locator
 // for. A reader on another host, or one without shared memory (a `--shared-memory no`
-// node), has no shared-memory locator selected and gets its datagrams as before.
+// node), has no shared-memory locator selected and gets its datagrams as before; builtin
+// endpoints (discovery, liveliness) get both, so a shared-memory port wedged by a killed
+// peer does not cut its owner off from discovery.
 //
 // docs/design/cpu-cost.md has the measurement.
 #include <fastdds/rtps/transport/ChainingTransport.h>

@@ -125,6 +125,9 @@ TEST(SampleTimers, OptionAndEnvironment) {
   EXPECT_TRUE(parse({"t"}).frame_data_sharing);
   EXPECT_FALSE(parse({"t", "--frame-data-sharing", "off"}).frame_data_sharing);
   EXPECT_THROW(parse({"t", "--frame-data-sharing", "no"}), tweezers::common::CliError);
+  EXPECT_TRUE(parse({"t"}).same_host_udp);
+  EXPECT_FALSE(parse({"t", "--same-host-udp", "no"}).same_host_udp);
+  EXPECT_THROW(parse({"t", "--same-host-udp", "off"}), tweezers::common::CliError);
   setenv("TWEEZERS_SAMPLE_TIMERS", "dds", 1);
   EXPECT_TRUE(parse({"t"}).sample_timers);
   EXPECT_FALSE(parse({"t", "--sample-timers", "off"}).sample_timers) << "the option wins";

@@ -92,6 +92,16 @@ TEST(ShmFirstUdp, LeavesTheReaderSharedMemoryReachesAndServesTheRest) {
   EXPECT_EQ(r.selector.selected_size(), 2u);
 }
 
+TEST(ShmFirstUdp, DiscoveryKeepsItsDatagramsBesideSharedMemory) {
+  rt::ShmFirstUdpTransportDescriptor d(std::make_shared<rtps::UDPv4TransportDescriptor>());
+  auto udp = init(d);
+  TwoReaders r;
+  r.on_host.remote_guid.entityId = frtps::c_EntityId_SEDPPubReader;  // a builtin reader
+  ASSERT_TRUE(r.on_host.remote_guid.is_builtin());
+  udp->select_locators(r.selector);
+  EXPECT_EQ(r.on_host.state.unicast.size(), 2u) << "a builtin reader keeps both paths";
+}
+
 TEST(ShmFirstUdp, WrapsOnlyUdpThatComesAfterSharedMemory) {
   eprosima::fastdds::dds::DomainParticipantQos qos;
   qos.transport().use_builtin_transports = false;
