@@ -89,25 +89,29 @@ void expect_monitor_saw_every_topic(const std::string& monitor_out) {
   }
 }
 
+// Lockstep repeats per seed, bit for bit: composed, the same outcomes and times as
+// separate processes (the golden file).
+void expect_golden_lockstep(const std::string& launch, const std::string& out_dir) {
+  const auto golden =
+      nlohmann::json::parse(read_text(source_path("tests/pipeline/data/lockstep_seed7.json")));
+  const auto report = run_trials(launch, out_dir, "--scenario all --trials 3 --seed 7");
+  ASSERT_TRUE(report.contains("trials"));
+  const auto& trials = report["trials"];
+  ASSERT_EQ(trials.size(), golden.size());
+  for (std::size_t i = 0; i < golden.size(); ++i) {
+    for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
+      EXPECT_EQ(trials[i][key], golden[i][key]) << "trial " << i << ": " << key;
+    }
+  }
+}
+
 }  // namespace
 
 TEST(Composed, LockstepTrialsMatchTheGoldenFileAndTheMonitorSeesEveryTopic) {
   const tweezers::test::TempDir dir("composed_lockstep");
   const std::string monitor_out = dir.file("monitor.jsonl");
   const std::string launch = composed_launch_file(dir, monitor_out);
-  const auto golden =
-      nlohmann::json::parse(read_text(source_path("tests/pipeline/data/lockstep_seed7.json")));
-  const auto report = run_trials(launch, dir.file("out"), "--scenario all --trials 3 --seed 7");
-  ASSERT_TRUE(report.contains("trials"));
-  const auto& trials = report["trials"];
-  ASSERT_EQ(trials.size(), golden.size());
-  // Lockstep repeats per seed, bit for bit: composed, the same outcomes and times as
-  // separate processes.
-  for (std::size_t i = 0; i < golden.size(); ++i) {
-    for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
-      EXPECT_EQ(trials[i][key], golden[i][key]) << "trial " << i << ": " << key;
-    }
-  }
+  expect_golden_lockstep(launch, dir.file("out"));
   expect_composed_and_clean(dir.file("out"));
   expect_monitor_saw_every_topic(monitor_out);
 }
@@ -120,17 +124,7 @@ TEST(Composed, FramesInPlaceGiveTheSameLockstepTrials) {
   const std::string monitor_out = dir.file("monitor.jsonl");
   const std::string launch =
       composed_launch_file(dir, monitor_out, "\"--frame-data-sharing\", \"off\"");
-  const auto golden =
-      nlohmann::json::parse(read_text(source_path("tests/pipeline/data/lockstep_seed7.json")));
-  const auto report = run_trials(launch, dir.file("out"), "--scenario all --trials 3 --seed 7");
-  ASSERT_TRUE(report.contains("trials"));
-  const auto& trials = report["trials"];
-  ASSERT_EQ(trials.size(), golden.size());
-  for (std::size_t i = 0; i < golden.size(); ++i) {
-    for (const char* key : {"scenario", "seed", "outcome", "time_to_grasp_ms"}) {
-      EXPECT_EQ(trials[i][key], golden[i][key]) << "trial " << i << ": " << key;
-    }
-  }
+  expect_golden_lockstep(launch, dir.file("out"));
   expect_composed_and_clean(dir.file("out"));
   expect_monitor_saw_every_topic(monitor_out);
 }
