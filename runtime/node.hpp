@@ -162,15 +162,14 @@ class Node {
   Reader<PubSubType> make_reader(const std::string& topic, Role role, EntityOverrides o = {}) {
     auto* t = topic_for<PubSubType>(topic);
     if (!o.deadline) o.deadline = deadline_for(topic, options_.deadlines);
-    const std::chrono::nanoseconds gap_deadline =
-        options_.sample_timers ? std::chrono::nanoseconds(0)
-                               : o.deadline.value_or(std::chrono::nanoseconds(0));
+    TopicHealth& health = health_.add_topic(topic, false);
     if (!options_.sample_timers) {
+      // As for writers: misses counted from the gaps (TopicHealth::count_gap), not by DDS.
+      health.gap_deadline_ns = o.deadline->count();
       o.deadline = std::chrono::nanoseconds(0);
       if (!o.track_liveliness) o.track_liveliness = false;
     }
     auto qos = reader_qos(role, o);
-    TopicHealth& health = health_.add_topic(topic, false);
     auto listener = std::make_unique<ReaderHealthListener>(health, log_);
     // data_available is left to the reader's WaitSet, not the listener.
     auto mask = eprosima::fastdds::dds::StatusMask::all() >>
@@ -181,7 +180,6 @@ class Node {
                          "' with profile " + reader_profile(role));
     }
     Reader<PubSubType> reader(subscriber_, r, std::move(listener), health);
-    reader.count_gaps(gap_deadline);
     if (auto it = options_.poll_readers.find(topic); it != options_.poll_readers.end()) {
       reader.poll_on_cpu(it->second);
       warn_polled(topic, it->second);

@@ -198,13 +198,6 @@ class Reader {
         [listener = listener_.get(), reader = reader_] { set_callback(*listener, *reader, {}); });
   }
 
-  // Counts deadline misses from the samples' reception times instead of Fast DDS's
-  // deadline timer (NodeOptions::sample_timers off): TopicHealth::count_gap. Before the
-  // first take; 0 turns it off.
-  void count_gaps(std::chrono::nanoseconds deadline) noexcept {
-    health_->gap_deadline_ns = deadline.count();
-  }
-
   // Makes on_data spin on cpu instead of using the listener (Node::make_reader does this
   // for the topics of NodeOptions::poll_readers). Before on_data; -1 turns it off.
   void poll_on_cpu(int cpu) noexcept { poll_cpu_ = cpu; }
